@@ -1,0 +1,2 @@
+add_executable(bench_stokes bench_stokes.c)
+target_link_libraries(bench_stokes PRIVATE pfcell_core)

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Install the Debian packages pfcell needs that this machine lacks.  Idempotent:
+# packages already present are skipped and apt is not touched when nothing is missing.
+set -euo pipefail
+pkgs=(build-essential cmake pkg-config libsuitesparse-dev libhdf5-dev libgsl-dev
+      check libsubunit-dev libinih-dev gnuplot-nox)
+# Optional for `make bench` (OpenBLAS against the reference BLAS): libopenblas0-pthread.
+if [ "${PFCELL_BENCH_DEPS:-0}" = 1 ]; then pkgs+=(libopenblas0-pthread); fi
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then exit 0; fi
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" != 0 ]; then SUDO=sudo; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

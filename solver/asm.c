@@ -1,0 +1,170 @@
+#include "asm.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+void asm_destroy(asm_system **s)
+{
+  if (!s || !*s) return;
+  free((*s)->pos);
+  sp_destroy(&(*s)->A);
+  free(*s);
+  *s = NULL;
+}
+
+void asm_local_dofs(const asm_system *s, int t, int *g)
+{
+  int d[6];
+  for (int f = 0; f < s->nfield; f++) {
+    int nl = fe_ndof_local(s->order[f]);
+    fe_dofs(s->m, s->order[f], t, d);
+    for (int i = 0; i < nl; i++) g[s->loff[f] + i] = s->offset[f] + d[i];
+  }
+}
+
+static int cmp_int(const void *a, const void *b) { return *(const int *)a - *(const int *)b; }
+
+/* Field of local index i. */
+static int field_of(const asm_system *s, int i)
+{
+  int f = 0;
+  while (i >= s->loff[f + 1]) f++;
+  return f;
+}
+
+int asm_create(const mesh *m, int nfield, const fe_order *order, const int *couple, asm_system **out)
+{
+  int st = PF_OK, nt = m->nt;
+  asm_system *s = NULL;
+  int *cnt = NULL, *e2 = NULL, *mark = NULL, *colp = NULL, g[ASM_MAXLOC];
+  *out = NULL;
+  PF_CHECK(nfield >= 1 && nfield <= ASM_MAXFIELD, PF_ERR_ARG, "asm_create: nfield = %d", nfield);
+  PF_CALLOC(s, 1);
+  s->m = m;
+  s->nfield = nfield;
+  for (int f = 0; f < nfield; f++) {
+    s->order[f] = order[f];
+    s->offset[f + 1] = s->offset[f] + fe_ndof(m, order[f]);
+    s->loff[f + 1] = s->loff[f] + fe_ndof_local(order[f]);
+  }
+  s->n = s->offset[nfield];
+  s->nloc = s->loff[nfield];
+  PF_CHECK(s->nloc <= ASM_MAXLOC, PF_ERR_ARG, "asm_create: %d local unknowns exceed %d", s->nloc, ASM_MAXLOC);
+  int n = s->n, nl = s->nloc;
+
+  /* dof -> elements (CSR) */
+  PF_CALLOC(cnt, n + 1);
+  for (int t = 0; t < nt; t++) {
+    asm_local_dofs(s, t, g);
+    for (int i = 0; i < nl; i++) cnt[g[i] + 1]++;
+  }
+  for (int i = 0; i < n; i++) cnt[i + 1] += cnt[i];
+  PF_ALLOC(e2, cnt[n]);
+  PF_ALLOC(colp, n + 1);
+  memcpy(colp, cnt, sizeof(int) * (size_t)(n + 1));
+  for (int t = 0; t < nt; t++) {
+    asm_local_dofs(s, t, g);
+    for (int i = 0; i < nl; i++) e2[colp[g[i]]++] = t;
+  }
+
+  /* Column j holds the rows i of every element containing j whose field couples to j's field.
+   * Two passes (count, fill) with a marker. */
+  PF_ALLOC(mark, n);
+  for (int i = 0; i < n; i++) mark[i] = -1;
+  int *Ap = NULL, *Ai = NULL;
+  for (int pass = 0; pass < 2; pass++) {
+    long long nnz = 0;
+    for (int j = 0; j < n; j++) {
+      if (pass == 1) Ap[j] = (int)nnz;
+      for (int k = cnt[j]; k < cnt[j + 1]; k++) {
+        int t = e2[k], jl = -1;
+        asm_local_dofs(s, t, g);
+        for (int i = 0; i < nl; i++) if (g[i] == j) { jl = i; break; }
+        int fj = field_of(s, jl);
+        for (int i = 0; i < nl; i++) {
+          int fi = field_of(s, i);
+          if (couple && !couple[fi * nfield + fj]) continue;
+          if (mark[g[i]] == j) continue;
+          mark[g[i]] = j;
+          if (pass == 1) Ai[nnz] = g[i];
+          nnz++;
+        }
+      }
+      if (pass == 1) qsort(Ai + Ap[j], (size_t)(nnz - Ap[j]), sizeof(int), cmp_int);
+    }
+    if (pass == 0) {
+      PF_CHECK(nnz < 2147483647LL, PF_ERR_ARG, "asm_create: %lld nonzeros exceed int indices", nnz);
+      PF_TRY(sp_create(n, (int)nnz, &s->A));
+      Ap = s->A->Ap;
+      Ai = s->A->Ai;
+      for (int i = 0; i < n; i++) mark[i] = -1;
+    } else {
+      Ap[n] = (int)nnz;
+    }
+  }
+
+  PF_ALLOC(s->pos, (size_t)nt * nl * nl);
+  for (int t = 0; t < nt; t++) {
+    int *p = s->pos + (size_t)t * nl * nl;
+    asm_local_dofs(s, t, g);
+    for (int i = 0; i < nl; i++)
+      for (int j = 0; j < nl; j++) {
+        int fi = field_of(s, i), fj = field_of(s, j);
+        p[i * nl + j] = (couple && !couple[fi * nfield + fj]) ? -1 : sp_find(s->A, g[i], g[j]);
+      }
+  }
+  *out = s;
+  s = NULL;
+done:
+  free(cnt);
+  free(e2);
+  free(mark);
+  free(colp);
+  asm_destroy(&s);
+  return st;
+}
+
+void asm_zero(asm_system *s) { memset(s->A->Ax, 0, sizeof(double) * (size_t)s->A->nnz); }
+
+void asm_add(asm_system *s, int t, const double *K)
+{
+  int nl = s->nloc;
+  const int *p = s->pos + (size_t)t * nl * nl;
+  double *Ax = s->A->Ax;
+  for (int k = 0; k < nl * nl; k++)
+    if (p[k] >= 0) Ax[p[k]] += K[k];
+}
+
+int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b)
+{
+  int st = PF_OK, n = s->n;
+  sp_mat *A = s->A;
+  double *fixed = NULL;
+  char *isfix = NULL;
+  PF_CALLOC(isfix, n);
+  PF_CALLOC(fixed, n);
+  for (int k = 0; k < nd; k++) {
+    PF_CHECK(idx[k] >= 0 && idx[k] < n, PF_ERR_ARG, "asm_dirichlet: dof %d outside [0, %d)", idx[k], n);
+    isfix[idx[k]] = 1;
+    fixed[idx[k]] = val[k];
+  }
+  /* b -= A(:, fixed) * val for the free rows, then clear rows and columns of fixed dofs. */
+  for (int j = 0; j < n; j++) {
+    for (int p = A->Ap[j]; p < A->Ap[j + 1]; p++) {
+      int i = A->Ai[p];
+      if (isfix[j] && !isfix[i]) b[i] -= A->Ax[p] * fixed[j];
+      if (isfix[i] || isfix[j]) A->Ax[p] = (i == j) ? 1.0 : 0.0;
+    }
+  }
+  for (int i = 0; i < n; i++)
+    if (isfix[i]) {
+      PF_CHECK(sp_find(A, i, i) >= 0, PF_ERR_ARG, "asm_dirichlet: dof %d has no diagonal entry", i);
+      b[i] = fixed[i];
+    }
+done:
+  free(isfix);
+  free(fixed);
+  return st;
+}

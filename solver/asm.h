@@ -1,0 +1,40 @@
+/* asm: finite-element assembly of block systems into one CSC matrix.
+ *
+ * A system couples nfield fields (each P1 or P2 on the same mesh); field f occupies the global
+ * rows offset[f] .. offset[f+1]-1 and the local rows loff[f] .. loff[f+1]-1 of an element
+ * matrix.  asm_create builds the sparsity pattern once, with the position in Ax of every
+ * entry of every element matrix (pos), so re-assembly on an unchanged mesh is a scatter with
+ * no search, and the pattern (hence a solver's symbolic factorisation) stays the same. */
+#ifndef PF_ASM_H
+#define PF_ASM_H
+
+#include "fe.h"
+#include "sp.h"
+
+#define ASM_MAXFIELD 6
+#define ASM_MAXLOC 36
+
+typedef struct {
+  const mesh *m;
+  int nfield;
+  fe_order order[ASM_MAXFIELD];
+  int offset[ASM_MAXFIELD + 1]; /* global */
+  int loff[ASM_MAXFIELD + 1];   /* local */
+  int n, nloc;
+  int *pos;  /* [nt * nloc * nloc], -1 for blocks not coupled */
+  sp_mat *A;
+} asm_system;
+
+/* couple[f * nfield + g] != 0: field f's rows couple to field g's columns (NULL: all). */
+int asm_create(const mesh *m, int nfield, const fe_order *order, const int *couple, asm_system **out);
+void asm_destroy(asm_system **s);
+/* Global indices of the nloc local unknowns of triangle t. */
+void asm_local_dofs(const asm_system *s, int t, int *g);
+void asm_zero(asm_system *s);
+/* A += K for the element matrix K (nloc x nloc, row-major: K[i * nloc + j] is row i, col j). */
+void asm_add(asm_system *s, int t, const double *K);
+/* Impose u[idx[k]] = val[k] by symmetric elimination: b -= A(:, d) val, zero row and column d,
+ * A(d, d) = 1, b[d] = val.  Entries stay in the pattern (set to zero). */
+int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b);
+
+#endif

@@ -1,0 +1,189 @@
+#include "fe.h"
+
+#include <gsl/gsl_integration.h>
+#include <math.h>
+
+void fe_gauss_line(int m, double *s, double *w)
+{
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc((size_t)m);
+  for (int i = 0; i < m; i++) gsl_integration_glfixed_point(0.0, 1.0, (size_t)i, s + i, w + i, t);
+  gsl_integration_glfixed_table_free(t);
+}
+
+/* Map the unit square (a, b) to the triangle: x = a (1 - b), y = b, dx dy = (1 - b) da db.
+ * A degree-d polynomial in (x, y) becomes degree d in a and d + 1 in b, so m Gauss points per
+ * direction integrate degree 2m - 2 exactly. */
+static void build_collapsed(int m, fe_quad *q)
+{
+  double s[8], w[8];
+  fe_gauss_line(m, s, w);
+  q->n = m * m;
+  q->degree = 2 * m - 2;
+  for (int i = 0; i < m; i++)
+    for (int j = 0; j < m; j++) {
+      int k = i * m + j;
+      q->xi[k] = s[i] * (1.0 - s[j]);
+      q->eta[k] = s[j];
+      q->w[k] = w[i] * w[j] * (1.0 - s[j]);
+    }
+}
+
+const fe_quad *fe_quad_collapsed(int m)
+{
+  static fe_quad rules[9];
+  static int built[9];
+  if (m < 1) m = 1;
+  if (m > 8) m = 8;
+  if (!built[m]) {
+    build_collapsed(m, &rules[m]);
+    built[m] = 1;
+  }
+  return &rules[m];
+}
+
+const fe_quad *fe_quad_degree(int degree)
+{
+  int m = (degree + 3) / 2;
+  return fe_quad_collapsed(m < 1 ? 1 : m);
+}
+
+int fe_ndof_local(fe_order k) { return k == FE_P1 ? 3 : 6; }
+int fe_ndof(const mesh *m, fe_order k) { return k == FE_P1 ? m->nv : m->nv + m->ne; }
+
+void fe_dofs(const mesh *m, fe_order k, int t, int *dofs)
+{
+  for (int i = 0; i < 3; i++) dofs[i] = m->tv[3 * t + i];
+  if (k == FE_P2)
+    for (int i = 0; i < 3; i++) dofs[3 + i] = m->nv + m->te[3 * t + i];
+}
+
+void fe_dof_coord(const mesh *m, fe_order k, int i, double *x)
+{
+  (void)k;
+  if (i < m->nv) {
+    x[0] = m->x[2 * i];
+    x[1] = m->x[2 * i + 1];
+  } else {
+    const int *e = m->ev + 2 * (i - m->nv);
+    x[0] = 0.5 * (m->x[2 * e[0]] + m->x[2 * e[1]]);
+    x[1] = 0.5 * (m->x[2 * e[0] + 1] + m->x[2 * e[1] + 1]);
+  }
+}
+
+void fe_basis(fe_order k, double xi, double eta, double *v)
+{
+  double l0 = 1.0 - xi - eta, l1 = xi, l2 = eta;
+  if (k == FE_P1) {
+    v[0] = l0; v[1] = l1; v[2] = l2;
+    return;
+  }
+  v[0] = l0 * (2 * l0 - 1);
+  v[1] = l1 * (2 * l1 - 1);
+  v[2] = l2 * (2 * l2 - 1);
+  v[3] = 4 * l1 * l2;
+  v[4] = 4 * l2 * l0;
+  v[5] = 4 * l0 * l1;
+}
+
+void fe_basis_grad(fe_order k, double xi, double eta, double (*g)[2])
+{
+  /* grad l0 = (-1, -1), grad l1 = (1, 0), grad l2 = (0, 1) */
+  static const double dl[3][2] = {{-1, -1}, {1, 0}, {0, 1}};
+  double l[3] = {1.0 - xi - eta, xi, eta};
+  if (k == FE_P1) {
+    for (int i = 0; i < 3; i++) g[i][0] = dl[i][0], g[i][1] = dl[i][1];
+    return;
+  }
+  for (int i = 0; i < 3; i++)
+    for (int d = 0; d < 2; d++) g[i][d] = (4 * l[i] - 1) * dl[i][d];
+  for (int e = 0; e < 3; e++) {
+    int a = (e + 1) % 3, b = (e + 2) % 3;
+    for (int d = 0; d < 2; d++) g[3 + e][d] = 4 * (l[a] * dl[b][d] + l[b] * dl[a][d]);
+  }
+}
+
+void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
+{
+  const double *a = m->x + 2 * m->tv[3 * t], *b = m->x + 2 * m->tv[3 * t + 1], *c = m->x + 2 * m->tv[3 * t + 2];
+  double J[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
+  double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  /* Ki = J^{-1}; physical gradients are J^{-T} times reference gradients: grad_d = sum_k Ki[k][d] g_k */
+  double Ki[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
+  double g1[3][2], g2[6][2];
+  E->t = t;
+  E->nq = q->n;
+  E->area = 0.5 * fabs(det);
+  fe_basis_grad(FE_P1, 0, 0, g1);
+  for (int i = 0; i < q->n; i++) {
+    double xi = q->xi[i], eta = q->eta[i];
+    E->x[i][0] = a[0] + J[0][0] * xi + J[0][1] * eta;
+    E->x[i][1] = a[1] + J[1][0] * xi + J[1][1] * eta;
+    E->wp[i] = q->w[i] * fabs(det);
+    E->w[i] = E->wp[i] * E->x[i][1];
+    fe_basis(FE_P1, xi, eta, E->p1[i]);
+    fe_basis(FE_P2, xi, eta, E->p2[i]);
+    fe_basis_grad(FE_P2, xi, eta, g2);
+    for (int j = 0; j < 3; j++)
+      for (int d = 0; d < 2; d++) E->dp1[i][j][d] = Ki[0][d] * g1[j][0] + Ki[1][d] * g1[j][1];
+    for (int j = 0; j < 6; j++)
+      for (int d = 0; d < 2; d++) E->dp2[i][j][d] = Ki[0][d] * g2[j][0] + Ki[1][d] * g2[j][1];
+  }
+}
+
+double fe_eval(const fe_elem *E, fe_order k, const double *ul, int q)
+{
+  double s = 0;
+  if (k == FE_P1)
+    for (int j = 0; j < 3; j++) s += E->p1[q][j] * ul[j];
+  else
+    for (int j = 0; j < 6; j++) s += E->p2[q][j] * ul[j];
+  return s;
+}
+
+void fe_eval_grad(const fe_elem *E, fe_order k, const double *ul, int q, double *g)
+{
+  g[0] = g[1] = 0;
+  int n = fe_ndof_local(k);
+  for (int j = 0; j < n; j++) {
+    const double *d = k == FE_P1 ? E->dp1[q][j] : E->dp2[q][j];
+    g[0] += d[0] * ul[j];
+    g[1] += d[1] * ul[j];
+  }
+}
+
+void fe_interpolate(const mesh *m, fe_order k, double (*f)(const double *x, void *ctx), void *ctx, double *u)
+{
+  int n = fe_ndof(m, k);
+  for (int i = 0; i < n; i++) {
+    double x[2];
+    fe_dof_coord(m, k, i, x);
+    u[i] = f(x, ctx);
+  }
+}
+
+void fe_error_norms(const mesh *m, fe_order k, const double *u, double (*f)(const double *x, void *ctx),
+                    void (*grad)(const double *x, double *g, void *ctx), void *ctx, int deg, double *l2,
+                    double *h1)
+{
+  const fe_quad *q = fe_quad_degree(deg);
+  fe_elem E;
+  int dofs[6];
+  double ul[6], s0 = 0, s1 = 0;
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, k, t, dofs);
+    for (int j = 0; j < fe_ndof_local(k); j++) ul[j] = u[dofs[j]];
+    for (int i = 0; i < E.nq; i++) {
+      double d = fe_eval(&E, k, ul, i) - f(E.x[i], ctx);
+      s0 += E.w[i] * d * d;
+      if (grad) {
+        double gh[2], ge[2];
+        fe_eval_grad(&E, k, ul, i, gh);
+        grad(E.x[i], ge, ctx);
+        s1 += E.w[i] * ((gh[0] - ge[0]) * (gh[0] - ge[0]) + (gh[1] - ge[1]) * (gh[1] - ge[1]));
+      }
+    }
+  }
+  *l2 = sqrt(s0);
+  if (h1) *h1 = sqrt(s1);
+}

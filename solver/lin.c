@@ -1,0 +1,242 @@
+#include "lin.h"
+
+#include <cholmod.h>
+#include <stdlib.h>
+#include <string.h>
+#include <umfpack.h>
+
+#include "pf_util.h"
+
+/* ---- pattern memory shared by both solvers ---- */
+typedef struct { int n, nnz; int *Ap, *Ai; } pattern;
+
+static int pattern_same(const pattern *p, const sp_mat *A)
+{
+  return p->Ap && p->n == A->n && p->nnz == A->nnz &&
+         memcmp(p->Ap, A->Ap, sizeof(int) * (size_t)(A->n + 1)) == 0 &&
+         memcmp(p->Ai, A->Ai, sizeof(int) * (size_t)A->nnz) == 0;
+}
+
+static void pattern_free(pattern *p)
+{
+  free(p->Ap);
+  free(p->Ai);
+  p->Ap = p->Ai = NULL;
+}
+
+static int pattern_store(pattern *p, const sp_mat *A)
+{
+  int st = PF_OK;
+  pattern_free(p);
+  p->n = A->n;
+  p->nnz = A->nnz;
+  PF_ALLOC(p->Ap, A->n + 1);
+  PF_ALLOC(p->Ai, A->nnz);
+  memcpy(p->Ap, A->Ap, sizeof(int) * (size_t)(A->n + 1));
+  memcpy(p->Ai, A->Ai, sizeof(int) * (size_t)A->nnz);
+done:
+  return st;
+}
+
+/* ---- UMFPACK ---- */
+struct lin_lu {
+  void *symbolic, *numeric;
+  double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
+  pattern pat;
+  lin_stats stats;
+};
+
+const char *lin_ordering_name(lin_ordering ord)
+{
+  static const char *names[] = {"default", "amd", "metis", "cholmod", "best"};
+  return (ord >= 0 && ord <= LIN_ORDER_BEST) ? names[ord] : "?";
+}
+
+static const char *umf_message(int status)
+{
+  switch (status) {
+  case UMFPACK_WARNING_singular_matrix: return "matrix is singular (a zero pivot; missing boundary condition?)";
+  case UMFPACK_ERROR_out_of_memory: return "out of memory";
+  case UMFPACK_ERROR_invalid_matrix: return "invalid matrix (unsorted or out-of-range row indices)";
+  case UMFPACK_ERROR_different_pattern: return "pattern changed since the symbolic analysis";
+  case UMFPACK_ERROR_n_nonpositive: return "matrix dimension must be positive";
+  case UMFPACK_ERROR_ordering_failed: return "fill-reducing ordering failed";
+  default: return "UMFPACK failure";
+  }
+}
+
+int lin_lu_create(lin_ordering ord, lin_lu **out)
+{
+  int st = PF_OK;
+  lin_lu *lu = NULL;
+  *out = NULL;
+  PF_CALLOC(lu, 1);
+  umfpack_di_defaults(lu->control);
+  lu->control[UMFPACK_PRL] = 0; /* the library prints nothing */
+  switch (ord) {
+  case LIN_ORDER_AMD: lu->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_AMD; break;
+  case LIN_ORDER_METIS: lu->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_METIS; break;
+  case LIN_ORDER_CHOLMOD: lu->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_CHOLMOD; break;
+  case LIN_ORDER_BEST: lu->control[UMFPACK_ORDERING] = UMFPACK_ORDERING_BEST; break;
+  default: break;
+  }
+  *out = lu;
+done:
+  return st;
+}
+
+void lin_lu_destroy(lin_lu **lu)
+{
+  if (!lu || !*lu) return;
+  if ((*lu)->symbolic) umfpack_di_free_symbolic(&(*lu)->symbolic);
+  if ((*lu)->numeric) umfpack_di_free_numeric(&(*lu)->numeric);
+  pattern_free(&(*lu)->pat);
+  free(*lu);
+  *lu = NULL;
+}
+
+int lin_lu_factor(lin_lu *lu, const sp_mat *A)
+{
+  int st = PF_OK, s;
+  double t0;
+  PF_CHECK(A && A->n > 0, PF_ERR_ARG, "lin_lu_factor: empty matrix");
+  lu->stats.t_symbolic = 0;
+  if (!pattern_same(&lu->pat, A)) {
+    if (lu->symbolic) umfpack_di_free_symbolic(&lu->symbolic);
+    t0 = pf_time();
+    s = umfpack_di_symbolic(A->n, A->n, A->Ap, A->Ai, A->Ax, &lu->symbolic, lu->control, lu->info);
+    lu->stats.t_symbolic = pf_time() - t0;
+    PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK symbolic analysis (n = %d, nnz = %d): %s (status %d)", A->n,
+             A->nnz, umf_message(s), s);
+    PF_TRY(pattern_store(&lu->pat, A));
+    lu->stats.n_symbolic++;
+  }
+  if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
+  t0 = pf_time();
+  s = umfpack_di_numeric(A->Ap, A->Ai, A->Ax, lu->symbolic, &lu->numeric, lu->control, lu->info);
+  lu->stats.t_numeric = pf_time() - t0;
+  lu->stats.n_numeric++;
+  PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK numeric factorisation (n = %d): %s (status %d)", A->n,
+           umf_message(s), s);
+done:
+  return st;
+}
+
+int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x)
+{
+  int st = PF_OK, s;
+  PF_CHECK(lu->numeric, PF_ERR_ARG, "lin_lu_solve: no factorisation");
+  double t0 = pf_time();
+  s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, lu->numeric, lu->control, lu->info);
+  lu->stats.t_solve = pf_time() - t0;
+  PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK solve: %s (status %d)", umf_message(s), s);
+done:
+  return st;
+}
+
+const lin_stats *lin_lu_stats(const lin_lu *lu) { return &lu->stats; }
+
+/* ---- CHOLMOD ---- */
+struct lin_chol {
+  cholmod_common cm;
+  cholmod_factor *L;
+  cholmod_sparse Aw; /* wraps the caller's arrays, upper triangle read (stype = 1) */
+  pattern pat;
+  int n;
+  lin_stats stats;
+};
+
+int lin_chol_create(lin_chol **out)
+{
+  int st = PF_OK;
+  lin_chol *ch = NULL;
+  *out = NULL;
+  PF_CALLOC(ch, 1);
+  cholmod_start(&ch->cm);
+  ch->cm.print = 0;
+  *out = ch;
+done:
+  return st;
+}
+
+void lin_chol_destroy(lin_chol **ch)
+{
+  if (!ch || !*ch) return;
+  if ((*ch)->L) cholmod_free_factor(&(*ch)->L, &(*ch)->cm);
+  cholmod_finish(&(*ch)->cm);
+  pattern_free(&(*ch)->pat);
+  free(*ch);
+  *ch = NULL;
+}
+
+static void chol_wrap(lin_chol *ch, const sp_mat *A)
+{
+  cholmod_sparse *W = &ch->Aw;
+  memset(W, 0, sizeof *W);
+  W->nrow = W->ncol = (size_t)A->n;
+  W->nzmax = (size_t)A->nnz;
+  W->p = A->Ap;
+  W->i = A->Ai;
+  W->x = A->Ax;
+  W->stype = 1;
+  W->itype = CHOLMOD_INT;
+  W->xtype = CHOLMOD_REAL;
+  W->dtype = CHOLMOD_DOUBLE;
+  W->sorted = 1;
+  W->packed = 1;
+}
+
+int lin_chol_factor(lin_chol *ch, const sp_mat *A)
+{
+  int st = PF_OK;
+  double t0;
+  PF_CHECK(A && A->n > 0, PF_ERR_ARG, "lin_chol_factor: empty matrix");
+  chol_wrap(ch, A);
+  ch->n = A->n;
+  ch->stats.t_symbolic = 0;
+  if (!pattern_same(&ch->pat, A)) {
+    if (ch->L) cholmod_free_factor(&ch->L, &ch->cm);
+    t0 = pf_time();
+    ch->L = cholmod_analyze(&ch->Aw, &ch->cm);
+    ch->stats.t_symbolic = pf_time() - t0;
+    PF_CHECK(ch->L && ch->cm.status >= CHOLMOD_OK, PF_ERR_SOLVER, "CHOLMOD analysis (n = %d) failed (status %d)",
+             A->n, ch->cm.status);
+    PF_TRY(pattern_store(&ch->pat, A));
+    ch->stats.n_symbolic++;
+  }
+  t0 = pf_time();
+  int ok = cholmod_factorize(&ch->Aw, ch->L, &ch->cm);
+  ch->stats.t_numeric = pf_time() - t0;
+  ch->stats.n_numeric++;
+  PF_CHECK(ok && ch->cm.status != CHOLMOD_OUT_OF_MEMORY, PF_ERR_SOLVER, "CHOLMOD factorisation: out of memory");
+  PF_CHECK(ch->cm.status != CHOLMOD_NOT_POSDEF && ch->L->minor >= ch->L->n, PF_ERR_SOLVER,
+           "CHOLMOD factorisation: matrix is not positive definite (leading minor %ld of %ld)", (long)ch->L->minor,
+           (long)ch->L->n);
+done:
+  return st;
+}
+
+int lin_chol_solve(lin_chol *ch, int nrhs, const double *b, double *x)
+{
+  int st = PF_OK;
+  cholmod_dense B, *X = NULL;
+  PF_CHECK(ch->L && ch->L->minor >= ch->L->n, PF_ERR_ARG, "lin_chol_solve: no valid factorisation");
+  memset(&B, 0, sizeof B);
+  B.nrow = (size_t)ch->n;
+  B.ncol = (size_t)nrhs;
+  B.nzmax = B.d = (size_t)ch->n;
+  B.nzmax *= (size_t)nrhs;
+  B.x = (void *)b;
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  double t0 = pf_time();
+  X = cholmod_solve(CHOLMOD_A, ch->L, &B, &ch->cm);
+  ch->stats.t_solve = pf_time() - t0;
+  PF_CHECK(X, PF_ERR_SOLVER, "CHOLMOD solve failed (status %d)", ch->cm.status);
+  memcpy(x, X->x, sizeof(double) * (size_t)ch->n * (size_t)nrhs);
+done:
+  if (X) cholmod_free_dense(&X, &ch->cm);
+  return st;
+}
+
+const lin_stats *lin_chol_stats(const lin_chol *ch) { return &ch->stats; }

@@ -1,0 +1,40 @@
+/* lin: sparse direct solvers with symbolic reuse.
+ *
+ * lin_lu wraps UMFPACK (unsymmetric or indefinite systems such as Stokes); lin_chol wraps
+ * CHOLMOD (symmetric positive definite systems; reads the upper triangle of a full CSC
+ * matrix).  Both keep the symbolic analysis (ordering, elimination tree) while the sparsity
+ * pattern is unchanged and redo only the numeric factorisation; a changed pattern (new mesh)
+ * is detected by comparing Ap/Ai with the previous copy.  Their status codes become readable
+ * pf_status messages.  Timings of the last call are kept for benchmarks. */
+#ifndef PF_LIN_H
+#define PF_LIN_H
+
+#include "sp.h"
+
+typedef enum { LIN_ORDER_DEFAULT = 0, LIN_ORDER_AMD, LIN_ORDER_METIS, LIN_ORDER_CHOLMOD, LIN_ORDER_BEST } lin_ordering;
+
+typedef struct {
+  double t_symbolic, t_numeric, t_solve; /* seconds, last call */
+  int n_symbolic, n_numeric;             /* counts since creation */
+} lin_stats;
+
+typedef struct lin_lu lin_lu;
+typedef struct lin_chol lin_chol;
+
+int lin_lu_create(lin_ordering ord, lin_lu **out);
+void lin_lu_destroy(lin_lu **lu);
+/* Factor A (symbolic analysis only when the pattern changed). */
+int lin_lu_factor(lin_lu *lu, const sp_mat *A);
+/* x = A \ b with the last factorisation (x and b may not alias). */
+int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x);
+const lin_stats *lin_lu_stats(const lin_lu *lu);
+const char *lin_ordering_name(lin_ordering ord);
+
+int lin_chol_create(lin_chol **out);
+void lin_chol_destroy(lin_chol **ch);
+int lin_chol_factor(lin_chol *ch, const sp_mat *A);
+/* Solve for nrhs right-hand sides stored one after the other (b and x of length n * nrhs). */
+int lin_chol_solve(lin_chol *ch, int nrhs, const double *b, double *x);
+const lin_stats *lin_chol_stats(const lin_chol *ch);
+
+#endif

@@ -1,0 +1,97 @@
+#define _GNU_SOURCE
+#include "pf_util.h"
+
+#include <fenv.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+static char pf_msg[4096];
+static long pf_fail_countdown;
+
+static const char *basename_of(const char *path)
+{
+  const char *s = strrchr(path, '/');
+  return s ? s + 1 : path;
+}
+
+int pf_error(int st, const char *file, int line, const char *fmt, ...)
+{
+  va_list ap;
+  int n = snprintf(pf_msg, sizeof pf_msg, "%s:%d: ", basename_of(file), line);
+  if (n < 0) n = 0;
+  va_start(ap, fmt);
+  if ((size_t)n < sizeof pf_msg) vsnprintf(pf_msg + n, sizeof pf_msg - (size_t)n, fmt, ap);
+  va_end(ap);
+  return st;
+}
+
+int pf_error_trace(int st, const char *file, int line)
+{
+  size_t n = strlen(pf_msg);
+  if (n + 64 < sizeof pf_msg)
+    snprintf(pf_msg + n, sizeof pf_msg - n, "\n  called from %s:%d", basename_of(file), line);
+  return st;
+}
+
+const char *pf_error_message(void) { return pf_msg; }
+void pf_error_clear(void) { pf_msg[0] = '\0'; }
+
+const char *pf_status_name(int st)
+{
+  static const char *names[] = {"ok", "invalid argument", "out of memory", "linear solver failure",
+                                "input/output error", "bad input", "numerical failure"};
+  return (st >= 0 && st <= PF_ERR_NUMERIC) ? names[st] : "unknown error";
+}
+
+void pf_alloc_fail_after(long k) { pf_fail_countdown = k; }
+
+static int pf_alloc_should_fail(void)
+{
+  if (pf_fail_countdown <= 0) return 0;
+  return --pf_fail_countdown == 0;
+}
+
+void *pf_malloc(size_t bytes)
+{
+  if (pf_alloc_should_fail()) return NULL;
+  void *p = malloc(bytes ? bytes : 1);
+#ifdef PF_DEBUG
+  if (p) memset(p, 0xff, bytes); /* all-ones bytes are a quiet NaN as a double */
+#endif
+  return p;
+}
+
+void *pf_calloc(size_t n, size_t size)
+{
+  if (pf_alloc_should_fail()) return NULL;
+  return calloc(n ? n : 1, size ? size : 1);
+}
+
+double pf_time(void)
+{
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+double pf_peak_rss_mb(void)
+{
+  FILE *f = fopen("/proc/self/status", "r");
+  char line[256];
+  double kb = -1;
+  if (!f) return -1;
+  while (fgets(line, sizeof line, f))
+    if (strncmp(line, "VmHWM:", 6) == 0) { kb = atof(line + 6); break; }
+  fclose(f);
+  return kb < 0 ? -1 : kb / 1024.0;
+}
+
+void pf_debug_init(void)
+{
+#ifdef PF_DEBUG
+  feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+#endif
+}

@@ -1,0 +1,359 @@
+#include "stokes.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+#define NL 15 /* local unknowns: u_z 0..5, u_rho 6..11, p 12..14 */
+
+struct stokes {
+  const mesh *m;
+  asm_system *sys;
+  lin_lu *lu;
+  double *b, *x;
+  int *dir_idx;
+  double *dir_val;
+  int ndir, pin_pressure;
+  stokes_timing tm;
+};
+
+void stokes_params_default(stokes_params *P)
+{
+  memset(P, 0, sizeof *P);
+  P->eta_in = P->eta_out_left = P->eta_out_right = 1.0;
+  P->nu = 1.0;
+  P->grad_cut = 1e-4;
+  P->fric_layer = 0.05;
+  P->bc[MESH_AXIS].type = STOKES_BC_AXIS;
+  P->bc[MESH_WALL].type = STOKES_BC_NOSLIP;
+  P->bc[MESH_LEFT].type = STOKES_BC_OPEN;
+  P->bc[MESH_RIGHT].type = STOKES_BC_OPEN;
+}
+
+int stokes_create(const mesh *m, lin_ordering ord, stokes **out)
+{
+  int st = PF_OK;
+  stokes *S = NULL;
+  const fe_order order[3] = {FE_P2, FE_P2, FE_P1};
+  *out = NULL;
+  PF_CALLOC(S, 1);
+  S->m = m;
+  PF_TRY(asm_create(m, 3, order, NULL, &S->sys));
+  PF_TRY(lin_lu_create(ord, &S->lu));
+  PF_ALLOC(S->b, S->sys->n);
+  PF_ALLOC(S->x, S->sys->n);
+  PF_ALLOC(S->dir_idx, 2 * fe_ndof(m, FE_P2) + 1);
+  PF_ALLOC(S->dir_val, 2 * fe_ndof(m, FE_P2) + 1);
+  *out = S;
+  S = NULL;
+done:
+  stokes_destroy(&S);
+  return st;
+}
+
+void stokes_destroy(stokes **S)
+{
+  if (!S || !*S) return;
+  asm_destroy(&(*S)->sys);
+  lin_lu_destroy(&(*S)->lu);
+  free((*S)->b);
+  free((*S)->x);
+  free((*S)->dir_idx);
+  free((*S)->dir_val);
+  free(*S);
+  *S = NULL;
+}
+
+static double viscosity(const stokes_params *P, const mesh *m, const double *x, double phi)
+{
+  if (P->eta_fn) return P->eta_fn(x, phi, P->eta_ctx);
+  double s = (x[0] - m->geo.z0) / (m->geo.z1 - m->geo.z0);
+  double eta0 = P->eta_out_left + s * (P->eta_out_right - P->eta_out_left);
+  return (1.0 - phi) * eta0 + phi * P->eta_in;
+}
+
+static double friction(const stokes_params *P, const mesh *m, const double *x)
+{
+  if (P->fric_left == 0 && P->fric_right == 0) return 0;
+  if (mesh_wall_radius(&m->geo, x[0]) - x[1] > P->fric_layer) return 0;
+  double s = (x[0] - m->geo.z0) / (m->geo.z1 - m->geo.z0);
+  return P->fric_left + s * (P->fric_right - P->fric_left);
+}
+
+/* Symmetric gradient of the velocity basis function phi_i e_c: in-plane 2x2 block D (z, rho)
+ * and hoop entry D_phiphi. */
+typedef struct { double D[2][2], hoop; } symgrad;
+
+static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
+{
+  const double *g = E->dp2[q][i];
+  if (c == 0) { /* u = phi e_z */
+    s->D[0][0] = g[0]; s->D[0][1] = s->D[1][0] = 0.5 * g[1]; s->D[1][1] = 0; s->hoop = 0;
+  } else {      /* u = phi e_rho */
+    s->D[0][0] = 0; s->D[0][1] = s->D[1][0] = 0.5 * g[0]; s->D[1][1] = g[1];
+    s->hoop = E->p2[q][i] / E->x[q][1];
+  }
+}
+
+/* Element matrix of the bulk Stokes operator, friction and surface viscosity. */
+static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K)
+{
+  memset(K, 0, sizeof(double) * NL * NL);
+  for (int q = 0; q < E->nq; q++) {
+    double w = E->w[q], rho = E->x[q][1];
+    double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;
+    double eta = viscosity(P, m, E->x[q], ph), k = friction(P, m, E->x[q]);
+    for (int i = 0; i < 6; i++) {
+      const double *gi = E->dp2[q][i];
+      double vi = E->p2[q][i];
+      for (int j = 0; j < 6; j++) {
+        const double *gj = E->dp2[q][j];
+        double vj = E->p2[q][j];
+        K[i * NL + j] += w * (eta * (2 * gi[0] * gj[0] + gi[1] * gj[1]) + k * vi * vj);
+        K[i * NL + 6 + j] += w * eta * gi[1] * gj[0];
+        K[(6 + i) * NL + j] += w * eta * gi[0] * gj[1];
+        K[(6 + i) * NL + 6 + j] += w * eta * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * vi * vj / (rho * rho));
+      }
+      for (int l = 0; l < 3; l++) {
+        double pl = E->p1[q][l];
+        double bz = -w * pl * gi[0], br = -w * pl * (gi[1] + vi / rho);
+        K[i * NL + 12 + l] += bz;
+        K[(6 + i) * NL + 12 + l] += br;
+        K[(12 + l) * NL + i] += bz;
+        K[(12 + l) * NL + 6 + i] += br;
+      }
+    }
+    if (!phil) continue;
+    double gphi[2];
+    fe_eval_grad(E, FE_P2, phil, q, gphi);
+    double ng = hypot(gphi[0], gphi[1]);
+    if (ng <= P->grad_cut) continue;
+    double n[2] = {gphi[0] / ng, gphi[1] / ng};
+    double Pm[2][2] = {{1 - n[0] * n[0], -n[0] * n[1]}, {-n[0] * n[1], 1 - n[1] * n[1]}};
+    double M[12][2][2], tr[12], hoop[12];
+    for (int a = 0; a < 12; a++) {
+      symgrad s;
+      basis_symgrad(E, q, a / 6, a % 6, &s);
+      for (int r = 0; r < 2; r++)
+        for (int c = 0; c < 2; c++) M[a][r][c] = Pm[r][0] * s.D[0][c] + Pm[r][1] * s.D[1][c];
+      tr[a] = M[a][0][0] + M[a][1][1] + s.hoop; /* P : D, with P_phiphi = 1 */
+      hoop[a] = s.hoop;
+    }
+    double ws = w * ng;
+    for (int a = 0; a < 12; a++)
+      for (int b = 0; b < 12; b++) {
+        double pdpd = M[b][0][0] * M[a][0][0] + M[b][0][1] * M[a][1][0] + M[b][1][0] * M[a][0][1] +
+                      M[b][1][1] * M[a][1][1] + hoop[b] * hoop[a];
+        K[a * NL + b] += ws * ((1 - P->nu) * tr[a] * tr[b] + 2 * P->nu * pdpd);
+      }
+  }
+}
+
+static void element_rhs(const stokes_params *P, const fe_elem *E, double *F)
+{
+  memset(F, 0, sizeof(double) * NL);
+  if (!P->force) return;
+  for (int q = 0; q < E->nq; q++) {
+    double f[2];
+    P->force(E, q, f, P->force_ctx);
+    for (int i = 0; i < 6; i++) {
+      F[i] += E->w[q] * f[0] * E->p2[q][i];
+      F[6 + i] += E->w[q] * f[1] * E->p2[q][i];
+    }
+  }
+}
+
+/* Outward unit normal of a boundary edge of an end (left/right); walls and axis are not
+ * traction boundaries in the channel scenes, so the normal comes from the edge direction and
+ * the adjacent vertex orientation is not needed: for label-free manufactured cases the caller
+ * gives the traction vector itself. */
+static void end_normal(int label, double *n)
+{
+  n[0] = label == MESH_LEFT ? -1.0 : 1.0;
+  n[1] = 0.0;
+}
+
+/* Natural boundary terms: int t.w rho ds over edges with label `lab`. */
+static void boundary_traction(const mesh *m, const stokes_bc *bc, int lab, double *b)
+{
+  double s[4], ws[4];
+  fe_gauss_line(4, s, ws);
+  int nv = m->nv, n2 = nv + m->ne;
+  for (int e = 0; e < m->ne; e++) {
+    if (m->elabel[e] != lab) continue;
+    int va = m->ev[2 * e], vb = m->ev[2 * e + 1];
+    const double *xa = m->x + 2 * va, *xb = m->x + 2 * vb;
+    double len = hypot(xb[0] - xa[0], xb[1] - xa[1]);
+    int dof[3] = {va, vb, nv + e};
+    for (int q = 0; q < 4; q++) {
+      double t = s[q], x[2] = {xa[0] + t * (xb[0] - xa[0]), xa[1] + t * (xb[1] - xa[1])};
+      double N[3] = {(1 - t) * (1 - 2 * t), t * (2 * t - 1), 4 * t * (1 - t)};
+      double tr[2];
+      if (bc->type == STOKES_BC_TRACTION) {
+        bc->fn(x, tr, bc->ctx);
+      } else { /* OPEN / PRESSURE: -p n;  PARALLEL: normal part only, the tangential one is u_rho = 0 */
+        double n[2];
+        end_normal(lab, n);
+        tr[0] = -bc->value * n[0];
+        tr[1] = -bc->value * n[1];
+      }
+      double wq = ws[q] * len * x[1];
+      for (int k = 0; k < 3; k++) {
+        b[dof[k]] += wq * tr[0] * N[k];
+        b[n2 + dof[k]] += wq * tr[1] * N[k];
+      }
+    }
+  }
+}
+
+/* Collect Dirichlet values of the velocity: mark[d] = 1 when set (later labels overwrite). */
+static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char *mark, double *val)
+{
+  int nv = m->nv, n2 = nv + m->ne;
+  int fix_z = bc->type == STOKES_BC_NOSLIP || bc->type == STOKES_BC_INFLOW || bc->type == STOKES_BC_VELOCITY;
+  int fix_r = fix_z || bc->type == STOKES_BC_AXIS || bc->type == STOKES_BC_PARALLEL;
+  if (!fix_r) return;
+  for (int e = 0; e < m->ne; e++) {
+    if (m->elabel[e] != lab) continue;
+    int dof[3] = {m->ev[2 * e], m->ev[2 * e + 1], nv + e};
+    for (int k = 0; k < 3; k++) {
+      double x[2], u[2] = {0, 0};
+      fe_dof_coord(m, FE_P2, dof[k], x);
+      if (bc->type == STOKES_BC_VELOCITY) {
+        bc->fn(x, u, bc->ctx);
+      } else if (bc->type == STOKES_BC_INFLOW) {
+        double r = x[1] / mesh_wall_radius(&m->geo, x[0]);
+        u[0] = 2 * bc->value * (1 - r * r);
+      }
+      if (fix_z) { mark[dof[k]] = 1; val[dof[k]] = u[0]; }
+      mark[n2 + dof[k]] = 1;
+      val[n2 + dof[k]] = u[1];
+    }
+  }
+}
+
+int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
+{
+  int st = PF_OK;
+  const mesh *m = S->m;
+  const fe_quad *q = fe_quad_degree(8);
+  int n = S->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
+  double K[NL * NL], F[NL], phil[6];
+  char *mark = NULL;
+  double *val = NULL;
+  fe_elem E;
+  double t0 = pf_time();
+  static const int order[] = {MESH_AXIS, MESH_LEFT, MESH_RIGHT, MESH_WALL};
+
+  asm_zero(S->sys);
+  memset(S->b, 0, sizeof(double) * (size_t)n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    if (phi) {
+      int d[6];
+      fe_dofs(m, FE_P2, t, d);
+      for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
+    }
+    element_matrix(P, m, &E, phi ? phil : NULL, K);
+    element_rhs(P, &E, F);
+    asm_add(S->sys, t, K);
+    asm_local_dofs(S->sys, t, g);
+    for (int i = 0; i < NL; i++) S->b[g[i]] += F[i];
+  }
+
+  int pressure_fixed = 0;
+  for (int k = 0; k < 4; k++) {
+    int lab = order[k];
+    stokes_bc_type ty = P->bc[lab].type;
+    if (ty == STOKES_BC_OPEN || ty == STOKES_BC_PRESSURE || ty == STOKES_BC_PARALLEL || ty == STOKES_BC_TRACTION) {
+      boundary_traction(m, &P->bc[lab], lab, S->b);
+      pressure_fixed = 1;
+    }
+  }
+  PF_CALLOC(mark, 2 * n2);
+  PF_ALLOC(val, 2 * n2);
+  for (int k = 0; k < 4; k++) boundary_dirichlet(m, &P->bc[order[k]], order[k], mark, val);
+  S->ndir = 0;
+  for (int i = 0; i < 2 * n2; i++)
+    if (mark[i]) {
+      S->dir_idx[S->ndir] = i;
+      S->dir_val[S->ndir++] = val[i];
+    }
+  S->pin_pressure = !pressure_fixed;
+  if (S->pin_pressure) {
+    S->dir_idx[S->ndir] = 2 * n2; /* pressure at vertex 0 */
+    S->dir_val[S->ndir++] = 0.0;
+  }
+  PF_TRY(asm_dirichlet(S->sys, S->ndir, S->dir_idx, S->dir_val, S->b));
+  S->tm.assemble = pf_time() - t0;
+done:
+  free(mark);
+  free(val);
+  return st;
+}
+
+int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
+{
+  int st = PF_OK;
+  const mesh *m = S->m;
+  int n2 = fe_ndof(m, FE_P2), n1 = m->nv;
+  PF_TRY(lin_lu_factor(S->lu, S->sys->A));
+  PF_TRY(lin_lu_solve(S->lu, S->sys->A, S->b, S->x));
+  const lin_stats *ls = lin_lu_stats(S->lu);
+  S->tm.symbolic = ls->t_symbolic;
+  S->tm.numeric = ls->t_numeric;
+  S->tm.solve = ls->t_solve;
+  for (int i = 0; i < S->sys->n; i++)
+    PF_CHECK(isfinite(S->x[i]), PF_ERR_NUMERIC, "stokes_solve: non-finite solution at unknown %d", i);
+  if (S->pin_pressure) { /* shift p to zero mean */
+    const fe_quad *q = fe_quad_degree(2);
+    fe_elem E;
+    double ip = 0, vol = 0, pl[3];
+    int d[3];
+    for (int t = 0; t < m->nt; t++) {
+      fe_elem_eval(m, t, q, &E);
+      fe_dofs(m, FE_P1, t, d);
+      for (int i = 0; i < 3; i++) pl[i] = S->x[2 * n2 + d[i]];
+      for (int k = 0; k < E.nq; k++) {
+        ip += E.w[k] * fe_eval(&E, FE_P1, pl, k);
+        vol += E.w[k];
+      }
+    }
+    for (int i = 0; i < n1; i++) S->x[2 * n2 + i] -= ip / vol;
+  }
+  memcpy(u_z, S->x, sizeof(double) * (size_t)n2);
+  memcpy(u_rho, S->x + n2, sizeof(double) * (size_t)n2);
+  memcpy(p, S->x + 2 * n2, sizeof(double) * (size_t)n1);
+done:
+  return st;
+}
+
+const stokes_timing *stokes_timings(const stokes *S) { return &S->tm; }
+const asm_system *stokes_system(const stokes *S) { return S->sys; }
+const double *stokes_rhs(const stokes *S) { return S->b; }
+int stokes_ndof(const stokes *S) { return S->sys->n; }
+
+void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, double *div_l2, double *grad_l2)
+{
+  const fe_quad *q = fe_quad_degree(6);
+  fe_elem E;
+  int d[6];
+  double uz[6], ur[6], sd = 0, sg = 0;
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) uz[i] = u_z[d[i]], ur[i] = u_rho[d[i]];
+    for (int k = 0; k < E.nq; k++) {
+      double gz[2], gr[2], r = E.x[k][1], urq = fe_eval(&E, FE_P2, ur, k);
+      fe_eval_grad(&E, FE_P2, uz, k, gz);
+      fe_eval_grad(&E, FE_P2, ur, k, gr);
+      double div = gz[0] + gr[1] + urq / r;
+      sd += E.w[k] * div * div;
+      sg += E.w[k] * (gz[0] * gz[0] + gz[1] * gz[1] + gr[0] * gr[0] + gr[1] * gr[1] + urq * urq / (r * r));
+    }
+  }
+  *div_l2 = sqrt(sd);
+  *grad_l2 = sqrt(sg);
+}

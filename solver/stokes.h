@@ -1,0 +1,89 @@
+/* stokes: axisymmetric Stokes flow with variable viscosity, Boussinesq-Scriven surface
+ * viscosity on a diffuse interface and wall friction; Taylor-Hood P2/P1.
+ *
+ * Strong form (MODEL.md, paper eq. NS 1 phase-field), in the meridian plane (z, rho):
+ *   -div(eta (grad u + grad u^T)) + grad p - div(|grad phi|* S_visc(u)) + chi k(z) u_z e_z = f,
+ *   div u = 0,
+ *   S_visc = (1 - nu) P (P : grad u) + nu P (grad u + grad u^T) P,   P = I - n n,  n = grad phi / |grad phi|,
+ * with the axisymmetric (3D) operators: (grad u)_phiphi = u_rho / rho, P_phiphi = 1,
+ * div u = d_z u_z + d_rho u_rho + u_rho / rho.
+ *
+ * Weak form, every integral with the weight rho (fe.h), D(u) = sym grad u with the hoop entry:
+ *   int 2 eta D(u):D(w) + |grad phi|* [(1 - nu) (P:D(u)) (P:D(w)) + 2 nu tr(P D(u) P D(w))]
+ *     + chi k u_z w_z - p div w  =  int f.w + int_{Gamma_N} t.w ds,
+ *   -int q div u = 0.
+ * Unknowns: [u_z (P2) | u_rho (P2) | p (P1)].  |grad phi|* = |grad phi| where it exceeds
+ * grad_cut (1e-4 in the paper), else 0.
+ *
+ * Boundary conditions per mesh label (mesh.h):
+ *   NOSLIP    u = 0                                   (walls)
+ *   AXIS      u_rho = 0, natural for u_z              (symmetry axis; the rho weight kills the rest)
+ *   OPEN      traction sigma n = -value n             (stress-free when value = 0)
+ *   PRESSURE  same as OPEN with value = the end pressure (barotaxis)
+ *   PARALLEL  u_rho = 0 and normal stress -value      (parallel in/outflow; Poiseuille exact)
+ *   INFLOW    u_z = 2 value (1 - (rho / R(z))^2), u_rho = 0: Poiseuille with mean speed value
+ *   VELOCITY  u = fn(x)                               (manufactured solutions)
+ *   TRACTION  sigma n = fn(x)                         (manufactured solutions)
+ * Where two Dirichlet labels meet, the one applied later wins: axis, left, right, wall.
+ * With no boundary that fixes the pressure level, p is pinned at vertex 0 and then shifted to
+ * zero mean.
+ */
+#ifndef PF_STOKES_H
+#define PF_STOKES_H
+
+#include "asm.h"
+#include "fe.h"
+#include "lin.h"
+
+typedef enum {
+  STOKES_BC_NONE = 0, STOKES_BC_NOSLIP, STOKES_BC_AXIS, STOKES_BC_OPEN, STOKES_BC_PRESSURE,
+  STOKES_BC_PARALLEL, STOKES_BC_INFLOW, STOKES_BC_VELOCITY, STOKES_BC_TRACTION
+} stokes_bc_type;
+
+typedef struct {
+  stokes_bc_type type;
+  double value;                                         /* end pressure or mean inflow speed */
+  void (*fn)(const double *x, double *out, void *ctx);  /* VELOCITY or TRACTION: (z, rho) components */
+  void *ctx;
+} stokes_bc;
+
+typedef struct {
+  /* viscosity eta(phi) = (1 - phi) eta_0(z) + phi eta_in, eta_0 linear from left to right end;
+   * eta_fn, when set, replaces it. */
+  double eta_in, eta_out_left, eta_out_right;
+  double (*eta_fn)(const double *x, double phi, void *ctx);
+  void *eta_ctx;
+  /* surface viscosity (used when a phase field is given) */
+  double nu, grad_cut;
+  /* wall friction: k(z) linear from fric_left to fric_right, acting within fric_layer of the wall */
+  double fric_left, fric_right, fric_layer;
+  /* body force per unit volume at quadrature point q of element E (may be NULL) */
+  void (*force)(const fe_elem *E, int q, double *f, void *ctx);
+  void *force_ctx;
+  stokes_bc bc[MESH_NLABEL];
+} stokes_params;
+
+typedef struct {
+  double assemble, symbolic, numeric, solve; /* seconds in the last assemble / solve */
+} stokes_timing;
+
+typedef struct stokes stokes;
+
+/* Defaults: eta = 1, nu = 1, grad_cut = 1e-4, no friction, no force; walls no-slip, axis
+ * symmetry, open (stress-free) ends. */
+void stokes_params_default(stokes_params *P);
+int stokes_create(const mesh *m, lin_ordering ord, stokes **out);
+void stokes_destroy(stokes **S);
+/* Assemble matrix and right-hand side; phi (P2 coefficients) may be NULL (no interface). */
+int stokes_assemble(stokes *S, const stokes_params *P, const double *phi);
+/* Factor (symbolic analysis reused while the mesh is unchanged) and solve. */
+int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p);
+const stokes_timing *stokes_timings(const stokes *S);
+const asm_system *stokes_system(const stokes *S);
+const double *stokes_rhs(const stokes *S);
+int stokes_ndof(const stokes *S);
+
+/* ||div u||_{L2} and ||grad u||_{L2} (axisymmetric, with hoop terms) of a P2 velocity. */
+void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, double *div_l2, double *grad_l2);
+
+#endif

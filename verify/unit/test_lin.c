@@ -1,0 +1,11 @@
+#include "unit.h"
+START_TEST(test_lin_placeholder) { ck_assert_int_eq(1, 1); }
+END_TEST
+Suite *suite_lin(void)
+{
+  Suite *s = suite_create("lin");
+  TCase *tc = tcase_create("core");
+  tcase_add_test(tc, test_lin_placeholder);
+  suite_add_tcase(s, tc);
+  return s;
+}
