@@ -1,13 +1,158 @@
-/* pfcell: command-line program (scene runner to come; see README). */
+/* pfcell: command-line program.
+ *
+ *   pfcell demo [--out DIR]   Stokes demonstration (until scenes run, see README)
+ *   pfcell --help | --version
+ *
+ * The library returns status codes; this program is the one place that prints them and
+ * decides to exit. */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+
+#include "fe.h"
+#include "mesh.h"
+#include "pf_util.h"
+#include "stokes.h"
+
+static void usage(FILE *f)
+{
+  fprintf(f,
+          "usage: pfcell demo [--out DIR]\n"
+          "       pfcell --help | --version\n"
+          "\n"
+          "  demo   Poiseuille inflow (mean speed 1) past a frozen cigar-shaped cell with a\n"
+          "         viscous cortex (nu = 1) in a channel of radius 1 and length 12; writes\n"
+          "         DIR/flow.dat (z rho u_z u_rho p phi on the vertex grid, gnuplot blocks),\n"
+          "         DIR/centreline.dat (z u_z p on the axis) and DIR/summary.txt.\n"
+          "         Default DIR: out/demo.\n");
+}
+
+static int die(int st)
+{
+  fprintf(stderr, "pfcell: %s: %s\n", pf_status_name(st), pf_error_message());
+  return 1;
+}
+
+/* Cigar of the paper (length 3.24, height 1.84: cap radius 0.92, cylinder half length 0.70). */
+typedef struct { double a, b, eps; } cigar;
+
+static double cigar_phi(const double *x, void *ctx)
+{
+  const cigar *c = ctx;
+  double dz = fabs(x[0]) > c->b ? fabs(x[0]) - c->b : 0.0;
+  double r = c->a - hypot(dz, x[1]);
+  return 0.5 * (1 + tanh(r / (sqrt(2.0) * c->eps)));
+}
+
+static FILE *open_out(const char *dir, const char *name, char *tmp, char *path)
+{
+  snprintf(path, 1024, "%s/%s", dir, name);
+  snprintf(tmp, 1040, "%s.tmp", path);
+  return fopen(tmp, "w");
+}
+
+static int close_out(FILE *f, const char *tmp, const char *path)
+{
+  int bad = fclose(f) != 0;
+  return bad || rename(tmp, path) != 0;
+}
+
+static int demo(const char *out)
+{
+  int st = PF_OK, nr = 24, nz = 12 * nr;
+  mesh_channel geo = {-6.0, 6.0, 1.0, 0.0};
+  cigar cell = {0.92, 0.70, 0.06};
+  mesh *m = NULL;
+  stokes *S = NULL;
+  stokes_params P;
+  double *uz = NULL, *ur = NULL, *p = NULL, *phi = NULL;
+  char path[1024], tmp[1040];
+  FILE *f;
+
+  mkdir(out, 0777);
+  PF_TRY(mesh_create_channel(&geo, nz, nr, &m));
+  int n2 = fe_ndof(m, FE_P2);
+  PF_ALLOC(uz, n2);
+  PF_ALLOC(ur, n2);
+  PF_ALLOC(phi, n2);
+  PF_ALLOC(p, m->nv);
+  fe_interpolate(m, FE_P2, cigar_phi, &cell, phi);
+  stokes_params_default(&P);
+  P.bc[MESH_LEFT] = (stokes_bc){STOKES_BC_INFLOW, 1.0, NULL, NULL};
+  P.bc[MESH_RIGHT] = (stokes_bc){STOKES_BC_PARALLEL, 0.0, NULL, NULL};
+  PF_TRY(stokes_create(m, LIN_ORDER_DEFAULT, &S));
+  PF_TRY(stokes_assemble(S, &P, phi));
+  PF_TRY(stokes_solve(S, uz, ur, p));
+  const stokes_timing *tm = stokes_timings(S);
+
+  PF_CHECK((f = open_out(out, "flow.dat", tmp, path)) != NULL, PF_ERR_IO, "cannot write %s", path);
+  fprintf(f, "# pfcell demo: frozen cigar cell, inflow u_in = 1; vertex grid, one block per z\n");
+  fprintf(f, "# z rho u_z u_rho p phi\n");
+  for (int i = 0; i <= nz; i++) {
+    for (int j = 0; j <= nr; j++) {
+      int v = i * (nr + 1) + j;
+      fprintf(f, "%.6f %.6f %.6e %.6e %.6e %.6e\n", m->x[2 * v], m->x[2 * v + 1], uz[v], ur[v], p[v], phi[v]);
+    }
+    fprintf(f, "\n");
+  }
+  PF_CHECK(close_out(f, tmp, path) == 0, PF_ERR_IO, "cannot write %s", path);
+  PF_CHECK((f = open_out(out, "centreline.dat", tmp, path)) != NULL, PF_ERR_IO, "cannot write %s", path);
+  fprintf(f, "# z u_z p phi (rho = 0)\n");
+  for (int i = 0; i <= nz; i++) {
+    int v = i * (nr + 1);
+    fprintf(f, "%.6f %.6e %.6e %.6e\n", m->x[2 * v], uz[v], p[v], phi[v]);
+  }
+  PF_CHECK(close_out(f, tmp, path) == 0, PF_ERR_IO, "cannot write %s", path);
+  double dp = p[0] - p[nz * (nr + 1)], dp_pois = 8.0 * 1.0 * (geo.z1 - geo.z0);
+  PF_CHECK((f = open_out(out, "summary.txt", tmp, path)) != NULL, PF_ERR_IO, "cannot write %s", path);
+  fprintf(f, "unknowns %d, triangles %d\n", stokes_ndof(S), m->nt);
+  fprintf(f, "pressure drop %.4f (empty channel, Poiseuille: %.4f; extra from the cell %.4f)\n", dp, dp_pois,
+          dp - dp_pois);
+  fprintf(f, "centre velocity of the cell (axis, z = 0): %.4f (inflow mean 1, Poiseuille axis 2)\n",
+          uz[(nz / 2) * (nr + 1)]);
+  fprintf(f, "seconds: assemble %.3f, symbolic %.3f, numeric %.3f, solve %.3f\n", tm->assemble, tm->symbolic,
+          tm->numeric, tm->solve);
+  PF_CHECK(close_out(f, tmp, path) == 0, PF_ERR_IO, "cannot write %s", path);
+  printf("pfcell demo: %d unknowns; pressure drop %.4f (Poiseuille %.4f); wrote %s/{flow.dat,centreline.dat,summary.txt}\n",
+         stokes_ndof(S), dp, dp_pois, out);
+done:
+  stokes_destroy(&S);
+  mesh_destroy(&m);
+  free(uz);
+  free(ur);
+  free(p);
+  free(phi);
+  return st;
+}
 
 int main(int argc, char **argv)
 {
-  if (argc > 1 && strcmp(argv[1], "--version") == 0) {
+  pf_debug_init();
+  if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
+    usage(argc < 2 ? stderr : stdout);
+    return argc < 2 ? 2 : 0;
+  }
+  if (strcmp(argv[1], "--version") == 0) {
     printf("pfcell %s\n", PFCELL_VERSION);
     return 0;
   }
-  printf("usage: pfcell --version\n");
-  return 0;
+  if (strcmp(argv[1], "demo") == 0) {
+    const char *out = "out/demo";
+    for (int i = 2; i < argc; i++) {
+      if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) {
+        out = argv[++i];
+      } else {
+        fprintf(stderr, "pfcell demo: unknown option '%s'\n", argv[i]);
+        usage(stderr);
+        return 2;
+      }
+    }
+    int st = demo(out);
+    return st ? die(st) : 0;
+  }
+  fprintf(stderr, "pfcell: unknown command '%s'\n", argv[1]);
+  usage(stderr);
+  return 2;
 }

@@ -9,7 +9,8 @@
  *     F(z, s) = sin(1.5 z + 0.5) cos(0.8 s) + 0.3,     p = cos(3 z) exp(-2 s).
  * Plain case: eta = 1 + 0.4 s + 0.3 sin z (a smooth 3D field, 0.7 <= eta <= 1.7), no interface.
  * Surface case: eta = (1 - phi) (1 + 0.25 z) + 2 phi (the solver's phase-field viscosity with
- * a linear outer gradient), nu = 0.6, phi = (1 + tanh(r / (sqrt 2 eps))) / 2 with eps = 0.1,
+ * a linear outer gradient), nu = 0.6, phi = (1 + tanh(r / (sqrt 2 eps))) / 2 with eps = 0.1
+ * (0.2 with --thick, the fast check),
  * r the signed distance to a sphere of radius 0.5 or to a cigar (cap radius 0.5, cylinder half
  * length 0.25; the mesh has lines at z = +-0.25 where its curvature jumps).  The cutoff of
  * |grad phi|* is switched off (grad_cut = 0) so the discrete operator is the smooth one the
@@ -284,12 +285,14 @@ static void run_case(const mms *c, int levels, const char *out, const char *file
 
 int main(int argc, char **argv)
 {
-  static const char *const sw[] = {"--surface", NULL};
+  static const char *const sw[] = {"--surface", "--thick", NULL};
   vc_opts o = {"reports/verify", 5, 0};
   pf_debug_init();
-  vc_parse(argc, argv, &o, sw, "[--surface] [--levels N] [--out DIR]");
+  vc_parse(argc, argv, &o, sw, "[--surface [--thick]] [--levels N] [--out DIR]");
   if (o.flags & 1) {
-    mms sphere = {CASE_SPHERE, 0.1, 0.6}, cigar = {CASE_CIGAR, 0.1, 0.6};
+    /* --thick: eps = 0.2 reaches the asymptotic range on coarser meshes (fast check) */
+    double eps = (o.flags & 2) ? 0.2 : 0.1;
+    mms sphere = {CASE_SPHERE, eps, 0.6}, cigar = {CASE_CIGAR, eps, 0.6};
     run_case(&sphere, o.levels, o.out, "stokes_surface_mms_sphere.dat");
     run_case(&cigar, o.levels, o.out, "stokes_surface_mms.dat");
   } else {

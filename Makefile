@@ -1,0 +1,50 @@
+# Convenience front end to the CMake build (all real rules live in CMakeLists.txt).
+#   make run          install missing packages, build, run the default job (see README)
+#   make test         install missing packages, build, unit tests + fast verification (CTest)
+#   make verify       verification studies; rewrites the tables in reports/verify/
+#   make verify-full  the fine (slow) studies as well
+#   make bench        benchmarks; rewrites reports/bench/
+#   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
+BUILD    ?= build
+ASAN     ?= build-asan
+JOBS     ?= 2
+OUT      ?= out
+CMAKE    ?= cmake
+
+.PHONY: all deps build run test verify verify-full bench sanitize clean
+
+all: build
+
+deps:
+	@bash scripts/install-deps.sh
+
+$(BUILD)/CMakeCache.txt:
+	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
+
+build: $(BUILD)/CMakeCache.txt
+	$(CMAKE) --build $(BUILD) -j$(JOBS)
+
+run: deps build
+	./$(BUILD)/pfcell demo --out $(OUT)/demo
+	gnuplot -e "dir='$(OUT)/demo'" reproduce/demo_stokes.gp && rm -f $(OUT)/demo/phi_contour.tmp
+	@echo "picture: $(OUT)/demo/demo.png"
+
+test: deps build
+	cd $(BUILD) && ctest -L fast --output-on-failure -j$(JOBS)
+
+verify: build
+	cd $(BUILD) && ctest -L verify --output-on-failure
+
+verify-full: build
+	cd $(BUILD) && ctest -L 'verify|full' --output-on-failure
+
+bench: build
+	$(CMAKE) --build $(BUILD) --target bench
+
+sanitize: deps
+	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DPFCELL_SANITIZE=ON
+	$(CMAKE) --build $(ASAN) -j$(JOBS)
+	cd $(ASAN) && ctest -L unit --output-on-failure
+
+clean:
+	rm -rf $(BUILD) $(ASAN)
