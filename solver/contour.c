@@ -1,0 +1,206 @@
+#include "contour.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+static const int SUB[4][3] = {{0, 5, 4}, {5, 1, 3}, {4, 3, 2}, {3, 4, 5}};
+
+/* The six P2 node coordinates and values of triangle t. */
+static void p2_nodes(const mesh *m, const double *phi, int t, double (*x)[2], double *v)
+{
+  int d[6];
+  fe_dofs(m, FE_P2, t, d);
+  for (int i = 0; i < 6; i++) {
+    fe_dof_coord(m, FE_P2, d[i], x[i]);
+    v[i] = phi[d[i]];
+  }
+}
+
+/* Segment of {f = level} in the linear triangle (x, f); returns 1 if there is one. */
+static int tri_segment(double (*x)[2], const double *f, double level, double *s)
+{
+  int np = 0;
+  for (int k = 0; k < 3 && np < 2; k++) {
+    int a = k, b = (k + 1) % 3;
+    double fa = f[a] - level, fb = f[b] - level;
+    if ((fa < 0) != (fb < 0)) {
+      double t = fa / (fa - fb);
+      s[2 * np] = x[a][0] + t * (x[b][0] - x[a][0]);
+      s[2 * np + 1] = x[a][1] + t * (x[b][1] - x[a][1]);
+      np++;
+    }
+  }
+  return np == 2;
+}
+
+static void contour_buckets(contour *c)
+{
+  double xmin = INFINITY, xmax = -INFINITY, ymin = INFINITY, ymax = -INFINITY, len = 0;
+  for (int i = 0; i < c->n; i++) {
+    const double *s = c->seg + 4 * i;
+    xmin = fmin(xmin, fmin(s[0], s[2])); xmax = fmax(xmax, fmax(s[0], s[2]));
+    ymin = fmin(ymin, fmin(s[1], s[3])); ymax = fmax(ymax, fmax(s[1], s[3]));
+    len += hypot(s[2] - s[0], s[3] - s[1]);
+  }
+  c->h = fmax(4 * len / c->n, 1e-3 * fmax(xmax - xmin, ymax - ymin) + 1e-12);
+  c->x0 = xmin - c->h;
+  c->y0 = ymin - c->h;
+  c->nx = (int)((xmax - c->x0) / c->h) + 2;
+  c->ny = (int)((ymax - c->y0) / c->h) + 2;
+}
+
+static void seg_bucket_range(const contour *c, const double *s, int *r)
+{
+  r[0] = (int)((fmin(s[0], s[2]) - c->x0) / c->h);
+  r[1] = (int)((fmax(s[0], s[2]) - c->x0) / c->h);
+  r[2] = (int)((fmin(s[1], s[3]) - c->y0) / c->h);
+  r[3] = (int)((fmax(s[1], s[3]) - c->y0) / c->h);
+}
+
+int contour_create(const mesh *m, const double *phi, double level, contour **out)
+{
+  int st = PF_OK, cap = 64, *fill = NULL;
+  contour *c = NULL;
+  *out = NULL;
+  PF_CALLOC(c, 1);
+  PF_ALLOC(c->seg, 4 * cap);
+  for (int t = 0; t < m->nt; t++) {
+    double x[6][2], v[6];
+    p2_nodes(m, phi, t, x, v);
+    double lo = v[0], hi = v[0];
+    for (int i = 1; i < 6; i++) lo = fmin(lo, v[i]), hi = fmax(hi, v[i]);
+    if (lo >= level || hi < level) continue;
+    for (int k = 0; k < 4; k++) {
+      double xs[3][2], fs[3], s[4];
+      for (int i = 0; i < 3; i++) {
+        xs[i][0] = x[SUB[k][i]][0];
+        xs[i][1] = x[SUB[k][i]][1];
+        fs[i] = v[SUB[k][i]];
+      }
+      if (!tri_segment(xs, fs, level, s)) continue;
+      if (c->n == cap) {
+        double *ns = realloc(c->seg, sizeof(double) * 8 * (size_t)cap);
+        PF_CHECK(ns, PF_ERR_MEM, "contour_create: out of memory (%d segments)", c->n);
+        c->seg = ns;
+        cap *= 2;
+      }
+      memcpy(c->seg + 4 * c->n++, s, sizeof s);
+    }
+  }
+  if (c->n > 0) {
+    contour_buckets(c);
+    int nb = c->nx * c->ny;
+    PF_CALLOC(c->start, nb + 1);
+    for (int pass = 0; pass < 2; pass++) {
+      for (int i = 0; i < c->n; i++) {
+        int r[4];
+        seg_bucket_range(c, c->seg + 4 * i, r);
+        for (int a = r[0]; a <= r[1]; a++)
+          for (int b = r[2]; b <= r[3]; b++) {
+            int k = a * c->ny + b;
+            if (pass == 0) c->start[k + 1]++;
+            else c->idx[fill[k]++] = i;
+          }
+      }
+      if (pass == 0) {
+        for (int k = 0; k < nb; k++) c->start[k + 1] += c->start[k];
+        PF_ALLOC(c->idx, c->start[nb]);
+        PF_ALLOC(fill, nb);
+        memcpy(fill, c->start, sizeof(int) * (size_t)nb);
+      }
+    }
+  }
+  *out = c;
+  c = NULL;
+done:
+  free(fill);
+  contour_destroy(&c);
+  return st;
+}
+
+void contour_destroy(contour **c)
+{
+  if (!c || !*c) return;
+  free((*c)->seg);
+  free((*c)->start);
+  free((*c)->idx);
+  free(*c);
+  *c = NULL;
+}
+
+static double seg_dist(const double *s, const double *x)
+{
+  double dx = s[2] - s[0], dy = s[3] - s[1], l2 = dx * dx + dy * dy;
+  double t = l2 > 0 ? ((x[0] - s[0]) * dx + (x[1] - s[1]) * dy) / l2 : 0;
+  t = fmin(1, fmax(0, t));
+  return hypot(x[0] - s[0] - t * dx, x[1] - s[1] - t * dy);
+}
+
+double contour_distance(const contour *c, const double *x, double dmax)
+{
+  if (!c || c->n == 0) return dmax;
+  double best = dmax;
+  int i0 = (int)floor((x[0] - dmax - c->x0) / c->h), i1 = (int)floor((x[0] + dmax - c->x0) / c->h);
+  int j0 = (int)floor((x[1] - dmax - c->y0) / c->h), j1 = (int)floor((x[1] + dmax - c->y0) / c->h);
+  if (i0 < 0) i0 = 0;
+  if (j0 < 0) j0 = 0;
+  if (i1 >= c->nx) i1 = c->nx - 1;
+  if (j1 >= c->ny) j1 = c->ny - 1;
+  for (int a = i0; a <= i1; a++)
+    for (int b = j0; b <= j1; b++) {
+      int k = a * c->ny + b;
+      for (int p = c->start[k]; p < c->start[k + 1]; p++) {
+        double d = seg_dist(c->seg + 4 * c->idx[p], x);
+        if (d < best) best = d;
+      }
+    }
+  return best;
+}
+
+/* int rho dA over the triangle (x0, x1, x2): area times mean rho. */
+static double tri_rho_area(const double *a, const double *b, const double *c)
+{
+  double area = 0.5 * fabs((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+  return area * (a[1] + b[1] + c[1]) / 3.0;
+}
+
+/* int rho over {f > level} in the linear triangle. */
+static double tri_volume_above(double (*x)[2], const double *f, double level)
+{
+  int above[3], na = 0;
+  for (int i = 0; i < 3; i++) na += above[i] = f[i] > level;
+  if (na == 0) return 0;
+  if (na == 3) return tri_rho_area(x[0], x[1], x[2]);
+  /* the lone vertex (above if na == 1, below if na == 2) cuts off a small triangle */
+  int lone = 0;
+  for (int i = 0; i < 3; i++)
+    if (above[i] == (na == 1)) lone = i;
+  int a = (lone + 1) % 3, b = (lone + 2) % 3;
+  double ta = (f[lone] - level) / (f[lone] - f[a]), tb = (f[lone] - level) / (f[lone] - f[b]);
+  double pa[2] = {x[lone][0] + ta * (x[a][0] - x[lone][0]), x[lone][1] + ta * (x[a][1] - x[lone][1])};
+  double pb[2] = {x[lone][0] + tb * (x[b][0] - x[lone][0]), x[lone][1] + tb * (x[b][1] - x[lone][1])};
+  double small = tri_rho_area(x[lone], pa, pb);
+  return na == 1 ? small : tri_rho_area(x[0], x[1], x[2]) - small;
+}
+
+double contour_volume(const mesh *m, const double *phi, double level)
+{
+  double V = 0;
+  for (int t = 0; t < m->nt; t++) {
+    double x[6][2], v[6];
+    p2_nodes(m, phi, t, x, v);
+    for (int k = 0; k < 4; k++) {
+      double xs[3][2], fs[3];
+      for (int i = 0; i < 3; i++) {
+        xs[i][0] = x[SUB[k][i]][0];
+        xs[i][1] = x[SUB[k][i]][1];
+        fs[i] = v[SUB[k][i]];
+      }
+      V += tri_volume_above(xs, fs, level);
+    }
+  }
+  return 2 * PF_PI * V;
+}

@@ -1,0 +1,30 @@
+/* contour: the level set {phi = level} of a P2 field as line segments, the sharp volume of
+ * {phi > level}, and distances to the level set.
+ *
+ * Each P2 triangle is split into four linear sub-triangles through its vertices and edge
+ * midpoints (0,5,4), (5,1,3), (4,3,2), (3,4,5) in fe.h's local numbering; on each the level set
+ * of the linear interpolant is a segment.  This is the second-order reconstruction used for
+ * the cell outline, the sharp volume V = 2 pi int_{phi > 1/2} rho dA, the cell-end positions
+ * and the adaptive-mesh criterion (distance to the interface). */
+#ifndef PF_CONTOUR_H
+#define PF_CONTOUR_H
+
+#include "fe.h"
+
+typedef struct {
+  int n;        /* segments */
+  double *seg;  /* [4 n] z0 rho0 z1 rho1 */
+  /* bucket grid for distance queries */
+  double x0, y0, h;
+  int nx, ny, *start, *idx;
+} contour;
+
+int contour_create(const mesh *m, const double *phi, double level, contour **out);
+void contour_destroy(contour **c);
+/* Distance from x to the nearest segment, or dmax if none is closer than dmax. */
+double contour_distance(const contour *c, const double *x, double dmax);
+/* 3D volume 2 pi int rho dA of the region where the piecewise-linear (sub-triangle)
+ * interpolant of phi exceeds level. */
+double contour_volume(const mesh *m, const double *phi, double level);
+
+#endif
