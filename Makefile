@@ -13,6 +13,9 @@ CMAKE    ?= cmake
 
 .PHONY: all deps build run test verify verify-full bench sanitize clean
 
+reproduce-fig%: deps build
+	$(CMAKE) --build $(BUILD) --target $@
+
 all: build
 
 deps:

@@ -7,6 +7,10 @@
 #include "fe.h"
 #include "pf_util.h"
 
+/* Sizes within 1% of the target meet it: the paper's h_int = 5.52e-3 is 0.25 2^{-5.5} = 5.5243e-3
+ * rounded, i.e. 11 bisections, not 12. */
+#define ADAPT_TOL 0.01
+
 void adapt_params_default(adapt_params *p)
 {
   p->h_int = 5.52e-3;
@@ -130,12 +134,12 @@ static int mark_coarse(const mesh *m, const contour *c, const adapt_params *p, c
   for (int t = 0; t < m->nt; t++) {
     double h = adapt_tri_h(m, t);
     mark[t] = 0;
-    if (h <= p->h_int * (1 + 1e-9)) continue;
-    if (h > p->h_bulk * (1 + 1e-9)) { mark[t] = 1; n++; continue; }
+    if (h <= p->h_int * (1 + ADAPT_TOL)) continue;
+    if (h > p->h_bulk * (1 + ADAPT_TOL)) { mark[t] = 1; n++; continue; }
     const int *v = m->tv + 3 * t;
     double xc[2] = {(m->x[2 * v[0]] + m->x[2 * v[1]] + m->x[2 * v[2]]) / 3,
                     (m->x[2 * v[0] + 1] + m->x[2 * v[1] + 1] + m->x[2 * v[2] + 1]) / 3};
-    double r = allowed_distance(p, h / (1 + 1e-9)) + mesh_tri_diameter(m, t);
+    double r = allowed_distance(p, h / (1 + ADAPT_TOL)) + mesh_tri_diameter(m, t);
     mark[t] = contour_distance(c, xc, r) < r;
     n += mark[t];
   }
@@ -188,7 +192,7 @@ int adapt_needed(const mesh *m, const double *phi, const adapt_params *p)
 {
   int d[6];
   for (int t = 0; t < m->nt; t++) {
-    if (adapt_tri_h(m, t) <= p->h_int * (1 + 1e-6)) continue;
+    if (adapt_tri_h(m, t) <= p->h_int * (1 + ADAPT_TOL)) continue;
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++)
       if (phi[d[i]] > 0.05 && phi[d[i]] < 0.95) return 1;

@@ -1,0 +1,11 @@
+# Figure drivers: `make reproduce-figN` runs the driver, then its gnuplot script, writing
+# reports/figN/.
+find_program(GNUPLOT gnuplot)
+set(FIG_DIR ${CMAKE_SOURCE_DIR}/reports)
+
+add_executable(fig1 fig1.c)
+target_link_libraries(fig1 PRIVATE pfcell_core)
+add_custom_target(reproduce-fig1
+  COMMAND fig1 --out ${FIG_DIR}/fig1
+  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig1'" ${CMAKE_CURRENT_SOURCE_DIR}/fig1.gp
+  DEPENDS fig1 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
