@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "fe.h"
+#include "locate.h"
 #include "pf_util.h"
 
 /* Sizes within 1% of the target meet it: the paper's h_int = 5.52e-3 is 0.25 2^{-5.5} = 5.5243e-3
@@ -140,7 +141,7 @@ static int mark_coarse(const mesh *m, const contour *c, const adapt_params *p, c
     double xc[2] = {(m->x[2 * v[0]] + m->x[2 * v[1]] + m->x[2 * v[2]]) / 3,
                     (m->x[2 * v[0] + 1] + m->x[2 * v[1] + 1] + m->x[2 * v[2] + 1]) / 3};
     double r = allowed_distance(p, h / (1 + ADAPT_TOL)) + mesh_tri_diameter(m, t);
-    mark[t] = contour_distance(c, xc, r) < r;
+    mark[t] = (char)contour_near(c, xc, r);
     n += mark[t];
   }
   return n;
@@ -198,4 +199,56 @@ int adapt_needed(const mesh *m, const double *phi, const adapt_params *p)
       if (phi[d[i]] > 0.05 && phi[d[i]] < 0.95) return 1;
   }
   return 0;
+}
+
+int adapt_remesh(const mesh *macro, const mesh *m, const adapt_params *p, double grad_cut, int n2, double **f2,
+                 int n1, double **f1, int ic, mesh **mnew, adapt_report *rep)
+{
+  int st = PF_OK;
+  contour *c = NULL;
+  locator *L = NULL;
+  locate_map *map = NULL;
+  mesh *mn = NULL;
+  double **new2 = NULL, **new1 = NULL;
+  *mnew = NULL;
+  PF_CHECK(n2 >= 1, PF_ERR_ARG, "adapt_remesh: the first P2 field must be phi");
+  double t0 = pf_time();
+  rep->nt_old = m->nt;
+  rep->V_old = contour_volume(m, f2[0], 0.5);
+  rep->m_old = ic >= 0 ? fe_surface_mass(m, f2[0], f2[ic], grad_cut) : 0;
+  PF_TRY(contour_create(m, f2[0], 0.5, &c));
+  adapt_interface itf = {c, NULL, NULL};
+  PF_TRY(adapt_build(macro, &itf, p, &mn));
+  double t1 = pf_time();
+  PF_TRY(locate_create(m, &L));
+  PF_TRY(locate_map_create(L, mn, &map));
+  PF_CALLOC(new2, n2);
+  PF_CALLOC(new1, n1);
+  for (int i = 0; i < n2; i++) {
+    PF_ALLOC(new2[i], fe_ndof(mn, FE_P2));
+    locate_map_apply(map, m, FE_P2, f2[i], new2[i]);
+  }
+  for (int i = 0; i < n1; i++) {
+    PF_ALLOC(new1[i], mn->nv);
+    locate_map_apply(map, m, FE_P1, f1[i], new1[i]);
+  }
+  for (int i = 0; i < n2; i++) { free(f2[i]); f2[i] = new2[i]; new2[i] = NULL; }
+  for (int i = 0; i < n1; i++) { free(f1[i]); f1[i] = new1[i]; new1[i] = NULL; }
+  rep->t_build = t1 - t0;
+  rep->t_transfer = pf_time() - t1;
+  rep->nt_new = mn->nt;
+  rep->V_new = contour_volume(mn, f2[0], 0.5);
+  rep->m_new = ic >= 0 ? fe_surface_mass(mn, f2[0], f2[ic], grad_cut) : 0;
+  *mnew = mn;
+  mn = NULL;
+done:
+  for (int i = 0; new2 && i < n2; i++) free(new2[i]);
+  for (int i = 0; new1 && i < n1; i++) free(new1[i]);
+  free(new2);
+  free(new1);
+  contour_destroy(&c);
+  locate_destroy(&L);
+  locate_map_destroy(&map);
+  mesh_destroy(&mn);
+  return st;
 }

@@ -131,33 +131,57 @@ void contour_destroy(contour **c)
   *c = NULL;
 }
 
-static double seg_dist(const double *s, const double *x)
+static double seg_dist2(const double *s, const double *x)
 {
   double dx = s[2] - s[0], dy = s[3] - s[1], l2 = dx * dx + dy * dy;
   double t = l2 > 0 ? ((x[0] - s[0]) * dx + (x[1] - s[1]) * dy) / l2 : 0;
-  t = fmin(1, fmax(0, t));
-  return hypot(x[0] - s[0] - t * dx, x[1] - s[1] - t * dy);
+  t = t < 0 ? 0 : (t > 1 ? 1 : t);
+  double ex = x[0] - s[0] - t * dx, ey = x[1] - s[1] - t * dy;
+  return ex * ex + ey * ey;
+}
+
+/* Bucket range of the square of half width r about x. */
+static void query_range(const contour *c, const double *x, double r, int *q)
+{
+  q[0] = (int)floor((x[0] - r - c->x0) / c->h);
+  q[1] = (int)floor((x[0] + r - c->x0) / c->h);
+  q[2] = (int)floor((x[1] - r - c->y0) / c->h);
+  q[3] = (int)floor((x[1] + r - c->y0) / c->h);
+  if (q[0] < 0) q[0] = 0;
+  if (q[2] < 0) q[2] = 0;
+  if (q[1] >= c->nx) q[1] = c->nx - 1;
+  if (q[3] >= c->ny) q[3] = c->ny - 1;
+}
+
+int contour_near(const contour *c, const double *x, double r)
+{
+  if (!c || c->n == 0) return 0;
+  int q[4];
+  query_range(c, x, r, q);
+  for (int a = q[0]; a <= q[1]; a++)
+    for (int b = q[2]; b <= q[3]; b++) {
+      int k = a * c->ny + b;
+      for (int p = c->start[k]; p < c->start[k + 1]; p++)
+        if (seg_dist2(c->seg + 4 * c->idx[p], x) < r * r) return 1;
+    }
+  return 0;
 }
 
 double contour_distance(const contour *c, const double *x, double dmax)
 {
   if (!c || c->n == 0) return dmax;
-  double best = dmax;
-  int i0 = (int)floor((x[0] - dmax - c->x0) / c->h), i1 = (int)floor((x[0] + dmax - c->x0) / c->h);
-  int j0 = (int)floor((x[1] - dmax - c->y0) / c->h), j1 = (int)floor((x[1] + dmax - c->y0) / c->h);
-  if (i0 < 0) i0 = 0;
-  if (j0 < 0) j0 = 0;
-  if (i1 >= c->nx) i1 = c->nx - 1;
-  if (j1 >= c->ny) j1 = c->ny - 1;
-  for (int a = i0; a <= i1; a++)
-    for (int b = j0; b <= j1; b++) {
+  double best = dmax * dmax;
+  int q[4];
+  query_range(c, x, dmax, q);
+  for (int a = q[0]; a <= q[1]; a++)
+    for (int b = q[2]; b <= q[3]; b++) {
       int k = a * c->ny + b;
       for (int p = c->start[k]; p < c->start[k + 1]; p++) {
-        double d = seg_dist(c->seg + 4 * c->idx[p], x);
+        double d = seg_dist2(c->seg + 4 * c->idx[p], x);
         if (d < best) best = d;
       }
     }
-  return best;
+  return sqrt(best);
 }
 
 /* int rho dA over the triangle (x0, x1, x2): area times mean rho. */

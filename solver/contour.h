@@ -23,6 +23,8 @@ int contour_create(const mesh *m, const double *phi, double level, contour **out
 void contour_destroy(contour **c);
 /* Distance from x to the nearest segment, or dmax if none is closer than dmax. */
 double contour_distance(const contour *c, const double *x, double dmax);
+/* 1 if some segment is closer than r to x (stops at the first one found). */
+int contour_near(const contour *c, const double *x, double r);
 /* 3D volume 2 pi int rho dA of the region where the piecewise-linear (sub-triangle)
  * interpolant of phi exceeds level. */
 double contour_volume(const mesh *m, const double *phi, double level);

@@ -3,6 +3,8 @@
 #include <gsl/gsl_integration.h>
 #include <math.h>
 
+#include "pf_util.h"
+
 void fe_gauss_line(int m, double *s, double *w)
 {
   gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc((size_t)m);
@@ -186,4 +188,39 @@ void fe_error_norms(const mesh *m, fe_order k, const double *u, double (*f)(cons
   }
   *l2 = sqrt(s0);
   if (h1) *h1 = sqrt(s1);
+}
+
+double fe_surface_mass(const mesh *m, const double *phi, const double *c, double grad_cut)
+{
+  const fe_quad *q = fe_quad_degree(6);
+  fe_elem E;
+  int d[6];
+  double pl[6], cl[6], s = 0;
+  for (int t = 0; t < m->nt; t++) {
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]], cl[i] = c ? c[d[i]] : 1.0;
+    fe_elem_eval(m, t, q, &E);
+    for (int k = 0; k < E.nq; k++) {
+      double g[2];
+      fe_eval_grad(&E, FE_P2, pl, k, g);
+      double ng = hypot(g[0], g[1]);
+      if (ng > grad_cut) s += E.w[k] * ng * fe_eval(&E, FE_P2, cl, k);
+    }
+  }
+  return 2 * PF_PI * s;
+}
+
+double fe_integral(const mesh *m, const double *u)
+{
+  const fe_quad *q = fe_quad_degree(4);
+  fe_elem E;
+  int d[6];
+  double ul[6], s = 0;
+  for (int t = 0; t < m->nt; t++) {
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) ul[i] = u[d[i]];
+    fe_elem_eval(m, t, q, &E);
+    for (int k = 0; k < E.nq; k++) s += E.w[k] * fe_eval(&E, FE_P2, ul, k);
+  }
+  return 2 * PF_PI * s;
 }

@@ -74,4 +74,11 @@ void fe_error_norms(const mesh *m, fe_order k, const double *u, double (*f)(cons
                     void (*grad)(const double *x, double *g, void *ctx), void *ctx, int deg, double *l2,
                     double *h1);
 
+/* Surface mass 2 pi int |grad phi|* c rho dA of a P2 concentration c on the diffuse interface
+ * of the P2 phase field phi (|grad phi|* = 0 where |grad phi| <= grad_cut), c == 1 when NULL:
+ * then it is the diffuse surface area. */
+double fe_surface_mass(const mesh *m, const double *phi, const double *c, double grad_cut);
+/* 2 pi int u rho dA of a P2 field. */
+double fe_integral(const mesh *m, const double *u);
+
 #endif

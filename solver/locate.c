@@ -170,3 +170,50 @@ int locate_transfer(const locator *L, fe_order k, const double *u, const mesh *m
 done:
   return st;
 }
+
+int locate_map_create(const locator *L, const mesh *mnew, locate_map **out)
+{
+  int st = PF_OK, n = fe_ndof(mnew, FE_P2);
+  locate_map *mp = NULL;
+  *out = NULL;
+  PF_CALLOC(mp, 1);
+  mp->n = n;
+  mp->nv = mnew->nv;
+  PF_ALLOC(mp->tri, n);
+  PF_ALLOC(mp->lam, 3 * n);
+  for (int i = 0; i < n; i++) {
+    double x[2];
+    fe_dof_coord(mnew, FE_P2, i, x);
+    mp->tri[i] = locate_find(L, x, mp->lam + 3 * i);
+    PF_CHECK(mp->tri[i] >= 0, PF_ERR_ARG, "locate_map_create: node %d at (%g, %g) lies outside the old mesh", i,
+             x[0], x[1]);
+  }
+  *out = mp;
+  mp = NULL;
+done:
+  locate_map_destroy(&mp);
+  return st;
+}
+
+void locate_map_destroy(locate_map **mp)
+{
+  if (!mp || !*mp) return;
+  free((*mp)->tri);
+  free((*mp)->lam);
+  free(*mp);
+  *mp = NULL;
+}
+
+void locate_map_apply(const locate_map *mp, const mesh *mold, fe_order k, const double *u, double *unew)
+{
+  int n = k == FE_P1 ? mp->nv : mp->n, nl = fe_ndof_local(k), d[6];
+  double b[6];
+  for (int i = 0; i < n; i++) {
+    const double *l = mp->lam + 3 * i;
+    fe_basis(k, l[1], l[2], b);
+    fe_dofs(mold, k, mp->tri[i], d);
+    double s = 0;
+    for (int j = 0; j < nl; j++) s += b[j] * u[d[j]];
+    unew[i] = s;
+  }
+}

@@ -20,4 +20,18 @@ int locate_eval(const locator *L, fe_order k, const double *u, const double *x, 
  * polynomial of degree <= k.  Returns PF_ERR_ARG if a node of mnew lies outside the old mesh. */
 int locate_transfer(const locator *L, fe_order k, const double *u, const mesh *mnew, double *unew);
 
+/* Where the P2 nodes of a new mesh lie in the old one: located once, applied to every field
+ * (a P1 field uses the first nv entries, the vertices). */
+typedef struct {
+  int n;       /* P2 nodes of the new mesh */
+  int nv;      /* its vertices (the first nv nodes) */
+  int *tri;    /* [n] triangle of the old mesh */
+  double *lam; /* [3 n] barycentric coordinates in it */
+} locate_map;
+
+int locate_map_create(const locator *L, const mesh *mnew, locate_map **out);
+void locate_map_destroy(locate_map **mp);
+/* unew = nodal interpolant on the new mesh of the old field u (order k). */
+void locate_map_apply(const locate_map *mp, const mesh *mold, fe_order k, const double *u, double *unew);
+
 #endif
