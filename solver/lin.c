@@ -35,6 +35,7 @@ static int pattern_store(pattern *p, const sp_mat *A)
   memcpy(p->Ap, A->Ap, sizeof(int) * (size_t)(A->n + 1));
   memcpy(p->Ai, A->Ai, sizeof(int) * (size_t)A->nnz);
 done:
+  if (st != PF_OK) pattern_free(p); /* never leave a half-stored pattern that could match */
   return st;
 }
 
@@ -43,6 +44,7 @@ struct lin_lu {
   void *symbolic, *numeric;
   double control[UMFPACK_CONTROL], info[UMFPACK_INFO];
   pattern pat;
+  int factored; /* the last numeric factorisation succeeded */
   lin_stats stats;
 };
 
@@ -101,7 +103,10 @@ int lin_lu_factor(lin_lu *lu, const sp_mat *A)
   double t0;
   PF_CHECK(A && A->n > 0, PF_ERR_ARG, "lin_lu_factor: empty matrix");
   lu->stats.t_symbolic = 0;
-  if (!pattern_same(&lu->pat, A)) {
+  lu->factored = 0;
+  if (!lu->symbolic || !pattern_same(&lu->pat, A)) {
+    /* forget the old analysis first, so a failed one is redone next time */
+    pattern_free(&lu->pat);
     if (lu->symbolic) umfpack_di_free_symbolic(&lu->symbolic);
     t0 = pf_time();
     s = umfpack_di_symbolic(A->n, A->n, A->Ap, A->Ai, A->Ax, &lu->symbolic, lu->control, lu->info);
@@ -118,6 +123,7 @@ int lin_lu_factor(lin_lu *lu, const sp_mat *A)
   lu->stats.n_numeric++;
   PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK numeric factorisation (n = %d): %s (status %d)", A->n,
            umf_message(s), s);
+  lu->factored = 1;
 done:
   return st;
 }
@@ -125,7 +131,7 @@ done:
 int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x)
 {
   int st = PF_OK, s;
-  PF_CHECK(lu->numeric, PF_ERR_ARG, "lin_lu_solve: no factorisation");
+  PF_CHECK(lu->numeric && lu->factored, PF_ERR_ARG, "lin_lu_solve: no valid factorisation (the last one failed)");
   double t0 = pf_time();
   s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, lu->numeric, lu->control, lu->info);
   lu->stats.t_solve = pf_time() - t0;
@@ -194,7 +200,8 @@ int lin_chol_factor(lin_chol *ch, const sp_mat *A)
   chol_wrap(ch, A);
   ch->n = A->n;
   ch->stats.t_symbolic = 0;
-  if (!pattern_same(&ch->pat, A)) {
+  if (!ch->L || !pattern_same(&ch->pat, A)) {
+    pattern_free(&ch->pat);
     if (ch->L) cholmod_free_factor(&ch->L, &ch->cm);
     t0 = pf_time();
     ch->L = cholmod_analyze(&ch->Aw, &ch->cm);

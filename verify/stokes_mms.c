@@ -175,23 +175,6 @@ static double eta_plain(const double *x, double phi, void *ctx)
   return taylor_val(exact_eta(ctx, x[0], x[1]));
 }
 
-/* Move interior vertices by a fixed pattern of 0.15 h (z) and 0.1 h (rho) alternating from
- * vertex to vertex: the same pattern at every level keeps the error constants comparable, and
- * breaking the symmetry of the structured mesh removes its superconvergence, which would
- * otherwise hide the asymptotic pressure order.  Vertices on the lines z = +-0.25 keep their
- * z, so the cigar's curvature jump stays on mesh edges. */
-static void perturb_mesh(mesh *m, int nr, double h)
-{
-  for (int v = 0; v < m->nv; v++) {
-    int i = v / (nr + 1), j = v % (nr + 1);
-    double *x = m->x + 2 * v;
-    int on_end = fabs(fabs(x[0]) - 1) < 1e-12, on_line = fabs(fabs(x[0]) - 0.25) < 1e-12;
-    int on_axis_or_wall = j == 0 || j == nr;
-    if (!on_end && !on_line) x[0] += 0.15 * h * ((i + j) % 2 ? 1 : -1);
-    if (!on_axis_or_wall) x[1] += 0.1 * h * (i % 2 ? 1 : -1);
-  }
-}
-
 typedef struct { double h; int ndof; double eu, eh1, ep, div, grad; } level_result;
 
 static void solve_level(const mms *c, int level, level_result *res)
@@ -202,7 +185,7 @@ static void solve_level(const mms *c, int level, level_result *res)
   stokes_params P;
   int nz = 8 << level, nr = 4 << level;
   vc_die_on(mesh_create_channel(&geo, nz, nr, &m), "mesh");
-  perturb_mesh(m, nr, 2.0 / nz);
+  vc_perturb_structured(m, nr, 2.0 / nz, 0.25);
   vc_die_on(mesh_check(m), "mesh_check");
   int n2 = fe_ndof(m, FE_P2);
   double *uz = malloc(sizeof(double) * n2), *ur = malloc(sizeof(double) * n2), *p = malloc(sizeof(double) * m->nv);

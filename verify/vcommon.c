@@ -7,6 +7,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "mesh.h"
 #include "pf_util.h"
 
 static int n_pass, n_fail;
@@ -98,5 +99,17 @@ void vc_parse(int argc, char **argv, vc_opts *o, const char *const *switches, co
         exit(2);
       }
     }
+  }
+}
+
+void vc_perturb_structured(mesh *m, int nr, double h, double zkeep)
+{
+  for (int v = 0; v < m->nv; v++) {
+    int i = v / (nr + 1), j = v % (nr + 1);
+    double *x = m->x + 2 * v;
+    int on_end = fabs(x[0] - m->geo.z0) < 1e-12 || fabs(x[0] - m->geo.z1) < 1e-12;
+    int on_line = zkeep > 0 && fabs(fabs(x[0]) - zkeep) < 1e-12;
+    if (!on_end && !on_line) x[0] += 0.15 * h * ((i + j) % 2 ? 1 : -1);
+    if (j != 0 && j != nr) x[1] += 0.1 * h * (i % 2 ? 1 : -1);
   }
 }

@@ -6,6 +6,8 @@
 
 #include <stdio.h>
 
+#include "mesh.h"
+
 typedef struct {
   FILE *f;
   char path[1024], tmp[1040];
@@ -26,6 +28,14 @@ void vc_expect(int ok, const char *fmt, ...) __attribute__((format(printf, 2, 3)
 int vc_finish(const char *name);
 /* Die with the recorded pf_status message when st != 0. */
 void vc_die_on(int st, const char *what);
+
+/* Move the interior vertices of a structured channel mesh (mesh_create_channel with nr radial
+ * cells, square size h) by a fixed pattern of 0.15 h (z) and 0.1 h (rho) alternating from
+ * vertex to vertex.  The same pattern at every level keeps error constants comparable, and
+ * breaking the symmetry of the structured mesh removes its superconvergence, which would
+ * otherwise hide asymptotic orders.  Vertices on the lines z = +-zkeep keep their z (so a
+ * kink of the exact solution there stays on mesh edges); boundary vertices stay put. */
+void vc_perturb_structured(mesh *m, int nr, double h, double zkeep);
 
 /* Parse "--out DIR" and "--levels N" style options; unknown options are an error. */
 typedef struct {

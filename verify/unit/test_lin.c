@@ -1,11 +1,355 @@
+/* lin: UMFPACK and CHOLMOD wrappers: accuracy, symbolic reuse while the pattern is unchanged,
+ * failures reported as PF_ERR_SOLVER with readable messages, every ordering, and recovery after
+ * a failed call. */
+#define _GNU_SOURCE /* fegetexcept */
+#include <fenv.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lin.h"
 #include "unit.h"
-START_TEST(test_lin_placeholder) { ck_assert_int_eq(1, 1); }
+
+enum { N5 = 5 };
+
+/* An unsymmetric 5 x 5 matrix, the same pattern with other values, and one more entry. */
+static const double D5[N5 * N5] = {4, 1, 0, 0, 2,  0, 3, -1, 0, 0, 1, 0, 5, 2, 0,
+                                   0, -2, 0, 6, 1, 3, 0, 0, 1, 7};
+static const double D5b[N5 * N5] = {2, 1, 0, 0, -3, 0, 3, -1, 0, 0, 1, 0, 9, 2, 0,
+                                    0, -2, 0, 6, 1, 0.5, 0, 0, 1, 7};
+static const double D5c[N5 * N5] = {2, 1, 0, 0, -3, 0, 3, -1, 0, 0.7, 1, 0, 9, 2, 0,
+                                    0, -2, 0, 6, 1, 0.5, 0, 0, 1, 7};
+/* D5b with the entry (4, 0) moved to (1, 0): same n, nnz and Ap, different Ai. */
+static const double D5d[N5 * N5] = {2, 1, 0, 0, -3, 0.5, 3, -1, 0, 0, 1, 0, 9, 2, 0,
+                                    0, -2, 0, 6, 1, 0, 0, 0, 1, 7};
+static const double b5[N5] = {1, -2, 3, 0.5, -1};
+
+/* ||A x - b||_inf / ||b||_inf */
+static double residual(const sp_mat *A, const double *x, const double *b)
+{
+  int n = A->n;
+  double *r = malloc(sizeof(double) * n), bn = 0;
+  ck_assert_ptr_nonnull(r);
+  sp_matvec(A, x, r);
+  double d = unit_maxdiff(n, r, b);
+  for (int i = 0; i < n; i++) bn = fmax(bn, fabs(b[i]));
+  free(r);
+  return d / bn;
+}
+
+/* x = D \ b densely. */
+static void dense_reference(int n, const double *D, const double *b, double *x)
+{
+  double *A = malloc(sizeof(double) * (size_t)(n * n));
+  ck_assert_ptr_nonnull(A);
+  memcpy(A, D, sizeof(double) * (size_t)(n * n));
+  memcpy(x, b, sizeof(double) * (size_t)n);
+  ck_assert_int_eq(unit_dense_solve(n, A, x), 0);
+  free(A);
+}
+
+/* Factor + solve; returns the status of the first failing call. */
+static int lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x)
+{
+  int st = lin_lu_factor(lu, A);
+  return st != PF_OK ? st : lin_lu_solve(lu, A, b, x);
+}
+
+START_TEST(test_lu_reuse)
+{
+  sp_mat *A = unit_csc_from_dense(N5, D5), *B = unit_csc_from_dense(N5, D5b), *C = unit_csc_from_dense(N5, D5c);
+  lin_lu *lu = NULL;
+  double x[N5], xr[N5], xa[N5];
+  ck_assert(A && B && C);
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+
+  ck_assert_int_eq(lu_solve(lu, A, b5, x), PF_OK);
+  ck_assert_msg(residual(A, x, b5) < 1e-12, "residual %g", residual(A, x, b5));
+  dense_reference(N5, D5, b5, xr);
+  ck_assert(unit_maxdiff(N5, x, xr) < 1e-12);
+  memcpy(xa, x, sizeof x);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_symbolic, 1);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_numeric, 1);
+
+  /* same pattern, new values: numeric only, and the new values are used */
+  ck_assert_int_eq(lu_solve(lu, B, b5, x), PF_OK);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_symbolic, 1);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_numeric, 2);
+  ck_assert_msg(residual(B, x, b5) < 1e-12, "residual %g after refactorisation", residual(B, x, b5));
+  ck_assert(unit_maxdiff(N5, x, xa) > 1e-3);
+
+  /* changed pattern: a new analysis */
+  ck_assert_int_eq(lu_solve(lu, C, b5, x), PF_OK);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_symbolic, 2);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_numeric, 3);
+  ck_assert_msg(residual(C, x, b5) < 1e-12, "residual %g after a pattern change", residual(C, x, b5));
+  dense_reference(N5, D5c, b5, xr);
+  ck_assert(unit_maxdiff(N5, x, xr) < 1e-12);
+
+  /* same size, nnz and column counts, rows moved: still a new analysis */
+  sp_mat *Dd = unit_csc_from_dense(N5, D5d);
+  ck_assert_ptr_nonnull(Dd);
+  ck_assert(Dd->nnz == B->nnz && memcmp(Dd->Ap, B->Ap, sizeof(int) * (N5 + 1)) == 0);
+  ck_assert_int_eq(lu_solve(lu, B, b5, x), PF_OK);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_symbolic, 3);
+  ck_assert_int_eq(lu_solve(lu, Dd, b5, x), PF_OK);
+  ck_assert_int_eq(lin_lu_stats(lu)->n_symbolic, 4);
+  ck_assert_msg(residual(Dd, x, b5) < 1e-12, "residual %g after moving an entry", residual(Dd, x, b5));
+  sp_destroy(&Dd);
+
+  lin_lu_destroy(&lu);
+  ck_assert_ptr_null(lu);
+  sp_destroy(&A), sp_destroy(&B), sp_destroy(&C);
+}
 END_TEST
+
+/* Singular: numerically (an exact zero pivot, loop 0) and structurally (an empty row, loop 1).
+ * The factorisation runs under the Debug traps: UMFPACK's numeric phase does not divide by the
+ * zero pivot.  A solve with that failed factorisation must report an error too; there UMFPACK's
+ * back substitution (umfdi_usolve) does divide by the zero pivot and raises FE_DIVBYZERO, which
+ * would kill a Debug process, so the traps are lifted around that one call. */
+START_TEST(test_lu_singular)
+{
+  static const double S[2][9] = {{1, 2, 0, 2, 4, 0, 0, 0, 1}, {1, 2, 0, 0, 0, 0, 0, 1, 3}};
+  sp_mat *A = unit_csc_from_dense(3, S[_i]);
+  lin_lu *lu = NULL;
+  double b[3] = {1, 1, 1}, x[3];
+  ck_assert_ptr_nonnull(A);
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  pf_error_clear();
+  int st = lu_solve(lu, A, b, x);
+  ck_assert_int_eq(st, PF_ERR_SOLVER);
+  ck_assert_msg(strstr(pf_error_message(), "singular"), "message: %s", pf_error_message());
+  int traps = fegetexcept();
+  fedisableexcept(FE_ALL_EXCEPT);
+  st = lin_lu_solve(lu, A, b, x);
+  feclearexcept(FE_ALL_EXCEPT);
+  feenableexcept(traps);
+  ck_assert_msg(st != PF_OK, "lin_lu_solve with a singular factorisation returned PF_OK");
+  lin_lu_destroy(&lu);
+  sp_destroy(&A);
+}
+END_TEST
+
+/* After a singular matrix, a regular one with the same pattern factors correctly. */
+START_TEST(test_lu_recover_singular)
+{
+  static const double S[9] = {1, 2, 0, 2, 4, 0, 0, 0, 1}, R[9] = {1, 2, 0, 2, 5, 0, 0, 0, 1};
+  sp_mat *As = unit_csc_from_dense(3, S), *Ar = unit_csc_from_dense(3, R);
+  lin_lu *lu = NULL;
+  double b[3] = {1, -1, 2}, x[3];
+  ck_assert(As && Ar);
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  ck_assert_int_eq(lu_solve(lu, As, b, x), PF_ERR_SOLVER);
+  ck_assert_int_eq(lu_solve(lu, Ar, b, x), PF_OK);
+  ck_assert_msg(residual(Ar, x, b) < 1e-12, "residual %g", residual(Ar, x, b));
+  lin_lu_destroy(&lu);
+  sp_destroy(&As), sp_destroy(&Ar);
+}
+END_TEST
+
+/* After UMFPACK rejects a matrix in the symbolic analysis (unsorted rows: invalid), the
+ * previous, valid matrix must factor again. */
+START_TEST(test_lu_recover_invalid)
+{
+  sp_mat *A = unit_csc_from_dense(N5, D5), *B = unit_csc_from_dense(N5, D5);
+  lin_lu *lu = NULL;
+  double x[N5];
+  ck_assert(A && B);
+  int t = B->Ai[B->Ap[0]]; /* column 0 has 3 entries: unsort them */
+  B->Ai[B->Ap[0]] = B->Ai[B->Ap[0] + 1];
+  B->Ai[B->Ap[0] + 1] = t;
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  ck_assert_int_eq(lu_solve(lu, A, b5, x), PF_OK);
+  pf_error_clear();
+  ck_assert_int_eq(lin_lu_factor(lu, B), PF_ERR_SOLVER);
+  ck_assert(strlen(pf_error_message()) > 0);
+  int st = lu_solve(lu, A, b5, x);
+  ck_assert_msg(st == PF_OK, "refactoring the valid matrix after a failed analysis: status %d (%s)", st,
+                pf_error_message());
+  ck_assert(residual(A, x, b5) < 1e-12);
+  lin_lu_destroy(&lu);
+  sp_destroy(&A), sp_destroy(&B);
+}
+END_TEST
+
+START_TEST(test_lu_errors)
+{
+  sp_mat *A = unit_csc_from_dense(N5, D5), *E = NULL;
+  lin_lu *lu = NULL;
+  double x[N5];
+  ck_assert_ptr_nonnull(A);
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  ck_assert_int_ne(lin_lu_solve(lu, A, b5, x), PF_OK); /* no factorisation yet */
+  ck_assert_int_eq(sp_create(0, 0, &E), PF_OK);
+  ck_assert_int_eq(lin_lu_factor(lu, E), PF_ERR_ARG);
+  lin_lu_destroy(&lu);
+  sp_destroy(&A), sp_destroy(&E);
+}
+END_TEST
+
+/* Convection-diffusion on a 6 x 6 grid (5-point, upwind-free): unsymmetric, n = 36. */
+static double *convdiff(int g)
+{
+  int n = g * g;
+  double *D = calloc((size_t)(n * n), sizeof(double));
+  ck_assert_ptr_nonnull(D);
+  for (int i = 0; i < g; i++)
+    for (int j = 0; j < g; j++) {
+      int r = i * g + j;
+      D[r * n + r] = 4.5;
+      if (i > 0) D[r * n + r - g] = -1.3;
+      if (i < g - 1) D[r * n + r + g] = -0.7;
+      if (j > 0) D[r * n + r - 1] = -1.2;
+      if (j < g - 1) D[r * n + r + 1] = -0.8;
+    }
+  return D;
+}
+
+/* Every ordering gives the same solution. */
+START_TEST(test_lu_orderings)
+{
+  const int g = 6, n = g * g;
+  double *D = convdiff(g), *b = malloc(sizeof(double) * n), *x = malloc(sizeof(double) * n),
+         *x0 = malloc(sizeof(double) * n);
+  sp_mat *A = unit_csc_from_dense(n, D);
+  ck_assert(A && b && x && x0);
+  unsigned long long seed = 3;
+  for (int i = 0; i < n; i++) b[i] = unit_rand(&seed);
+  dense_reference(n, D, b, x0);
+  const lin_ordering ord[] = {LIN_ORDER_DEFAULT, LIN_ORDER_AMD, LIN_ORDER_METIS, LIN_ORDER_CHOLMOD, LIN_ORDER_BEST};
+  for (size_t k = 0; k < sizeof ord / sizeof ord[0]; k++) {
+    lin_lu *lu = NULL;
+    ck_assert_int_eq(lin_lu_create(ord[k], &lu), PF_OK);
+    int st = lu_solve(lu, A, b, x);
+    ck_assert_msg(st == PF_OK, "ordering %s: status %d (%s)", lin_ordering_name(ord[k]), st, pf_error_message());
+    double d = unit_maxdiff(n, x, x0);
+    ck_assert_msg(d < 1e-12, "ordering %s: solution differs by %g", lin_ordering_name(ord[k]), d);
+    ck_assert(residual(A, x, b) < 1e-13);
+    lin_lu_destroy(&lu);
+    for (size_t l = 0; l < k; l++) ck_assert_str_ne(lin_ordering_name(ord[k]), lin_ordering_name(ord[l]));
+  }
+  ck_assert_str_eq(lin_ordering_name((lin_ordering)99), "?");
+  sp_destroy(&A);
+  free(D), free(b), free(x), free(x0);
+}
+END_TEST
+
+/* Tridiagonal (-1, d, -1), full symmetric storage. */
+static double *tridiag(int n, double d)
+{
+  double *D = calloc((size_t)(n * n), sizeof(double));
+  ck_assert_ptr_nonnull(D);
+  for (int i = 0; i < n; i++) {
+    D[i * n + i] = d;
+    if (i > 0) D[i * n + i - 1] = D[(i - 1) * n + i] = -1;
+  }
+  return D;
+}
+
+/* 1D Laplacian + identity: SPD; two right-hand sides at once; new values reuse the analysis. */
+START_TEST(test_chol_spd)
+{
+  enum { n = 8 };
+  double *D = tridiag(n, 3.0), *D2 = tridiag(n, 4.0), b[2 * n], x[2 * n], xr[n];
+  sp_mat *A = unit_csc_from_dense(n, D), *A2 = unit_csc_from_dense(n, D2);
+  lin_chol *ch = NULL;
+  ck_assert(A && A2);
+  for (int i = 0; i < n; i++) b[i] = 1.0 + i, b[n + i] = (i % 2 ? -1.0 : 2.0);
+  ck_assert_int_eq(lin_chol_create(&ch), PF_OK);
+  ck_assert_int_eq(lin_chol_factor(ch, A), PF_OK);
+  ck_assert_int_eq(lin_chol_solve(ch, 2, b, x), PF_OK);
+  for (int r = 0; r < 2; r++) {
+    ck_assert_msg(residual(A, x + r * n, b + r * n) < 1e-13, "rhs %d: residual %g", r, residual(A, x + r * n, b + r * n));
+    dense_reference(n, D, b + r * n, xr);
+    ck_assert(unit_maxdiff(n, x + r * n, xr) < 1e-13);
+  }
+  ck_assert_int_eq(lin_chol_factor(ch, A2), PF_OK);
+  ck_assert_int_eq(lin_chol_stats(ch)->n_symbolic, 1);
+  ck_assert_int_eq(lin_chol_stats(ch)->n_numeric, 2);
+  ck_assert_int_eq(lin_chol_solve(ch, 1, b, x), PF_OK);
+  ck_assert(residual(A2, x, b) < 1e-13);
+  lin_chol_destroy(&ch);
+  ck_assert_ptr_null(ch);
+  sp_destroy(&A), sp_destroy(&A2);
+  free(D), free(D2);
+}
+END_TEST
+
+/* Only the upper triangle is read: a lower triangle holding other values changes nothing. */
+START_TEST(test_chol_upper_only)
+{
+  enum { n = 6 };
+  double *D = tridiag(n, 3.0), *G = tridiag(n, 3.0), b[n], x[n], xr[n];
+  for (int i = 1; i < n; i++) G[i * n + i - 1] = 0.25 * i; /* garbage below the diagonal */
+  sp_mat *A = unit_csc_from_dense(n, G);
+  lin_chol *ch = NULL;
+  ck_assert_ptr_nonnull(A);
+  for (int i = 0; i < n; i++) b[i] = 1.0 - 0.3 * i;
+  dense_reference(n, D, b, xr);
+  ck_assert_int_eq(lin_chol_create(&ch), PF_OK);
+  ck_assert_int_eq(lin_chol_factor(ch, A), PF_OK);
+  ck_assert_int_eq(lin_chol_solve(ch, 1, b, x), PF_OK);
+  ck_assert_msg(unit_maxdiff(n, x, xr) < 1e-13, "solution differs by %g from the upper-triangle matrix's",
+                unit_maxdiff(n, x, xr));
+  lin_chol_destroy(&ch);
+  sp_destroy(&A);
+  free(D), free(G);
+}
+END_TEST
+
+/* Symmetric indefinite (-1, 1, -1): PF_ERR_SOLVER, "not positive definite"; no solve afterwards;
+ * an SPD matrix with the same pattern then factors. */
+START_TEST(test_chol_indefinite)
+{
+  enum { n = 8 };
+  double *D = tridiag(n, 1.0), *Dp = tridiag(n, 3.0), b[n], x[n];
+  sp_mat *A = unit_csc_from_dense(n, D), *Ap = unit_csc_from_dense(n, Dp);
+  lin_chol *ch = NULL;
+  ck_assert(A && Ap);
+  for (int i = 0; i < n; i++) b[i] = 1;
+  ck_assert_int_eq(lin_chol_create(&ch), PF_OK);
+  ck_assert_int_ne(lin_chol_solve(ch, 1, b, x), PF_OK); /* nothing factored yet */
+  pf_error_clear();
+  ck_assert_int_eq(lin_chol_factor(ch, A), PF_ERR_SOLVER);
+  ck_assert_msg(strstr(pf_error_message(), "not positive definite"), "message: %s", pf_error_message());
+  ck_assert_int_ne(lin_chol_solve(ch, 1, b, x), PF_OK);
+  ck_assert_int_eq(lin_chol_factor(ch, Ap), PF_OK);
+  ck_assert_int_eq(lin_chol_solve(ch, 1, b, x), PF_OK);
+  ck_assert(residual(Ap, x, b) < 1e-13);
+  lin_chol_destroy(&ch);
+  sp_destroy(&A), sp_destroy(&Ap);
+  free(D), free(Dp);
+}
+END_TEST
+
+/* The FP traps are armed in this process (Debug), so the tests above ran under them. */
+START_TEST(test_fp_traps_armed)
+{
+#ifdef PF_DEBUG
+  ck_assert(fegetexcept() & FE_DIVBYZERO);
+  ck_assert(fegetexcept() & FE_INVALID);
+#endif
+}
+END_TEST
+
 Suite *suite_lin(void)
 {
   Suite *s = suite_create("lin");
-  TCase *tc = tcase_create("core");
-  tcase_add_test(tc, test_lin_placeholder);
+  TCase *tl = tcase_create("lu"), *tc = tcase_create("chol");
+  tcase_set_timeout(tl, UNIT_TIMEOUT);
+  tcase_set_timeout(tc, UNIT_TIMEOUT);
+  tcase_add_test(tl, test_fp_traps_armed);
+  tcase_add_test(tl, test_lu_reuse);
+  tcase_add_loop_test(tl, test_lu_singular, 0, 2);
+  tcase_add_test(tl, test_lu_recover_singular);
+  tcase_add_test(tl, test_lu_recover_invalid);
+  tcase_add_test(tl, test_lu_errors);
+  tcase_add_test(tl, test_lu_orderings);
+  tcase_add_test(tc, test_chol_spd);
+  tcase_add_test(tc, test_chol_upper_only);
+  tcase_add_test(tc, test_chol_indefinite);
+  suite_add_tcase(s, tl);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -1,0 +1,145 @@
+#include "cahn_hilliard.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+#define NL 12 /* phi 0..5, mu 6..11 */
+
+struct ch {
+  const mesh *m;
+  asm_system *sys;
+  lin_lu *lu;
+  double *b, *x;
+  double t_assemble;
+};
+
+double ch_W(double p) { return p * p * (1 - p) * (1 - p); }
+double ch_dW(double p) { return 2 * p * (1 - p) * (1 - 2 * p); }
+double ch_d2W(double p) { return 2 * (1 - 6 * p + 6 * p * p); }
+
+void ch_params_default(ch_params *P)
+{
+  memset(P, 0, sizeof *P);
+  P->M = 1e-3;
+  P->eps = 0.02;
+  P->beta = 0.01;
+  P->dt = 0.01;
+  P->planar_mu = 1;
+  P->wall_dirichlet = 1;
+}
+
+int ch_create(const mesh *m, lin_ordering ord, ch **out)
+{
+  int st = PF_OK;
+  ch *c = NULL;
+  const fe_order order[2] = {FE_P2, FE_P2};
+  *out = NULL;
+  PF_CALLOC(c, 1);
+  c->m = m;
+  PF_TRY(asm_create(m, 2, order, NULL, &c->sys));
+  PF_TRY(lin_lu_create(ord, &c->lu));
+  PF_ALLOC(c->b, c->sys->n);
+  PF_ALLOC(c->x, c->sys->n);
+  *out = c;
+  c = NULL;
+done:
+  ch_destroy(&c);
+  return st;
+}
+
+void ch_destroy(ch **c)
+{
+  if (!c || !*c) return;
+  asm_destroy(&(*c)->sys);
+  lin_lu_destroy(&(*c)->lu);
+  free((*c)->b);
+  free((*c)->x);
+  free(*c);
+  *c = NULL;
+}
+
+static void element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
+                    double corr, double *K, double *F)
+{
+  memset(K, 0, sizeof(double) * NL * NL);
+  memset(F, 0, sizeof(double) * NL);
+  for (int q = 0; q < E->nq; q++) {
+    double w = E->w[q], wm = P->planar_mu ? E->wp[q] : E->w[q];
+    double pq = fe_eval(E, FE_P2, po, q), g[2], v[2] = {0, 0}, f[2] = {0, 0};
+    fe_eval_grad(E, FE_P2, po, q, g);
+    if (vz) v[0] = fe_eval(E, FE_P2, vz, q), v[1] = fe_eval(E, FE_P2, vr, q);
+    if (P->source) P->source(E->x[q], f, P->source_ctx);
+    double d2 = ch_d2W(pq), rhs_phi = pq / P->dt + corr * hypot(g[0], g[1]) + f[0];
+    double rhs_mu = (ch_dW(pq) - d2 * pq) / P->eps + f[1];
+    for (int i = 0; i < 6; i++) {
+      const double *gi = E->dp2[q][i];
+      double vi = E->p2[q][i];
+      for (int j = 0; j < 6; j++) {
+        const double *gj = E->dp2[q][j];
+        double vj = E->p2[q][j], gg = gi[0] * gj[0] + gi[1] * gj[1];
+        K[i * NL + j] += wm * (vj / P->dt + v[0] * gj[0] + v[1] * gj[1]) * vi;
+        K[i * NL + 6 + j] += wm * P->M * gg;
+        K[(6 + i) * NL + 6 + j] += w * vj * vi;
+        K[(6 + i) * NL + j] -= w * (P->eps * gg + d2 * vj * vi / P->eps);
+      }
+      F[i] += wm * rhs_phi * vi;
+      F[6 + i] += w * rhs_mu * vi;
+    }
+  }
+}
+
+int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, const double *vr, double *phi,
+            double *mu)
+{
+  int st = PF_OK;
+  const mesh *m = c->m;
+  const fe_quad *q = fe_quad_degree(6);
+  int n2 = fe_ndof(m, FE_P2), d[6], g[NL], *idx = NULL, nd = 0;
+  double K[NL * NL], F[NL], po[6], lz[6], lr[6], *val = NULL;
+  char *mark = NULL;
+  fe_elem E;
+  double t0 = pf_time(), corr = P->beta / P->dt * (P->V0 - P->V);
+  PF_CHECK(P->dt > 0 && P->eps > 0 && P->M >= 0, PF_ERR_ARG, "ch_step: dt = %g, eps = %g, M = %g", P->dt, P->eps, P->M);
+  asm_zero(c->sys);
+  memset(c->b, 0, sizeof(double) * (size_t)c->sys->n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) {
+      po[i] = phi_old[d[i]];
+      if (vz) lz[i] = vz[d[i]], lr[i] = vr[d[i]];
+    }
+    element(P, &E, po, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
+    asm_add(c->sys, t, K);
+    asm_local_dofs(c->sys, t, g);
+    for (int i = 0; i < NL; i++) c->b[g[i]] += F[i];
+  }
+  if (P->wall_dirichlet) {
+    PF_CALLOC(mark, n2);
+    for (int e = 0; e < m->ne; e++)
+      if (m->elabel[e] == MESH_WALL) mark[m->ev[2 * e]] = mark[m->ev[2 * e + 1]] = mark[m->nv + e] = 1;
+    PF_ALLOC(idx, n2);
+    PF_ALLOC(val, n2);
+    for (int i = 0; i < n2; i++)
+      if (mark[i]) idx[nd] = i, val[nd++] = P->wall_value;
+    PF_TRY(asm_dirichlet(c->sys, nd, idx, val, c->b));
+  }
+  c->t_assemble = pf_time() - t0;
+  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
+  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
+  for (int i = 0; i < 2 * n2; i++)
+    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "ch_step: non-finite solution at unknown %d", i);
+  memcpy(phi, c->x, sizeof(double) * (size_t)n2);
+  memcpy(mu, c->x + n2, sizeof(double) * (size_t)n2);
+done:
+  free(mark);
+  free(idx);
+  free(val);
+  return st;
+}
+
+const lin_stats *ch_lin_stats(const ch *c) { return lin_lu_stats(c->lu); }
+double ch_assemble_seconds(const ch *c) { return c->t_assemble; }

@@ -1,0 +1,56 @@
+/* cahn_hilliard: one linear semi-implicit step of the convective Cahn-Hilliard equation
+ * (paper eq. CH-1, CH-2 and appendix "Time Discretization"):
+ *
+ *   (phi^n - phi^{n-1}) / dt + v . grad phi^n - div(M grad mu^n) = (beta / dt) |grad phi^{n-1}| (V0 - V) + f_phi,
+ *   mu^n = -eps Lap_axi phi^n + (W'(phi^{n-1}) + W''(phi^{n-1}) (phi^n - phi^{n-1})) / eps + f_mu,
+ *   W = phi^2 (1 - phi)^2,
+ * with v the advecting velocity (the extended velocity v^{n-1}, or u when the extension is off),
+ * V the sharp volume of phi^{n-1} and V0 the target volume (the explicit volume correction).
+ * Lap_axi is the axisymmetric (3D) Laplacian, so mu carries the 3D curvature.
+ *
+ * Weak form, P2 x P2, tested with psi (phi row) and chi (mu row):
+ *   int [(phi / dt) psi + (v . grad phi) psi + M grad mu . grad psi] dm
+ *       = int [phi^{n-1} / dt + (beta / dt) |grad phi^{n-1}| (V0 - V) + f_phi] psi dm,
+ *   int [mu chi - eps grad phi . grad chi - W''(phi^{n-1}) phi chi / eps] rho
+ *       = int [(W'(phi^{n-1}) - W''(phi^{n-1}) phi^{n-1}) / eps + f_mu] chi rho,
+ * where dm = rho dA for the axisymmetric div(M grad mu) and dm = dA for the planar one (the
+ * paper's choice, MODEL.md): the phi equation is then the pointwise equation
+ * phi_t + v . grad phi = M (d_zz + d_rr) mu tested in the plane, so the planar operator is
+ * symmetric and conserves int phi dA.
+ * Boundary conditions: no flux of mu and n . grad phi = 0 (natural) on every boundary; with
+ * wall_dirichlet, phi = wall_value on the wall (no adhesion, phi = 0), replacing the phi rows.
+ */
+#ifndef PF_CAHN_HILLIARD_H
+#define PF_CAHN_HILLIARD_H
+
+#include "asm.h"
+#include "lin.h"
+
+typedef struct {
+  double M, eps, beta, dt;
+  int planar_mu;       /* 1: planar div(M grad mu) (paper), 0: axisymmetric */
+  double V0, V;        /* target and current sharp volume (volume correction) */
+  int wall_dirichlet;  /* impose phi = wall_value on the wall */
+  double wall_value;
+  /* manufactured sources f_phi, f_mu at (z, rho) (may be NULL) */
+  void (*source)(const double *x, double *f, void *ctx);
+  void *source_ctx;
+} ch_params;
+
+typedef struct ch ch;
+
+void ch_params_default(ch_params *P);
+int ch_create(const mesh *m, lin_ordering ord, ch **out);
+void ch_destroy(ch **c);
+/* One step from phi_old with advecting velocity (vz, vr) (both NULL: none). */
+int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, const double *vr, double *phi,
+            double *mu);
+const lin_stats *ch_lin_stats(const ch *c);
+double ch_assemble_seconds(const ch *c);
+
+/* Double well and its derivatives. */
+double ch_W(double phi);
+double ch_dW(double phi);
+double ch_d2W(double phi);
+
+#endif

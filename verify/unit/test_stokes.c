@@ -1,0 +1,163 @@
+/* stokes: smoke tests.  Poiseuille flow in a straight channel of radius R driven by the end
+ * pressures (both ends PARALLEL), eta = 1:
+ *     u_z = G (R^2 - rho^2) / 4,  u_rho = 0,  p = p_l - G (z - z0),  G = (p_l - p_r) / L,
+ * lies in Taylor-Hood P2/P1, so the discrete solution equals it at the nodes to round-off. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "stokes.h"
+#include "unit.h"
+
+typedef struct {
+  mesh *m;
+  stokes *S;
+  stokes_params P;
+  int n2;
+  double *uz, *ur, *p;
+} flow;
+
+static void flow_setup(flow *F, double z0, double z1, double R, double pl, double pr)
+{
+  F->m = unit_channel(z0, z1, R, 0, 4, 2);
+  ck_assert_int_eq(stokes_create(F->m, LIN_ORDER_DEFAULT, &F->S), PF_OK);
+  stokes_params_default(&F->P);
+  F->P.bc[MESH_LEFT] = (stokes_bc){STOKES_BC_PARALLEL, pl, NULL, NULL};
+  F->P.bc[MESH_RIGHT] = (stokes_bc){STOKES_BC_PARALLEL, pr, NULL, NULL};
+  F->n2 = fe_ndof(F->m, FE_P2);
+  F->uz = malloc(sizeof(double) * F->n2);
+  F->ur = malloc(sizeof(double) * F->n2);
+  F->p = malloc(sizeof(double) * F->m->nv);
+  ck_assert(F->uz && F->ur && F->p);
+}
+
+static void flow_solve(flow *F)
+{
+  int st = stokes_assemble(F->S, &F->P, NULL);
+  ck_assert_msg(st == PF_OK, "stokes_assemble: %s", pf_error_message());
+  st = stokes_solve(F->S, F->uz, F->ur, F->p);
+  ck_assert_msg(st == PF_OK, "stokes_solve: %s", pf_error_message());
+}
+
+static void flow_teardown(flow *F)
+{
+  stokes_destroy(&F->S);
+  ck_assert_ptr_null(F->S);
+  mesh_destroy(&F->m);
+  free(F->uz), free(F->ur), free(F->p);
+}
+
+START_TEST(test_stokes_sizes)
+{
+  flow F;
+  flow_setup(&F, 0, 1, 1, 1, 0);
+  ck_assert_int_eq(stokes_ndof(F.S), 2 * F.n2 + F.m->nv);
+  ck_assert_int_eq(stokes_system(F.S)->n, stokes_ndof(F.S));
+  ck_assert_ptr_nonnull(stokes_rhs(F.S));
+  flow_teardown(&F);
+}
+END_TEST
+
+START_TEST(test_stokes_poiseuille)
+{
+  const double z0 = -1, z1 = 1.5, R = 0.7, pl = 1, pr = 0, G = (pl - pr) / (z1 - z0), umax = G * R * R / 4;
+  flow F;
+  flow_setup(&F, z0, z1, R, pl, pr);
+  flow_solve(&F);
+  for (int i = 0; i < F.n2; i++) {
+    double x[2];
+    fe_dof_coord(F.m, FE_P2, i, x);
+    double ue = G / 4 * (R * R - x[1] * x[1]);
+    ck_assert_msg(fabs(F.uz[i] - ue) < 1e-10 * umax, "u_z at (%g, %g) = %.15g, exact %.15g", x[0], x[1], F.uz[i], ue);
+    ck_assert_msg(fabs(F.ur[i]) < 1e-10 * umax, "u_rho at (%g, %g) = %g", x[0], x[1], F.ur[i]);
+  }
+  for (int v = 0; v < F.m->nv; v++) {
+    double pe = pl - G * (F.m->x[2 * v] - z0);
+    ck_assert_msg(fabs(F.p[v] - pe) < 1e-10, "p at vertex %d (z = %g) = %.15g, exact %.15g", v, F.m->x[2 * v], F.p[v],
+                  pe);
+  }
+  double div, grad;
+  stokes_div_norm(F.m, F.uz, F.ur, &div, &grad);
+  ck_assert_msg(grad > 0 && div < 1e-10 * grad, "||div u|| = %g, ||grad u|| = %g", div, grad);
+  flow_teardown(&F);
+}
+END_TEST
+
+/* A second assemble + solve on the same mesh reuses the symbolic factorisation (no symbolic
+ * time in the last solve) and reproduces the first result bit for bit. */
+START_TEST(test_stokes_reuse)
+{
+  flow F;
+  flow_setup(&F, 0, 2, 1, 1, 0);
+  flow_solve(&F);
+  ck_assert_msg(stokes_timings(F.S)->symbolic > 0, "first solve: symbolic time %g", stokes_timings(F.S)->symbolic);
+  double *uz = malloc(sizeof(double) * F.n2), *ur = malloc(sizeof(double) * F.n2), *p = malloc(sizeof(double) * F.m->nv);
+  ck_assert(uz && ur && p);
+  memcpy(uz, F.uz, sizeof(double) * F.n2);
+  memcpy(ur, F.ur, sizeof(double) * F.n2);
+  memcpy(p, F.p, sizeof(double) * F.m->nv);
+  flow_solve(&F);
+  ck_assert_msg(stokes_timings(F.S)->symbolic == 0, "second solve redid the analysis (%g s)",
+                stokes_timings(F.S)->symbolic);
+  ck_assert(memcmp(uz, F.uz, sizeof(double) * F.n2) == 0);
+  ck_assert(memcmp(ur, F.ur, sizeof(double) * F.n2) == 0);
+  ck_assert(memcmp(p, F.p, sizeof(double) * F.m->nv) == 0);
+  /* a new pressure drop on the same factorisation pattern scales the flow */
+  F.P.bc[MESH_LEFT].value = 3;
+  flow_solve(&F);
+  ck_assert_msg(stokes_timings(F.S)->symbolic == 0, "new values redid the analysis");
+  for (int i = 0; i < F.n2; i++) ck_assert(fabs(F.uz[i] - 3 * uz[i]) < 1e-12);
+  free(uz), free(ur), free(p);
+  flow_teardown(&F);
+}
+END_TEST
+
+/* The viscous block is the axisymmetric energy a(u, u) = int 2 eta D(u):D(u) rho, hoop entry
+ * included.  On [0, L] x [0, R] with eta = 1: u = (z, 0): D:D = 1, a = L R^2;  u = (rho, 0):
+ * D:D = 1/2, a = L R^2 / 2;  u = (0, rho): D:D = 1 + 1 (hoop u_rho / rho = 1), a = 2 L R^2;
+ * u = (rho, z rho) (the u_z-u_rho coupling blocks): D_rhorho = z, D_zrho = (1 + rho) / 2, hoop z,
+ * 2 D:D = 4 z^2 + (1 + rho)^2, a = 2/3 L^3 R^2 + L (R^2 / 2 + 2 R^3 / 3 + R^4 / 4).
+ * All boundaries NONE: no velocity dof is eliminated (only the pinned pressure), p = 0 here. */
+static double u_of_z(const double *x, void *ctx) { (void)ctx; return x[0]; }
+static double u_of_rho(const double *x, void *ctx) { (void)ctx; return x[1]; }
+static double u_of_zrho(const double *x, void *ctx) { (void)ctx; return x[0] * x[1]; }
+
+START_TEST(test_stokes_energy)
+{
+  const double L = 1.5, R = 0.8;
+  flow F;
+  flow_setup(&F, 0, L, R, 0, 0);
+  for (int l = 0; l < MESH_NLABEL; l++) F.P.bc[l].type = STOKES_BC_NONE;
+  ck_assert_int_eq(stokes_assemble(F.S, &F.P, NULL), PF_OK);
+  int n = stokes_ndof(F.S);
+  double *x = calloc((size_t)n, sizeof(double)), *y = malloc(sizeof(double) * n);
+  ck_assert(x && y);
+  const struct { double (*fz)(const double *, void *), (*fr)(const double *, void *); double a; } cases[4] = {
+      {u_of_z, NULL, L * R * R}, {u_of_rho, NULL, L * R * R / 2}, {NULL, u_of_rho, 2 * L * R * R},
+      {u_of_rho, u_of_zrho, 2.0 / 3 * L * L * L * R * R + L * (R * R / 2 + 2 * R * R * R / 3 + R * R * R * R / 4)}};
+  for (int k = 0; k < 4; k++) {
+    memset(x, 0, sizeof(double) * n);
+    if (cases[k].fz) fe_interpolate(F.m, FE_P2, cases[k].fz, NULL, x);
+    if (cases[k].fr) fe_interpolate(F.m, FE_P2, cases[k].fr, NULL, x + F.n2);
+    sp_matvec(stokes_system(F.S)->A, x, y);
+    double a = 0;
+    for (int i = 0; i < 2 * F.n2; i++) a += x[i] * y[i];
+    ck_assert_msg(unit_relerr(a, cases[k].a) < 1e-12, "case %d: a(u, u) = %.15g, expected %.15g", k, a, cases[k].a);
+  }
+  free(x), free(y);
+  flow_teardown(&F);
+}
+END_TEST
+
+Suite *suite_stokes(void)
+{
+  Suite *s = suite_create("stokes");
+  TCase *tc = tcase_create("smoke");
+  tcase_set_timeout(tc, UNIT_TIMEOUT);
+  tcase_add_test(tc, test_stokes_sizes);
+  tcase_add_test(tc, test_stokes_poiseuille);
+  tcase_add_test(tc, test_stokes_reuse);
+  tcase_add_test(tc, test_stokes_energy);
+  suite_add_tcase(s, tc);
+  return s;
+}

@@ -1,0 +1,86 @@
+/* Helpers shared by the unit tests: random numbers, a dense reference solver, CSC from dense,
+ * and channel meshes. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "unit.h"
+
+double unit_rand(unsigned long long *state)
+{
+  *state = *state * 6364136223846793005ULL + 1442695040888963407ULL;
+  return (double)(*state >> 11) * (2.0 / 9007199254740992.0) - 1.0; /* top 53 bits */
+}
+
+int unit_dense_solve(int n, double *A, double *b)
+{
+  double scale = 0;
+  for (int i = 0; i < n * n; i++) scale = fmax(scale, fabs(A[i]));
+  for (int k = 0; k < n; k++) {
+    int p = k;
+    for (int i = k + 1; i < n; i++)
+      if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
+    if (!(fabs(A[p * n + k]) > 1e-13 * scale)) return -1;
+    if (p != k) {
+      for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
+      double t = b[k]; b[k] = b[p]; b[p] = t;
+    }
+    for (int i = k + 1; i < n; i++) {
+      double l = A[i * n + k] / A[k * n + k];
+      for (int j = k; j < n; j++) A[i * n + j] -= l * A[k * n + j];
+      b[i] -= l * b[k];
+    }
+  }
+  for (int k = n - 1; k >= 0; k--) {
+    double s = b[k];
+    for (int j = k + 1; j < n; j++) s -= A[k * n + j] * b[j];
+    b[k] = s / A[k * n + k];
+  }
+  return 0;
+}
+
+sp_mat *unit_csc_from_dense(int n, const double *D)
+{
+  int nnz = 0;
+  sp_mat *A = NULL;
+  for (int i = 0; i < n * n; i++) nnz += D[i] != 0.0;
+  if (sp_create(n, nnz, &A) != PF_OK) return NULL;
+  for (int j = 0, p = 0; j < n; j++) {
+    A->Ap[j] = p;
+    for (int i = 0; i < n; i++)
+      if (D[i * n + j] != 0.0) { A->Ai[p] = i; A->Ax[p++] = D[i * n + j]; }
+    A->Ap[j + 1] = p;
+  }
+  return A;
+}
+
+double unit_maxdiff(int n, const double *a, const double *b)
+{
+  double d = 0;
+  for (int i = 0; i < n; i++) d = fmax(d, fabs(a[i] - b[i]));
+  return d;
+}
+
+double unit_relerr(double a, double b) { return b == 0 ? fabs(a - b) : fabs(a - b) / fabs(b); }
+
+mesh *unit_channel(double z0, double z1, double R, double slant_deg, int nz, int nr)
+{
+  mesh_channel geo = {z0, z1, R, slant_deg};
+  mesh *m = NULL;
+  int st = mesh_create_channel(&geo, nz, nr, &m);
+  ck_assert_msg(st == PF_OK && m, "mesh_create_channel(%d x %d) failed with status %d", nz, nr, st);
+  return m;
+}
+
+void unit_perturb_interior(mesh *m, double hz, double hr, double frac)
+{
+  char *onb = calloc((size_t)m->nv, 1);
+  ck_assert_ptr_nonnull(onb);
+  for (int e = 0; e < m->ne; e++)
+    if (m->elabel[e] != MESH_INTERIOR) onb[m->ev[2 * e]] = onb[m->ev[2 * e + 1]] = 1;
+  for (int v = 0; v < m->nv; v++)
+    if (!onb[v]) {
+      m->x[2 * v] += frac * hz * sin(3.1 * v + 0.3);
+      m->x[2 * v + 1] += frac * hr * cos(1.7 * v + 0.1);
+    }
+  free(onb);
+}
