@@ -2,10 +2,11 @@
 # Install the Debian packages pfcell needs that this machine lacks.  Idempotent:
 # packages already present are skipped and apt is not touched when nothing is missing.
 set -euo pipefail
+# libopenblas0-pthread becomes the system BLAS (update-alternatives, higher priority than the
+# reference BLAS): UMFPACK's dense kernels run 2-2.6 times faster with it (make bench,
+# reports/bench/stokes_summary.dat), so it is the documented default.
 pkgs=(build-essential cmake pkg-config libsuitesparse-dev libhdf5-dev libgsl-dev
-      check libsubunit-dev libinih-dev gnuplot-nox)
-# Optional for `make bench` (OpenBLAS against the reference BLAS): libopenblas0-pthread.
-if [ "${PFCELL_BENCH_DEPS:-0}" = 1 ]; then pkgs+=(libopenblas0-pthread); fi
+      check libsubunit-dev libinih-dev gnuplot-nox libopenblas0-pthread)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -8,11 +8,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "pf_util.h"
 
 #define H5_NONE ((hid_t)-1)
-#define IO_H5_VERSION 1
+/* Layout version (docs/hdf5_layout.md): 1 = step groups in name order; 2 = step groups track
+ * link creation order, so the fields can be listed in the order they were written. */
+#define IO_H5_VERSION 2
 #define IO_H5_MAXSTEP 1000000 /* group names step_NNNNNN */
 
 /* What the XDMF file needs to describe one step already in the HDF5 file. */
@@ -26,6 +29,7 @@ struct io_h5 {
   char *h5path, *xdmfpath, *tmppath;
   char *xbase; /* base name of h5path, XML-escaped: how the XDMF refers to the HDF5 file */
   hid_t file;
+  hid_t gcpl; /* step groups: link creation order tracked and indexed (layout version 2) */
   int nstep, cap;
   io_step *steps; /* [cap], the first nstep are on disk */
 };
@@ -118,15 +122,43 @@ static int write_attr_int(hid_t loc, const char *where, const char *obj, const c
   return write_attr(loc, where, obj, name, H5T_STD_I32LE, H5T_NATIVE_INT, &v);
 }
 
-static int read_attr_double(hid_t f, const char *path, const char *obj, const char *name, double *v)
+/* Scalar attribute `name` of object obj (an absolute path in f) as memory type mt. */
+static int read_attr(hid_t f, const char *path, const char *obj, const char *name, hid_t mt, void *v)
 {
   int st = PF_OK;
   hid_t a = H5_NONE;
   H5_TRY(a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT), "io_h5: cannot open attribute %s:%s %s",
          path, obj, name);
-  H5_TRY(H5Aread(a, H5T_NATIVE_DOUBLE, v), "io_h5: cannot read attribute %s:%s %s", path, obj, name);
+  H5_TRY(H5Aread(a, mt, v), "io_h5: cannot read attribute %s:%s %s", path, obj, name);
 done:
   if (a >= 0) H5Aclose(a);
+  return st;
+}
+
+static int read_attr_double(hid_t f, const char *path, const char *obj, const char *name, double *v)
+{
+  return read_attr(f, path, obj, name, H5T_NATIVE_DOUBLE, v);
+}
+
+/* Open dataset dset (an absolute path in f, rank 1 or 2) as *d, to be closed by the caller
+ * (also on failure), and get its shape *rows x *cols (*cols = 1 for rank 1). */
+static int open_dset(hid_t f, const char *path, const char *dset, hid_t *d, int *rows, int *cols)
+{
+  int st = PF_OK, nd = 0;
+  hsize_t dims[2] = {0, 1};
+  hid_t s = H5_NONE;
+  H5_TRY(*d = H5Dopen2(f, dset, H5P_DEFAULT), "io_h5: cannot open dataset %s:%s", path, dset);
+  H5_TRY(s = H5Dget_space(*d), "io_h5: cannot get the dataspace of %s:%s", path, dset);
+  H5_TRY(nd = H5Sget_simple_extent_ndims(s), "io_h5: cannot get the rank of %s:%s", path, dset);
+  PF_CHECK(nd == 1 || nd == 2, PF_ERR_IO, "io_h5: dataset %s:%s has rank %d, expected 1 or 2", path, dset, nd);
+  H5_TRY(H5Sget_simple_extent_dims(s, dims, NULL), "io_h5: cannot get the shape of %s:%s", path, dset);
+  PF_CHECK(dims[1] > 0 && dims[0] <= (hsize_t)INT_MAX / dims[1], PF_ERR_IO,
+           "io_h5: dataset %s:%s is too large (%llu x %llu)", path, dset, (unsigned long long)dims[0],
+           (unsigned long long)dims[1]);
+  *rows = (int)dims[0];
+  *cols = (int)dims[1];
+done:
+  if (s >= 0) H5Sclose(s);
   return st;
 }
 
@@ -134,29 +166,20 @@ done:
  * (*cols = 1 for rank 1) in *out, allocated here. */
 static int read_dset(hid_t f, const char *path, const char *dset, hid_t mt, int *rows, int *cols, void **out)
 {
-  int st = PF_OK, nd = 0;
-  hsize_t dims[2] = {0, 1};
-  hid_t d = H5_NONE, s = H5_NONE;
+  int st = PF_OK, r = 0, c = 0;
+  hid_t d = H5_NONE;
   void *buf = NULL;
   *out = NULL;
-  H5_TRY(d = H5Dopen2(f, dset, H5P_DEFAULT), "io_h5: cannot open dataset %s:%s", path, dset);
-  H5_TRY(s = H5Dget_space(d), "io_h5: cannot get the dataspace of %s:%s", path, dset);
-  H5_TRY(nd = H5Sget_simple_extent_ndims(s), "io_h5: cannot get the rank of %s:%s", path, dset);
-  PF_CHECK(nd == 1 || nd == 2, PF_ERR_IO, "io_h5: dataset %s:%s has rank %d, expected 1 or 2", path, dset, nd);
-  H5_TRY(H5Sget_simple_extent_dims(s, dims, NULL), "io_h5: cannot get the shape of %s:%s", path, dset);
-  PF_CHECK(dims[1] > 0 && dims[0] <= (hsize_t)INT_MAX / dims[1], PF_ERR_IO,
-           "io_h5: dataset %s:%s is too large (%llu x %llu)", path, dset, (unsigned long long)dims[0],
-           (unsigned long long)dims[1]);
-  size_t bytes = (size_t)(dims[0] * dims[1]) * H5Tget_size(mt);
+  PF_TRY(open_dset(f, path, dset, &d, &r, &c));
+  size_t bytes = (size_t)r * (size_t)c * H5Tget_size(mt);
   PF_CHECK((buf = pf_malloc(bytes)) != NULL, PF_ERR_MEM, "out of memory allocating %zu bytes", bytes);
   H5_TRY(H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf), "io_h5: cannot read dataset %s:%s", path, dset);
-  *rows = (int)dims[0];
-  *cols = (int)dims[1];
+  *rows = r;
+  *cols = c;
   *out = buf;
   buf = NULL;
 done:
   free(buf);
-  if (s >= 0) H5Sclose(s);
   if (d >= 0) H5Dclose(d);
   return st;
 }
@@ -181,6 +204,22 @@ static int open_ro(const char *path, hid_t *f)
 {
   int st = PF_OK;
   H5_TRY(*f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT), "io_h5: cannot open %s", path);
+done:
+  return st;
+}
+
+/* The number of consecutive groups step_000000, step_000001, ... in f. */
+static int count_steps(hid_t f, const char *path, int *nstep)
+{
+  int st = PF_OK, k = 0;
+  htri_t e = 0;
+  char gname[32];
+  for (; k < IO_H5_MAXSTEP; k++) {
+    snprintf(gname, sizeof gname, "step_%06d", k);
+    H5_TRY(e = H5Lexists(f, gname, H5P_DEFAULT), "io_h5: cannot look up %s:/%s", path, gname);
+    if (!e) break;
+  }
+  *nstep = k;
 done:
   return st;
 }
@@ -289,6 +328,33 @@ done:
 
 /* ---- writer ---- */
 
+/* A writer for h5path and xdmfpath without an open file (fn names the caller in messages). */
+static int writer_new(const char *fn, const char *h5path, const char *xdmfpath, io_h5 **out)
+{
+  int st = PF_OK;
+  io_h5 *w = NULL;
+  PF_CHECK(h5path && xdmfpath && h5path[dir_len(h5path)] && xdmfpath[dir_len(xdmfpath)], PF_ERR_ARG,
+           "%s: missing file name (h5 \"%s\", xdmf \"%s\")", fn, h5path ? h5path : "(null)",
+           xdmfpath ? xdmfpath : "(null)");
+  PF_CHECK(dir_len(h5path) == dir_len(xdmfpath) && strncmp(h5path, xdmfpath, dir_len(h5path)) == 0, PF_ERR_ARG,
+           "%s: %s and %s must be in the same directory (the XDMF file names the HDF5 file without "
+           "directories)", fn, h5path, xdmfpath);
+  PF_CALLOC(w, 1);
+  w->file = w->gcpl = H5_NONE;
+  PF_TRY(str_cat(h5path, "", &w->h5path));
+  PF_TRY(str_cat(xdmfpath, "", &w->xdmfpath));
+  PF_TRY(str_cat(xdmfpath, ".tmp", &w->tmppath));
+  PF_TRY(xml_escape(h5path + dir_len(h5path), &w->xbase));
+  H5_TRY(w->gcpl = H5Pcreate(H5P_GROUP_CREATE), "io_h5: cannot create a group property list for %s", h5path);
+  H5_TRY(H5Pset_link_creation_order(w->gcpl, H5P_CRT_ORDER_TRACKED | H5P_CRT_ORDER_INDEXED),
+         "io_h5: cannot set link creation order for %s", h5path);
+  *out = w;
+  w = NULL;
+done:
+  io_h5_close(&w);
+  return st;
+}
+
 int io_h5_create(const char *h5path, const char *xdmfpath, io_h5 **out)
 {
   int st = PF_OK;
@@ -296,18 +362,7 @@ int io_h5_create(const char *h5path, const char *xdmfpath, io_h5 **out)
   h5_quiet q = quiet_begin();
   PF_CHECK(out, PF_ERR_ARG, "io_h5_create: out is NULL");
   *out = NULL;
-  PF_CHECK(h5path && xdmfpath && h5path[dir_len(h5path)] && xdmfpath[dir_len(xdmfpath)], PF_ERR_ARG,
-           "io_h5_create: missing file name (h5 \"%s\", xdmf \"%s\")", h5path ? h5path : "(null)",
-           xdmfpath ? xdmfpath : "(null)");
-  PF_CHECK(dir_len(h5path) == dir_len(xdmfpath) && strncmp(h5path, xdmfpath, dir_len(h5path)) == 0, PF_ERR_ARG,
-           "io_h5_create: %s and %s must be in the same directory (the XDMF file names the HDF5 file "
-           "without directories)", h5path, xdmfpath);
-  PF_CALLOC(w, 1);
-  w->file = H5_NONE;
-  PF_TRY(str_cat(h5path, "", &w->h5path));
-  PF_TRY(str_cat(xdmfpath, "", &w->xdmfpath));
-  PF_TRY(str_cat(xdmfpath, ".tmp", &w->tmppath));
-  PF_TRY(xml_escape(h5path + dir_len(h5path), &w->xbase));
+  PF_TRY(writer_new("io_h5_create", h5path, xdmfpath, &w));
   H5_TRY(w->file = H5Fcreate(h5path, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "io_h5: cannot create %s", h5path);
   PF_TRY(write_attr_int(w->file, h5path, ".", "io_h5_version", IO_H5_VERSION));
   H5_TRY(H5Fflush(w->file, H5F_SCOPE_LOCAL), "io_h5: cannot flush %s", h5path);
@@ -344,8 +399,8 @@ done:
   return st;
 }
 
-/* Make room for record w->nstep and fill in its field names (committed by w->nstep++). */
-static int reserve_step(io_h5 *w, int nfield, const char *const *names)
+/* Make room for record w->nstep. */
+static int grow_steps(io_h5 *w)
 {
   int st = PF_OK;
   io_step *grown = NULL;
@@ -357,6 +412,15 @@ static int reserve_step(io_h5 *w, int nfield, const char *const *names)
     w->steps = grown;
     w->cap = cap;
   }
+done:
+  return st;
+}
+
+/* Make room for record w->nstep and fill in its field names (committed by w->nstep++). */
+static int reserve_step(io_h5 *w, int nfield, const char *const *names)
+{
+  int st = PF_OK;
+  PF_TRY(grow_steps(w));
   io_step *s = w->steps + w->nstep;
   s->nfield = 0;
   PF_ALLOC(s->names, nfield);
@@ -424,7 +488,7 @@ int io_h5_write_step(io_h5 *w, double time, const mesh *m, int nfield, const cha
   PF_TRY(reserve_step(w, nfield, names));
   reserved = 1;
   p2_geometry(m, nodes, tri6);
-  H5_TRY(g = H5Gcreate2(w->file, gname, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "io_h5: cannot create group %s",
+  H5_TRY(g = H5Gcreate2(w->file, gname, H5P_DEFAULT, w->gcpl, H5P_DEFAULT), "io_h5: cannot create group %s",
          where);
   PF_TRY(write_step_mesh(g, where, time, m, nodes, tri6));
   for (int f = 0; f < nfield; f++) {
@@ -466,6 +530,7 @@ int io_h5_close(io_h5 **w)
   io_h5 *p = *w;
   if (p->file >= 0 && H5Fclose(p->file) < 0)
     st = h5_error(__FILE__, __LINE__, "io_h5: cannot close %s", p->h5path);
+  if (p->gcpl >= 0) H5Pclose(p->gcpl);
   for (int k = 0; k < p->nstep; k++) free(p->steps[k].names);
   free(p->steps);
   free(p->h5path);
@@ -478,23 +543,141 @@ int io_h5_close(io_h5 **w)
   return st;
 }
 
+/* ---- restart: reopen a series for appending ---- */
+
+/* The layout version of the open file f: its root attribute io_h5_version, 1 .. IO_H5_VERSION. */
+static int read_version(hid_t f, const char *path, int *version)
+{
+  int st = PF_OK;
+  htri_t e = 0;
+  H5_TRY(e = H5Aexists(f, "io_h5_version"), "io_h5: cannot look up attribute %s:/ io_h5_version", path);
+  PF_CHECK(e > 0, PF_ERR_IO, "io_h5: %s is not an io_h5 file (no root attribute io_h5_version)", path);
+  PF_TRY(read_attr(f, path, "/", "io_h5_version", H5T_NATIVE_INT, version));
+  PF_CHECK(*version >= 1 && *version <= IO_H5_VERSION, PF_ERR_IO,
+           "io_h5: %s has layout version %d; this build reads versions 1 to %d", path, *version, IO_H5_VERSION);
+done:
+  return st;
+}
+
+/* Link j (in order idx) of step group g, at gpath in f: if it is a field (a dataset with an
+ * `order` attribute), append its name to s->names, checking that it has s->n2 values. */
+static int read_field_name(hid_t f, const char *path, hid_t g, const char *gpath, H5_index_t idx, hsize_t j,
+                           io_step *s)
+{
+  int st = PF_OK, n = 0, c = 0;
+  char name[IO_H5_NAME_MAX], dset[128];
+  htri_t field = 0;
+  ssize_t len = 0;
+  hid_t o = H5_NONE, d = H5_NONE;
+  H5_TRY(o = H5Oopen_by_idx(g, ".", idx, H5_ITER_INC, j, H5P_DEFAULT), "io_h5: cannot open link %llu of %s:%s",
+         (unsigned long long)j, path, gpath);
+  H5_TRY(field = H5Aexists(o, "order"), "io_h5: cannot look up attributes in %s:%s", path, gpath);
+  if (!field || H5Iget_type(o) != H5I_DATASET) goto done;
+  H5_TRY(len = H5Lget_name_by_idx(g, ".", idx, H5_ITER_INC, j, name, sizeof name, H5P_DEFAULT),
+         "io_h5: cannot get the name of link %llu of %s:%s", (unsigned long long)j, path, gpath);
+  PF_CHECK(len < IO_H5_NAME_MAX && valid_name(name), PF_ERR_IO, "io_h5: %s:%s: bad field name \"%s%s\"", path,
+           gpath, name, len < IO_H5_NAME_MAX ? "" : "...");
+  snprintf(dset, sizeof dset, "%s/%s", gpath, name);
+  PF_TRY(open_dset(f, path, dset, &d, &n, &c));
+  PF_CHECK(n == s->n2 && c == 1, PF_ERR_IO, "io_h5: %s:%s has %d x %d values, expected %d (the nodes)", path,
+           dset, n, c, s->n2);
+  snprintf(s->names[s->nfield++], IO_H5_NAME_MAX, "%s", name);
+done:
+  if (d >= 0) H5Dclose(d);
+  if (o >= 0) H5Oclose(o);
+  return st;
+}
+
+/* The XDMF record of step k of f: time, nt and n2 (the rows of tri6 and nodes) and the field
+ * names, in creation order where the group tracks it (layout 2), else in name order (layout 1). */
+static int read_step(hid_t f, const char *path, int k, io_step *s)
+{
+  int st = PF_OK, c = 0;
+  unsigned crt = 0;
+  char g[32], dset[64];
+  H5G_info_t info;
+  hid_t grp = H5_NONE, gcpl = H5_NONE, d = H5_NONE;
+  snprintf(g, sizeof g, "/step_%06d", k);
+  PF_TRY(read_attr_double(f, path, g, "time", &s->time));
+  snprintf(dset, sizeof dset, "%s/tri6", g);
+  PF_TRY(open_dset(f, path, dset, &d, &s->nt, &c));
+  PF_CHECK(c == 6, PF_ERR_IO, "io_h5: %s:%s has %d columns, expected 6", path, dset, c);
+  H5Dclose(d);
+  d = H5_NONE;
+  snprintf(dset, sizeof dset, "%s/nodes", g);
+  PF_TRY(open_dset(f, path, dset, &d, &s->n2, &c));
+  PF_CHECK(c == 2, PF_ERR_IO, "io_h5: %s:%s has %d columns, expected 2", path, dset, c);
+  H5_TRY(grp = H5Gopen2(f, g, H5P_DEFAULT), "io_h5: cannot open group %s:%s", path, g);
+  H5_TRY(gcpl = H5Gget_create_plist(grp), "io_h5: cannot get the creation properties of %s:%s", path, g);
+  H5_TRY(H5Pget_link_creation_order(gcpl, &crt), "io_h5: cannot get the link order of %s:%s", path, g);
+  H5_TRY(H5Gget_info(grp, &info), "io_h5: cannot get the links of %s:%s", path, g);
+  PF_CHECK(info.nlinks <= INT_MAX, PF_ERR_IO, "io_h5: %s:%s has too many links", path, g);
+  PF_ALLOC(s->names, info.nlinks);
+  H5_index_t idx = crt & H5P_CRT_ORDER_TRACKED ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
+  for (hsize_t j = 0; j < info.nlinks; j++) PF_TRY(read_field_name(f, path, grp, g, idx, j, s));
+done:
+  if (d >= 0) H5Dclose(d);
+  if (gcpl >= 0) H5Pclose(gcpl);
+  if (grp >= 0) H5Gclose(grp);
+  return st;
+}
+
+/* Steps 0 .. k-1 stay, where step k is the first with time > t_keep; the records of the kept
+ * steps are read, the XDMF is rewritten for them, and only then are steps k, k+1, ... unlinked
+ * (last first, so the groups stay consecutive), so the XDMF never names a missing step and a
+ * failure before the XDMF is written leaves both files as they were. */
+int io_h5_open_append(const char *h5path, const char *xdmfpath, double t_keep, io_h5 **out)
+{
+  int st = PF_OK, version = 0, nold = 0;
+  char gname[32];
+  io_h5 *w = NULL;
+  h5_quiet q = quiet_begin();
+  PF_CHECK(out, PF_ERR_ARG, "io_h5_open_append: out is NULL");
+  *out = NULL;
+  PF_CHECK(!isnan(t_keep), PF_ERR_ARG, "io_h5_open_append: t_keep is NaN");
+  if (h5path && access(h5path, F_OK) != 0 && errno == ENOENT) {
+    PF_TRY(io_h5_create(h5path, xdmfpath, out));
+    goto done;
+  }
+  PF_TRY(writer_new("io_h5_open_append", h5path, xdmfpath, &w));
+  H5_TRY(w->file = H5Fopen(h5path, H5F_ACC_RDWR, H5P_DEFAULT), "io_h5: cannot open %s for appending", h5path);
+  PF_TRY(read_version(w->file, h5path, &version));
+  PF_TRY(count_steps(w->file, h5path, &nold));
+  for (int k = 0; k < nold; k++) {
+    double t = 0;
+    snprintf(gname, sizeof gname, "/step_%06d", k);
+    PF_TRY(read_attr_double(w->file, h5path, gname, "time", &t));
+    if (!(t <= t_keep)) break;
+    PF_TRY(grow_steps(w));
+    io_step *s = w->steps + w->nstep++; /* counted at once, so io_h5_close frees its names */
+    memset(s, 0, sizeof *s);
+    PF_TRY(read_step(w->file, h5path, k, s));
+  }
+  PF_TRY(write_xdmf(w));
+  for (int k = nold - 1; k >= w->nstep; k--) {
+    snprintf(gname, sizeof gname, "step_%06d", k);
+    H5_TRY(H5Ldelete(w->file, gname, H5P_DEFAULT), "io_h5: cannot delete %s:/%s", h5path, gname);
+  }
+  H5_TRY(H5Fflush(w->file, H5F_SCOPE_LOCAL), "io_h5: cannot flush %s", h5path);
+  *out = w;
+  w = NULL;
+done:
+  io_h5_close(&w);
+  quiet_end(q);
+  return st;
+}
+
 /* ---- readers ---- */
 
 int io_h5_nsteps(const char *h5path, int *nstep)
 {
-  int st = PF_OK, k = 0, e = 0;
-  char gname[32];
+  int st = PF_OK;
   hid_t f = H5_NONE;
   h5_quiet q = quiet_begin();
   PF_CHECK(h5path && nstep, PF_ERR_ARG, "io_h5_nsteps: NULL argument");
   *nstep = 0;
   PF_TRY(open_ro(h5path, &f));
-  for (;; k++) {
-    snprintf(gname, sizeof gname, "step_%06d", k);
-    H5_TRY(e = H5Lexists(f, gname, H5P_DEFAULT), "io_h5: cannot look up %s:/%s", h5path, gname);
-    if (!e) break;
-  }
-  *nstep = k;
+  PF_TRY(count_steps(f, h5path, nstep));
 done:
   if (f >= 0) H5Fclose(f);
   quiet_end(q);
@@ -571,6 +754,76 @@ done:
   if (f >= 0) H5Fclose(f);
   free(val);
   free(tri6);
+  quiet_end(q);
+  return st;
+}
+
+/* ---- other datasets (e.g. the solver state in a checkpoint file) ---- */
+
+/* Whether the HDF5 path p is a step group or lies inside one (p relative to the root). */
+static int in_step_group(const char *p)
+{
+  while (p[0] == '/' || (p[0] == '.' && p[1] == '/')) p += p[0] == '/' ? 1 : 2;
+  if (strncmp(p, "step_", 5) != 0) return 0;
+  for (int i = 5; i < 11; i++)
+    if (p[i] < '0' || p[i] > '9') return 0;
+  return p[11] == '\0' || p[11] == '/';
+}
+
+/* Whether the object at path p exists in f: each component in turn, since H5Lexists fails
+ * when an intermediate group is missing.  Returns 1, 0, or < 0 on an HDF5 error. */
+static htri_t path_exists(hid_t f, const char *p)
+{
+  char buf[1024];
+  htri_t e = 1;
+  snprintf(buf, sizeof buf, "%s", p);
+  for (char *c = buf + 1; e > 0 && *c; c++) {
+    if (*c != '/' || c[-1] == '/') continue;
+    *c = '\0';
+    e = H5Lexists(f, buf, H5P_DEFAULT);
+    *c = '/';
+  }
+  return e > 0 ? H5Lexists(f, buf, H5P_DEFAULT) : e;
+}
+
+int io_h5_write_array(const char *h5path, const char *dset, int rows, int cols, const double *data)
+{
+  int st = PF_OK;
+  htri_t e = 0;
+  hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
+  hid_t f = H5_NONE, o = H5_NONE, lcpl = H5_NONE, s = H5_NONE, d = H5_NONE;
+  h5_quiet q = quiet_begin();
+  PF_CHECK(h5path && dset && data, PF_ERR_ARG, "io_h5_write_array: NULL argument");
+  PF_CHECK(dset[0] && dset[strlen(dset) - 1] != '/' && strlen(dset) < 1024, PF_ERR_ARG,
+           "io_h5_write_array: %s: bad dataset name \"%.40s\"", h5path, dset);
+  PF_CHECK(rows >= 1 && cols >= 1 && rows <= INT_MAX / cols, PF_ERR_ARG,
+           "io_h5_write_array: %s:%s: bad shape %d x %d", h5path, dset, rows, cols);
+  PF_CHECK(!in_step_group(dset), PF_ERR_ARG,
+           "io_h5_write_array: %s:%s lies in a step group, which only io_h5_write_step writes", h5path, dset);
+  H5_TRY(f = H5Fopen(h5path, H5F_ACC_RDWR, H5P_DEFAULT), "io_h5: cannot open %s for writing", h5path);
+  H5_TRY(e = path_exists(f, dset), "io_h5: cannot look up %s:%s", h5path, dset);
+  if (e) { /* replace a dataset (its file space is not reclaimed), never a group */
+    H5_TRY(o = H5Oopen(f, dset, H5P_DEFAULT), "io_h5: cannot open %s:%s", h5path, dset);
+    PF_CHECK(H5Iget_type(o) == H5I_DATASET, PF_ERR_ARG, "io_h5_write_array: %s:%s exists and is not a dataset",
+             h5path, dset);
+    H5Oclose(o);
+    o = H5_NONE;
+    H5_TRY(H5Ldelete(f, dset, H5P_DEFAULT), "io_h5: cannot delete %s:%s", h5path, dset);
+  }
+  H5_TRY(lcpl = H5Pcreate(H5P_LINK_CREATE), "io_h5: cannot create a link property list for %s", h5path);
+  H5_TRY(H5Pset_create_intermediate_group(lcpl, 1), "io_h5: cannot set up %s", h5path);
+  H5_TRY(s = H5Screate_simple(cols == 1 ? 1 : 2, dims, NULL), "io_h5: cannot create dataspace for %s:%s", h5path,
+         dset);
+  H5_TRY(d = H5Dcreate2(f, dset, H5T_IEEE_F64LE, s, lcpl, H5P_DEFAULT, H5P_DEFAULT),
+         "io_h5: cannot create dataset %s:%s", h5path, dset);
+  H5_TRY(H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "io_h5: cannot write dataset %s:%s",
+         h5path, dset);
+done:
+  if (d >= 0) H5Dclose(d);
+  if (s >= 0) H5Sclose(s);
+  if (lcpl >= 0) H5Pclose(lcpl);
+  if (o >= 0) H5Oclose(o);
+  if (f >= 0 && H5Fclose(f) < 0 && st == PF_OK) st = h5_error(__FILE__, __LINE__, "io_h5: cannot close %s", h5path);
   quiet_end(q);
   return st;
 }

@@ -26,6 +26,13 @@ typedef struct io_h5 io_h5;
 /* Create (truncate) the HDF5 file and the XDMF file.  Both must lie in the same directory
  * (same directory prefix): the XDMF refers to the HDF5 file by its base name. */
 int io_h5_create(const char *h5path, const char *xdmfpath, io_h5 **out);
+/* Reopen a file written by io_h5 to continue a run restarted from a checkpoint at time t_keep:
+ * keep steps 0 .. k-1, where step k is the first with time > t_keep (in a run's increasing
+ * times: the steps with time <= t_keep), unlink steps k, k+1, ... (their file space is not
+ * reclaimed), rewrite the XDMF file for the kept steps, and return a writer whose next step
+ * is number k.  A missing h5path is created as by io_h5_create.  On failure neither file has
+ * been changed, except that the XDMF may already list only the kept steps. */
+int io_h5_open_append(const char *h5path, const char *xdmfpath, double t_keep, io_h5 **out);
 /* Append step number io_h5_nsteps_written(w): mesh m and nfield fields, field f named
  * names[f], of order orders[f], with fe_ndof(m, orders[f]) values data[f] in pfcell's dof
  * order.  The names may differ from step to step. */
@@ -35,7 +42,7 @@ int io_h5_nsteps_written(const io_h5 *w);
 /* Close both files and free the writer; *w = NULL.  Accepts w == NULL and *w == NULL. */
 int io_h5_close(io_h5 **w);
 
-/* Readers (each opens and closes the file; for tests and restarts). */
+/* Readers (each opens and closes the file; for tests and restarts).  They read layouts 1 and 2. */
 int io_h5_nsteps(const char *h5path, int *nstep);
 /* Time and mesh of a step, rebuilt with mesh_create from the stored vertices, triangles and
  * channel geometry (identical numbering of vertices and triangles). */
@@ -48,5 +55,10 @@ int io_h5_read_field(const char *h5path, int step, const char *name, const mesh 
 /* Any 1-D or 2-D numeric dataset, e.g. "/step_000002/tri6", converted to double: rows x cols
  * (cols = 1 for 1-D) row-major values in *out, to be freed with free(). */
 int io_h5_read_array(const char *h5path, const char *dset, int *rows, int *cols, double **out);
+/* Add or replace dataset dset (e.g. "/state/scalars"; missing groups on its path are created)
+ * in the existing file h5path, which no writer may have open: rows x cols row-major float64
+ * values (a 1-D dataset of rows values when cols = 1), as io_h5_read_array reads them back.
+ * dset must not lie in a step group; an existing object there must be a dataset. */
+int io_h5_write_array(const char *h5path, const char *dset, int rows, int cols, const double *data);
 
 #endif

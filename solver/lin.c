@@ -87,6 +87,8 @@ done:
   return st;
 }
 
+void lin_lu_prefer_symmetric(lin_lu *lu) { lu->control[UMFPACK_STRATEGY] = UMFPACK_STRATEGY_SYMMETRIC; }
+
 void lin_lu_destroy(lin_lu **lu)
 {
   if (!lu || !*lu) return;

@@ -1,6 +1,8 @@
 /* pfcell: command-line program.
  *
- *   pfcell demo [--out DIR]   Stokes demonstration (until scenes run, see README)
+ *   pfcell run SCENE.ini [section.key=value ...] [--out DIR] [--restart CHECKPOINT] [--quiet]
+ *   pfcell check SCENE.ini [section.key=value ...]
+ *   pfcell demo [--out DIR]   Stokes demonstration
  *   pfcell --help | --version
  *
  * The library returns status codes; this program is the one place that prints them and
@@ -11,7 +13,11 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <signal.h>
+
 #include "fe.h"
+#include "run.h"
+#include "scene.h"
 #include "mesh.h"
 #include "pf_util.h"
 #include "stokes.h"
@@ -19,9 +25,16 @@
 static void usage(FILE *f)
 {
   fprintf(f,
-          "usage: pfcell demo [--out DIR]\n"
+          "usage: pfcell run SCENE.ini [section.key=value ...] [--out DIR] [--restart CHECKPOINT] [--quiet]\n"
+          "       pfcell check SCENE.ini [section.key=value ...]\n"
+          "       pfcell demo [--out DIR]\n"
           "       pfcell --help | --version\n"
           "\n"
+          "  run    run the scene (docs/scenes.md lists every key); outputs in DIR (default\n"
+          "         out/<scene name>): scene.ini, timeseries.dat, profiles/, fields.h5 + fields.xdmf\n"
+          "         (ParaView), checkpoint.h5.  --restart DIR/checkpoint.h5 continues a run;\n"
+          "         Ctrl-C or SIGTERM writes a checkpoint and stops (exit status 130 / 143).\n"
+          "  check  validate the scene and print it fully resolved, with every default\n"
           "  demo   Poiseuille inflow (mean speed 1) past a frozen cigar-shaped cell with a\n"
           "         viscous cortex (nu = 1) in a channel of radius 1 and length 12; writes\n"
           "         DIR/flow.dat (z rho u_z u_rho p phi on the vertex grid, gnuplot blocks),\n"
@@ -127,6 +140,92 @@ done:
   return st;
 }
 
+static volatile sig_atomic_t stop_signal;
+
+static void on_signal(int sig) { stop_signal = sig; }
+
+static void progress(const sim *S, const sim_obs *o, double secs, double eta, void *ctx)
+{
+  static double last;
+  (void)ctx;
+  double now = pf_time();
+  if (now - last < 1.0 && S->step * S->sc.numerics.dt < S->sc.numerics.t_end - 0.5 * S->sc.numerics.dt) return;
+  last = now;
+  fprintf(stderr,
+          "step %6ld  t %8.4f  ndof %7d  V/V0-1 %+.2e  u_cell %+.4e  %.2f s/step (CH %.2f, Stokes %.2f+%.2f+%.2f, "
+          "adapt %.2f)  ETA %.0f s\n",
+          S->step, S->t, o->ndof, o->V_rel - 1, o->u_cell, secs, S->tm.ch, S->tm.stokes_assemble, S->tm.stokes_factor,
+          S->tm.stokes_solve, S->tm.adapt, eta);
+}
+
+/* Load SCENE.ini and apply the section.key=value arguments; the rest stay for the caller. */
+static int load_scene(int argc, char **argv, int first, scene *sc, int *used)
+{
+  int st = PF_OK;
+  PF_TRY(scene_load(argv[first], sc));
+  for (int i = first + 1; i < argc; i++) {
+    if (argv[i][0] == '-' || !strchr(argv[i], '=')) continue;
+    PF_TRY(scene_override(sc, argv[i]));
+    used[i] = 1;
+  }
+  PF_TRY(scene_validate(sc));
+done:
+  return st;
+}
+
+/* out/<scene file name without directories and .ini> */
+static void default_out(const char *scene_path, char *buf, size_t n)
+{
+  const char *b = strrchr(scene_path, '/');
+  b = b ? b + 1 : scene_path;
+  size_t len = strlen(b);
+  if (len > 4 && strcmp(b + len - 4, ".ini") == 0) len -= 4;
+  snprintf(buf, n, "out/%.*s", (int)len, b);
+}
+
+static int cmd_run(int argc, char **argv, int check_only)
+{
+  scene sc;
+  int used[256] = {0}, quiet = 0, st, stopped = 0;
+  const char *out = NULL, *restart = NULL;
+  char outbuf[1024];
+  if (argc < 3 || argc > 255) {
+    usage(stderr);
+    return 2;
+  }
+  if ((st = load_scene(argc, argv, 2, &sc, used))) return die(st);
+  for (int i = 3; i < argc; i++) {
+    if (used[i]) continue;
+    if (!check_only && strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
+    else if (!check_only && strcmp(argv[i], "--restart") == 0 && i + 1 < argc) restart = argv[++i];
+    else if (!check_only && strcmp(argv[i], "--quiet") == 0) quiet = 1;
+    else {
+      fprintf(stderr, "pfcell %s: unknown argument '%s'\n", argv[1], argv[i]);
+      usage(stderr);
+      return 2;
+    }
+  }
+  if (check_only) {
+    scene_write(&sc, stdout);
+    return 0;
+  }
+  if (!out) {
+    default_out(argv[2], outbuf, sizeof outbuf);
+    out = outbuf;
+  }
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  run_options opt = {out, restart, &stop_signal, 0, quiet ? NULL : progress, NULL};
+  if ((st = run_scene(&sc, &opt, &stopped))) return die(st);
+  if (stopped) {
+    fprintf(stderr, "pfcell: stopped by signal %d; checkpoint written: continue with --restart %s/checkpoint.h5\n",
+            (int)stop_signal, out);
+    return 128 + (int)stop_signal;
+  }
+  if (!quiet) fprintf(stderr, "pfcell: done; outputs in %s\n", out);
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   pf_debug_init();
@@ -138,6 +237,8 @@ int main(int argc, char **argv)
     printf("pfcell %s\n", PFCELL_VERSION);
     return 0;
   }
+  if (strcmp(argv[1], "run") == 0) return cmd_run(argc, argv, 0);
+  if (strcmp(argv[1], "check") == 0) return cmd_run(argc, argv, 1);
   if (strcmp(argv[1], "demo") == 0) {
     const char *out = "out/demo";
     for (int i = 2; i < argc; i++) {

@@ -44,7 +44,7 @@ static const char *const W_SURFACE[] = {"active", "passive", "off", NULL};
 static const char *const W_SWITCH[] = {"off", "on", NULL};
 static const char *const W_COUPLING[] = {"split", "monolithic", NULL};
 static const char *const W_LAPLACIAN[] = {"planar", "axisymmetric", NULL};
-static const char *const W_ENDS[] = {"open", "inflow", "pressure", NULL};
+static const char *const W_ENDS[] = {"open", "inflow", "pressure", "closed", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 
@@ -104,8 +104,8 @@ static const key_info KEYS[] = {
   POS("model", "diffusion_floor", model.diffusion_floor, 0.1,
       "lower bound of |grad phi| in the diffusion terms of the c and v equations"),
   CHOICE("boundary", "ends", boundary.ends, W_ENDS, SCENE_ENDS_OPEN,
-         "open: stress-free ends; inflow: Poiseuille inflow of mean speed u_in at the left end; "
-         "pressure: p_left and p_right at the ends"),
+         "open: normal stress 0, parallel flow; inflow: Poiseuille inflow of mean speed u_in at the left end; "
+         "pressure: p_left and p_right at the ends; closed: no-slip ends (a closed box)"),
   ANY("boundary", "u_in", boundary.u_in, 0, "ends = inflow: mean inflow speed at z = -length/2"),
   ANY("boundary", "p_left", boundary.p_left, 0, "ends = pressure: pressure at z = -length/2"),
   ANY("boundary", "p_right", boundary.p_right, 0, "ends = pressure: pressure at z = +length/2"),

@@ -42,6 +42,7 @@ int stokes_create(const mesh *m, lin_ordering ord, stokes **out)
   S->m = m;
   PF_TRY(asm_create(m, 3, order, NULL, &S->sys));
   PF_TRY(lin_lu_create(ord, &S->lu));
+  lin_lu_prefer_symmetric(S->lu);
   PF_ALLOC(S->b, S->sys->n);
   PF_ALLOC(S->x, S->sys->n);
   PF_ALLOC(S->dir_idx, 2 * fe_ndof(m, FE_P2) + 1);

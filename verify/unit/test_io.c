@@ -1,10 +1,14 @@
 /* io_h5: a series of 3 steps on two different channel meshes with a P2 field (the interpolant of
  * a quadratic) and a P1 field, read back exactly; the tri6 ordering checked geometrically
- * (slot 3 is the midpoint of slots 0 and 1, ...); the XDMF text; error paths and cleanup. */
+ * (slot 3 is the midpoint of slots 0 and 1, ...); the XDMF text; error paths and cleanup.
+ * Restarts: reopening a series for appending (dropping the steps after the checkpoint, also in
+ * a layout-1 file), and extra datasets written next to the steps. */
+#include <hdf5.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "fe.h"
@@ -345,6 +349,423 @@ START_TEST(test_io_alloc_fail)
 }
 END_TEST
 
+/* ---- restarts ---- */
+
+/* XDMF grid of step k in x: its time, and the names of its Attribute elements joined by ' '. */
+static double grid_info(const char *x, int k, char *names, size_t n)
+{
+  char tag[64];
+  snprintf(tag, sizeof tag, "<Grid Name=\"step_%06d\"", k);
+  const char *g = strstr(x, tag), *end = g ? strstr(g, "</Grid>") : NULL, *a = g;
+  ck_assert_msg(g && end, "no grid %s", tag);
+  names[0] = '\0';
+  while ((a = strstr(a, "<Attribute Name=\"")) != NULL && a < end) {
+    a += strlen("<Attribute Name=\"");
+    size_t len = strcspn(a, "\""), used = strlen(names);
+    ck_assert(used + len + 2 < n);
+    snprintf(names + used, n - used, "%s%.*s", used ? " " : "", (int)len, a);
+  }
+  const char *t = strstr(g, "<Time Value=\"");
+  ck_assert(t && t < end);
+  return strtod(t + strlen("<Time Value=\""), NULL);
+}
+
+/* A run that is restarted: steps j = 0..3 at times 0, 0.1, 0.2, 0.3, then (after a restart
+ * from the checkpoint at 0.15) j = 4, 5 at 0.2, 0.25.  Step j is on mesh j % 2 with phi and p
+ * scaled by 1 + j; even j writes (phi, p), odd j writes (p, phi): not in name order. */
+enum { NRUN = 6 };
+static const double RUN_TIME[NRUN] = {0, 0.1, 0.2, 0.3, 0.2, 0.25};
+typedef struct {
+  mesh *m[2];
+  double *phi[NRUN], *p[NRUN];
+} run;
+
+static void run_make(run *R)
+{
+  R->m[0] = unit_channel(0, 2, 1, 0, 4, 2);
+  R->m[1] = unit_channel(-1, 3, 0.5, 5, 6, 3);
+  for (int j = 0; j < NRUN; j++) {
+    const mesh *m = R->m[j % 2];
+    double c = 1.0 + j;
+    R->phi[j] = malloc(sizeof(double) * (size_t)fe_ndof(m, FE_P2));
+    R->p[j] = malloc(sizeof(double) * (size_t)fe_ndof(m, FE_P1));
+    ck_assert(R->phi[j] && R->p[j]);
+    fe_interpolate(m, FE_P2, quadratic, &c, R->phi[j]);
+    fe_interpolate(m, FE_P1, linear, &c, R->p[j]);
+  }
+}
+
+static void run_free(run *R)
+{
+  for (int j = 0; j < NRUN; j++) {
+    free(R->phi[j]);
+    free(R->p[j]);
+  }
+  mesh_destroy(&R->m[0]);
+  mesh_destroy(&R->m[1]);
+}
+
+static const char *run_fields(int j) { return j % 2 ? "p phi" : "phi p"; }
+
+static int run_write(io_h5 *w, const run *R, int j)
+{
+  static const char *const names[2][2] = {{"phi", "p"}, {"p", "phi"}};
+  static const fe_order orders[2][2] = {{FE_P2, FE_P1}, {FE_P1, FE_P2}};
+  const double *const data[2][2] = {{R->phi[j], R->p[j]}, {R->p[j], R->phi[j]}};
+  return io_h5_write_step(w, RUN_TIME[j], R->m[j % 2], 2, names[j % 2], orders[j % 2], data[j % 2]);
+}
+
+/* Step k of the file is run step j: time, mesh and both fields exactly. */
+static void run_check_step(const char *h5, int k, const run *R, int j)
+{
+  mesh *m = NULL;
+  double time = -1;
+  int st = io_h5_read_mesh(h5, k, &time, &m);
+  ck_assert_msg(st == PF_OK, "%s", pf_error_message());
+  ck_assert(time == RUN_TIME[j]);
+  ck_assert_int_eq(m->nv, R->m[j % 2]->nv);
+  ck_assert(memcmp(m->x, R->m[j % 2]->x, sizeof(double) * 2 * (size_t)m->nv) == 0);
+  double *u = malloc(sizeof(double) * (size_t)fe_ndof(m, FE_P2));
+  ck_assert_ptr_nonnull(u);
+  ck_assert_int_eq(io_h5_read_field(h5, k, "phi", m, FE_P2, u), PF_OK);
+  ck_assert(unit_maxdiff(fe_ndof(m, FE_P2), u, R->phi[j]) == 0.0);
+  ck_assert_int_eq(io_h5_read_field(h5, k, "p", m, FE_P1, u), PF_OK);
+  ck_assert(unit_maxdiff(m->nv, u, R->p[j]) == 0.0);
+  free(u);
+  mesh_destroy(&m);
+}
+
+/* The XDMF lists exactly the run steps js[0..n-1], with their times and fields in write order. */
+static void run_check_xdmf(const char *xdmf, int n, const int *js)
+{
+  char names[128];
+  char *x = slurp(xdmf);
+  ck_assert_int_eq(count_str(x, "<Grid Name=\"step_"), n);
+  ck_assert_int_eq(count_str(x, "</Grid>"), n + 1);
+  for (int k = 0; k < n; k++) {
+    ck_assert(grid_info(x, k, names, sizeof names) == RUN_TIME[js[k]]);
+    ck_assert_str_eq(names, run_fields(js[k]));
+  }
+  free(x);
+}
+
+START_TEST(test_io_append)
+{
+  static const int before[2] = {0, 1}, after[4] = {0, 1, 4, 5};
+  tmp_files T;
+  run R;
+  io_h5 *w = NULL;
+  int n = -1;
+  tmp_make(&T);
+  run_make(&R);
+  ck_assert_int_eq(io_h5_create(T.h5, T.xdmf, &w), PF_OK);
+  for (int j = 0; j < 4; j++) ck_assert_int_eq(run_write(w, &R, j), PF_OK);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+
+  int st = io_h5_open_append(T.h5, T.xdmf, 0.15, &w);
+  ck_assert_msg(st == PF_OK, "%s", pf_error_message());
+  ck_assert_int_eq(io_h5_nsteps_written(w), 2);
+  run_check_xdmf(T.xdmf, 2, before); /* rewritten at once: steps 2, 3 are gone */
+  for (int j = 4; j < NRUN; j++) ck_assert_int_eq(run_write(w, &R, j), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps_written(w), 4);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+
+  ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+  ck_assert_int_eq(n, 4);
+  for (int k = 0; k < 4; k++) run_check_step(T.h5, k, &R, after[k]);
+  run_check_xdmf(T.xdmf, 4, after);
+
+  /* t_keep beyond the last step keeps all; below the first drops all */
+  ck_assert_int_eq(io_h5_open_append(T.h5, T.xdmf, INFINITY, &w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps_written(w), 4);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  run_check_xdmf(T.xdmf, 4, after);
+  ck_assert_int_eq(io_h5_open_append(T.h5, T.xdmf, -1, &w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps_written(w), 0);
+  ck_assert_int_eq(run_write(w, &R, 1), PF_OK);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+  ck_assert_int_eq(n, 1);
+  run_check_step(T.h5, 0, &R, 1);
+  run_check_xdmf(T.xdmf, 1, before + 1);
+  run_free(&R);
+  tmp_remove(&T);
+}
+END_TEST
+
+START_TEST(test_io_append_missing)
+{
+  tmp_files T;
+  run R;
+  io_h5 *w = NULL;
+  int n = -1;
+  tmp_make(&T);
+  run_make(&R);
+  int st = io_h5_open_append(T.h5, T.xdmf, 1.0, &w);
+  ck_assert_msg(st == PF_OK, "%s", pf_error_message());
+  ck_assert_int_eq(io_h5_nsteps_written(w), 0);
+  run_check_xdmf(T.xdmf, 0, NULL);
+  ck_assert_int_eq(run_write(w, &R, 0), PF_OK);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+  ck_assert_int_eq(n, 1);
+  run_check_step(T.h5, 0, &R, 0);
+  run_free(&R);
+  tmp_remove(&T);
+}
+END_TEST
+
+/* Root attribute io_h5_version of an HDF5 file: read (set = 0) or written (set = 1). */
+static int h5_version(const char *path, int set, int v)
+{
+  hid_t f = H5Fopen(path, set ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+  ck_assert(f >= 0);
+  if (set) {
+    hid_t s = H5Screate(H5S_SCALAR), a = H5Acreate2(f, "io_h5_version", H5T_STD_I32LE, s, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert(s >= 0 && a >= 0 && H5Awrite(a, H5T_NATIVE_INT, &v) >= 0);
+    H5Aclose(a);
+    H5Sclose(s);
+  } else {
+    hid_t a = H5Aopen(f, "io_h5_version", H5P_DEFAULT);
+    ck_assert(a >= 0 && H5Aread(a, H5T_NATIVE_INT, &v) >= 0);
+    H5Aclose(a);
+  }
+  ck_assert(H5Fclose(f) >= 0);
+  return v;
+}
+
+/* dst: the steps of the io_h5 file src in layout 1, as written before version 2 (the step
+ * groups do not track the order in which their links were created). */
+static void make_layout1(const char *src, const char *dst)
+{
+  static const char *attrs[] = {"time", "z0", "z1", "R", "slant_deg"};
+  static const char *dsets[] = {"nodes", "tri6", "vertices", "triangles", "phi", "p"};
+  int n = 0;
+  ck_assert_int_eq(io_h5_nsteps(src, &n), PF_OK);
+  hid_t fs = H5Fopen(src, H5F_ACC_RDONLY, H5P_DEFAULT), fd = H5Fcreate(dst, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  hid_t sc = H5Screate(H5S_SCALAR);
+  ck_assert(fs >= 0 && fd >= 0 && sc >= 0);
+  for (int k = 0; k < n; k++) {
+    char g[32];
+    snprintf(g, sizeof g, "step_%06d", k);
+    hid_t gs = H5Gopen2(fs, g, H5P_DEFAULT), gd = H5Gcreate2(fd, g, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    ck_assert(gs >= 0 && gd >= 0);
+    for (int i = 0; i < 5; i++) {
+      double v = 0;
+      hid_t as = H5Aopen(gs, attrs[i], H5P_DEFAULT);
+      hid_t ad = H5Acreate2(gd, attrs[i], H5T_IEEE_F64LE, sc, H5P_DEFAULT, H5P_DEFAULT);
+      ck_assert(as >= 0 && ad >= 0);
+      ck_assert(H5Aread(as, H5T_NATIVE_DOUBLE, &v) >= 0 && H5Awrite(ad, H5T_NATIVE_DOUBLE, &v) >= 0);
+      H5Aclose(as);
+      H5Aclose(ad);
+    }
+    for (int i = 0; i < 6; i++) ck_assert(H5Ocopy(gs, dsets[i], gd, dsets[i], H5P_DEFAULT, H5P_DEFAULT) >= 0);
+    H5Gclose(gs);
+    H5Gclose(gd);
+  }
+  H5Sclose(sc);
+  H5Fclose(fs);
+  ck_assert(H5Fclose(fd) >= 0);
+  h5_version(dst, 1, 1);
+}
+
+/* A layout-1 file lists its old fields in name order (p before phi), its new ones in write
+ * order, and keeps version 1, which promises nothing about the order of the old steps. */
+START_TEST(test_io_append_layout1)
+{
+  tmp_files T;
+  run R;
+  io_h5 *w = NULL;
+  char names[128], v2[128];
+  tmp_make(&T);
+  run_make(&R);
+  snprintf(v2, sizeof v2, "%s/v2.h5", T.dir);
+  ck_assert_int_eq(io_h5_create(v2, T.xdmf, &w), PF_OK);
+  for (int j = 0; j < 3; j++) ck_assert_int_eq(run_write(w, &R, j), PF_OK);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  ck_assert_int_eq(h5_version(v2, 0, 0), 2);
+  make_layout1(v2, T.h5);
+  remove(v2);
+
+  int st = io_h5_open_append(T.h5, T.xdmf, 0.15, &w);
+  ck_assert_msg(st == PF_OK, "%s", pf_error_message());
+  ck_assert_int_eq(io_h5_nsteps_written(w), 2);
+  ck_assert_int_eq(run_write(w, &R, 4), PF_OK);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  char *x = slurp(T.xdmf);
+  ck_assert_int_eq(count_str(x, "<Grid Name=\"step_"), 3);
+  for (int k = 0; k < 2; k++) {
+    ck_assert(grid_info(x, k, names, sizeof names) == RUN_TIME[k]);
+    ck_assert_str_eq(names, "p phi");
+  }
+  ck_assert(grid_info(x, 2, names, sizeof names) == RUN_TIME[4]);
+  ck_assert_str_eq(names, "phi p");
+  free(x);
+  ck_assert_int_eq(h5_version(T.h5, 0, 0), 1);
+  run_check_step(T.h5, 0, &R, 0);
+  run_check_step(T.h5, 1, &R, 1);
+  run_check_step(T.h5, 2, &R, 4);
+  run_free(&R);
+  tmp_remove(&T);
+}
+END_TEST
+
+START_TEST(test_io_array)
+{
+  tmp_files T;
+  series S;
+  io_h5 *w = NULL;
+  int rows = 0, cols = 0, n = -1;
+  double *a = NULL, state[5] = {0.125, 42, -1.5e-7, 3, PF_PI}, mat[12];
+  for (int i = 0; i < 12; i++) mat[i] = 0.5 * i - 2;
+  tmp_make(&T);
+  series_make(&S);
+  write_series(&T, &S);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/state/scalars", 5, 1, state), PF_OK); /* makes /state */
+  ck_assert_int_eq(io_h5_write_array(T.h5, "matrix", 3, 4, mat), PF_OK);
+  ck_assert_int_eq(io_h5_read_array(T.h5, "/state/scalars", &rows, &cols, &a), PF_OK);
+  ck_assert(rows == 5 && cols == 1 && memcmp(a, state, sizeof state) == 0);
+  free(a);
+  ck_assert_int_eq(io_h5_read_array(T.h5, "/matrix", &rows, &cols, &a), PF_OK);
+  ck_assert(rows == 3 && cols == 4 && memcmp(a, mat, sizeof mat) == 0);
+  free(a);
+  /* replaced, with another shape */
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/state/scalars", 2, 6, mat), PF_OK);
+  ck_assert_int_eq(io_h5_read_array(T.h5, "/state/scalars", &rows, &cols, &a), PF_OK);
+  ck_assert(rows == 2 && cols == 6 && memcmp(a, mat, sizeof mat) == 0);
+  free(a);
+
+  /* never into the step groups, never over a group, never an empty shape */
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/step_000001/phi", 1, 1, state), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "step_000003", 1, 1, state), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/state", 1, 1, state), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/x", 0, 1, state), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/x/", 1, 1, state), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/x", 1, 1, NULL), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/matrix/x", 1, 1, state), PF_ERR_IO); /* below a dataset */
+  ck_assert_int_eq(io_h5_write_array(T.h5, "/step_state", 1, 1, state), PF_OK);    /* not a step */
+  char missing[128];
+  snprintf(missing, sizeof missing, "%s/missing.h5", T.dir);
+  ck_assert_int_eq(io_h5_write_array(missing, "/x", 1, 1, state), PF_ERR_IO);
+  ck_assert_msg(strstr(pf_error_message(), missing), "%s", pf_error_message());
+
+  /* the steps are untouched, and appending ignores the extra datasets */
+  ck_assert_int_eq(io_h5_read_array(T.h5, "/state/scalars", &rows, &cols, &a), PF_OK);
+  ck_assert(rows == 2 && cols == 6);
+  free(a);
+  ck_assert_int_eq(io_h5_open_append(T.h5, T.xdmf, INFINITY, &w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps_written(w), NSTEP);
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+  ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+  ck_assert_int_eq(n, NSTEP);
+  series_free(&S);
+  tmp_remove(&T);
+}
+END_TEST
+
+/* open_append fails with PF_ERR_IO naming the file, sets *out = NULL, and changes nothing. */
+static void append_fails(const char *h5, const char *xdmf, double t_keep, const char *msg)
+{
+  io_h5 *w = (io_h5 *)&w;
+  ck_assert_int_eq(io_h5_open_append(h5, xdmf, t_keep, &w), PF_ERR_IO);
+  ck_assert_ptr_null(w);
+  ck_assert_msg(strstr(pf_error_message(), h5), "message does not name %s: %s", h5, pf_error_message());
+  ck_assert_msg(!msg || strstr(pf_error_message(), msg), "message lacks \"%s\": %s", msg, pf_error_message());
+}
+
+START_TEST(test_io_append_errors)
+{
+  tmp_files T;
+  series S;
+  char path[128], xdmf[128];
+  io_h5 *w = (io_h5 *)&w;
+  int n = -1;
+  tmp_make(&T);
+  series_make(&S);
+  /* directories that cannot hold the files */
+  append_fails("/nonexistent_pfcell_dir/fields.h5", "/nonexistent_pfcell_dir/fields.xdmf", 1, NULL);
+  snprintf(path, sizeof path, "%s/plain/fields.h5", T.dir); /* "plain" is a file: even root cannot */
+  snprintf(xdmf, sizeof xdmf, "%s/plain/fields.xdmf", T.dir);
+  snprintf(T.h5, sizeof T.h5, "%s/plain", T.dir);
+  FILE *fp = fopen(T.h5, "w");
+  ck_assert_ptr_nonnull(fp);
+  fputs("not an HDF5 file\n", fp);
+  fclose(fp);
+  append_fails(path, xdmf, 1, NULL);
+  if (geteuid() != 0) { /* permissions do not stop root */
+    ck_assert_int_eq(chmod(T.dir, 0500), 0);
+    snprintf(path, sizeof path, "%s/new.h5", T.dir);
+    snprintf(xdmf, sizeof xdmf, "%s/new.xdmf", T.dir);
+    append_fails(path, xdmf, 1, NULL);
+    ck_assert_int_eq(chmod(T.dir, 0700), 0);
+  }
+  /* not io_h5 files: text, HDF5 without the version, a future version */
+  snprintf(xdmf, sizeof xdmf, "%s/plain.xdmf", T.dir);
+  append_fails(T.h5, xdmf, 1, NULL);
+  ck_assert_int_ne(access(xdmf, F_OK), 0);
+  remove(T.h5);
+  snprintf(T.h5, sizeof T.h5, "%s/fields.h5", T.dir);
+  hid_t f = H5Fcreate(T.h5, H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  ck_assert(f >= 0 && H5Fclose(f) >= 0);
+  append_fails(T.h5, T.xdmf, 1, "not an io_h5 file");
+  ck_assert_int_ne(access(T.xdmf, F_OK), 0);
+  h5_version(T.h5, 1, 99);
+  append_fails(T.h5, T.xdmf, 1, "version 99");
+
+  /* a damaged step: nothing is deleted, the XDMF stays as it was */
+  write_series(&T, &S);
+  f = H5Fopen(T.h5, H5F_ACC_RDWR, H5P_DEFAULT);
+  ck_assert(f >= 0 && H5Ldelete(f, "/step_000001/tri6", H5P_DEFAULT) >= 0 && H5Fclose(f) >= 0);
+  append_fails(T.h5, T.xdmf, 0.3, "/step_000001/tri6");
+  ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+  ck_assert_int_eq(n, NSTEP);
+  char *x = slurp(T.xdmf);
+  ck_assert_int_eq(count_str(x, "<Grid Name=\"step_"), NSTEP);
+  free(x);
+
+  ck_assert_int_eq(io_h5_open_append(T.h5, T.xdmf, NAN, &w), PF_ERR_ARG);
+  ck_assert_ptr_null(w);
+  ck_assert_int_eq(io_h5_open_append(T.h5, "elsewhere/fields.xdmf", 1, &w), PF_ERR_ARG);
+  ck_assert_int_eq(io_h5_open_append(T.h5, T.xdmf, 1, NULL), PF_ERR_ARG);
+  series_free(&S);
+  remove(path);
+  tmp_remove(&T);
+}
+END_TEST
+
+/* Every allocation of open_append + one step fails in turn: PF_ERR_MEM, no leak, and a failed
+ * open_append leaves the file and the XDMF as they were. */
+START_TEST(test_io_append_alloc_fail)
+{
+  tmp_files T;
+  series S;
+  int done = 0;
+  tmp_make(&T);
+  series_make(&S);
+  for (long k = 1; k < 200 && !done; k++) {
+    io_h5 *w = NULL;
+    int n = -1;
+    write_series(&T, &S);
+    pf_alloc_fail_after(k);
+    int st = io_h5_open_append(T.h5, T.xdmf, 0.3, &w); /* keeps steps 0, 1 */
+    if (st == PF_OK) st = write_one(w, &S, 2);
+    pf_alloc_fail_after(0);
+    ck_assert_msg(st == PF_OK || st == PF_ERR_MEM, "k = %ld: status %d: %s", k, st, pf_error_message());
+    int nw = w ? io_h5_nsteps_written(w) : NSTEP;
+    ck_assert_int_eq(io_h5_close(&w), PF_OK);
+    ck_assert_int_eq(io_h5_nsteps(T.h5, &n), PF_OK);
+    ck_assert_int_eq(n, nw);
+    char *x = slurp(T.xdmf);
+    ck_assert_int_eq(count_str(x, "<Grid Name=\"step_"), nw);
+    free(x);
+    done = st == PF_OK;
+  }
+  ck_assert_msg(done, "open_append + 1 step never succeeded");
+  series_free(&S);
+  tmp_remove(&T);
+}
+END_TEST
+
 Suite *suite_io(void)
 {
   Suite *s = suite_create("io");
@@ -355,6 +776,12 @@ Suite *suite_io(void)
   tcase_add_test(tc, test_io_errors);
   tcase_add_test(tc, test_io_bad_fields);
   tcase_add_test(tc, test_io_alloc_fail);
+  tcase_add_test(tc, test_io_append);
+  tcase_add_test(tc, test_io_append_missing);
+  tcase_add_test(tc, test_io_append_layout1);
+  tcase_add_test(tc, test_io_array);
+  tcase_add_test(tc, test_io_append_errors);
+  tcase_add_test(tc, test_io_append_alloc_fail);
   suite_add_tcase(s, tc);
   return s;
 }

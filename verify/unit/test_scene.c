@@ -335,7 +335,7 @@ static const bad_scene BAD[] = {
   {"[model]\nflow = stoke\n", 0, 2, {"model.flow = stoke", "one of: stokes, off"}},
   {"[model]\nsurface = activ\n", 0, 2, {"model.surface = activ", "one of: active, passive, off"}},
   {"[model]\nextension = yes\n", 0, 2, {"model.extension = yes", "one of: off, on"}},
-  {"[boundary]\nends = closed\n", 0, 2, {"boundary.ends = closed", "one of: open, inflow, pressure"}},
+  {"[boundary]\nends = shut\n", 0, 2, {"boundary.ends = shut", "one of: open, inflow, pressure, closed"}},
   {"[numerics]\nordering = colamd\n", 0, 2, {"numerics.ordering = colamd", "default, amd, metis, cholmod"}},
   {"[cell]\nshape = ellipsoid\n", 0, 2, {"cell.shape = ellipsoid", "cigar, sphere"}},
   /* consistency (scene_validate) */

@@ -1,0 +1,381 @@
+#include "run.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "contour.h"
+#include "fe.h"
+#include "io_h5.h"
+#include "locate.h"
+#include "pf_util.h"
+
+#define PATHLEN 1200
+
+static int make_dir(const char *dir)
+{
+  char buf[PATHLEN];
+  int st = PF_OK;
+  size_t n = strlen(dir);
+  PF_CHECK(n > 0 && n < sizeof buf, PF_ERR_IO, "output directory name '%s' is empty or too long", dir);
+  memcpy(buf, dir, n + 1);
+  for (size_t i = 1; i <= n; i++)
+    if (buf[i] == '/' || buf[i] == '\0') {
+      char c = buf[i];
+      buf[i] = '\0';
+      PF_CHECK(mkdir(buf, 0777) == 0 || errno == EEXIST, PF_ERR_IO, "cannot create directory %s: %s", buf,
+               strerror(errno));
+      buf[i] = c;
+    }
+done:
+  return st;
+}
+
+static long every(double interval, double dt)
+{
+  long n = lround(interval / dt);
+  return n < 1 ? 1 : n;
+}
+
+/* ---- small atomic text files ---- */
+
+static FILE *tmp_open(const char *path, char *tmp)
+{
+  size_t n = strlen(path);
+  if (n + 5 > PATHLEN) return NULL;
+  memcpy(tmp, path, n);
+  memcpy(tmp + n, ".tmp", 5);
+  return fopen(tmp, "w");
+}
+
+static int tmp_commit(FILE *f, const char *tmp, const char *path)
+{
+  int st = PF_OK;
+  int bad = fflush(f) != 0;
+  bad |= fclose(f) != 0;
+  PF_CHECK(!bad && rename(tmp, path) == 0, PF_ERR_IO, "cannot write %s: %s", path, strerror(errno));
+done:
+  return st;
+}
+
+/* ---- profiles ---- */
+
+typedef struct { double ang, z, r; } cpoint;
+
+static int cmp_cpoint(const void *a, const void *b)
+{
+  double d = ((const cpoint *)a)->ang - ((const cpoint *)b)->ang;
+  return (d > 0) - (d < 0);
+}
+
+/* Surface profile: midpoints of the phi = 1/2 segments of each cell, ordered by the polar
+ * angle about the cell's centre (cells are star-shaped about it), from the left end (angle pi)
+ * to the right end (angle 0); arc length s from the left end. */
+static int write_surface(const sim *S, const char *path)
+{
+  int st = PF_OK;
+  contour *c = NULL;
+  locator *L = NULL;
+  cpoint *pts = NULL;
+  char tmp[PATHLEN];
+  FILE *f = NULL;
+  PF_TRY(contour_create(S->m, S->f[SIM_PHI], 0.5, &c));
+  PF_TRY(locate_create(S->m, &L));
+  PF_ALLOC(pts, c->n + 1);
+  double zsplit = 0;
+  for (int i = 0; i < c->n; i++) zsplit += 0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]) / c->n; /* mean z */
+  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  fprintf(f, "# surface profile at t = %.6f (phi = 1/2 contour, ordered from the left end)\n", S->t);
+  fprintf(f, "# cell s z rho c u_z u_rho u_tangential sigma\n");
+  int ncell = S->sc.cell.count;
+  for (int k = 0; k < ncell; k++) {
+    int n = 0;
+    double zc = 0, zmin = INFINITY, zmax = -INFINITY;
+    for (int i = 0; i < c->n; i++) {
+      double z = 0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]);
+      if (ncell == 2 && ((k == 0) != (z < zsplit))) continue;
+      zmin = fmin(zmin, z);
+      zmax = fmax(zmax, z);
+    }
+    zc = 0.5 * (zmin + zmax);
+    for (int i = 0; i < c->n; i++) {
+      double z = 0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]), r = 0.5 * (c->seg[4 * i + 1] + c->seg[4 * i + 3]);
+      if (ncell == 2 && ((k == 0) != (z < zsplit))) continue;
+      pts[n].ang = -atan2(r, z - zc); /* -pi at the left end, 0 at the right end */
+      pts[n].z = z;
+      pts[n++].r = r;
+    }
+    qsort(pts, (size_t)n, sizeof *pts, cmp_cpoint);
+    double s = 0;
+    for (int i = 0; i < n; i++) {
+      if (i) s += hypot(pts[i].z - pts[i - 1].z, pts[i].r - pts[i - 1].r);
+      double x[2] = {pts[i].z, pts[i].r}, cv = 0, uz = 0, ur = 0;
+      locate_eval(L, FE_P2, S->f[SIM_C], x, &cv);
+      locate_eval(L, FE_P2, S->f[SIM_UZ], x, &uz);
+      locate_eval(L, FE_P2, S->f[SIM_UR], x, &ur);
+      /* tangent from the neighbouring points, oriented with increasing s */
+      int a = i > 0 ? i - 1 : i, b = i + 1 < n ? i + 1 : i;
+      double tz = pts[b].z - pts[a].z, tr = pts[b].r - pts[a].r, tl = hypot(tz, tr);
+      double ut = tl > 0 ? (uz * tz + ur * tr) / tl : 0;
+      double sig = S->sc.model.surface == SCENE_SURFACE_ACTIVE ? sim_sigma(cv) : 1.0;
+      fprintf(f, "%d %.6f %.6f %.6f %.6e %.6e %.6e %.6e %.6e\n", k, s, x[0], x[1], cv, uz, ur, ut, sig);
+    }
+    fprintf(f, "\n\n");
+  }
+  PF_TRY(tmp_commit(f, tmp, path));
+  f = NULL;
+done:
+  if (f) fclose(f);
+  free(pts);
+  contour_destroy(&c);
+  locate_destroy(&L);
+  return st;
+}
+
+typedef struct { double z; int i; } anode;
+
+static int cmp_anode(const void *a, const void *b)
+{
+  double d = ((const anode *)a)->z - ((const anode *)b)->z;
+  return (d > 0) - (d < 0);
+}
+
+/* Centreline: the P2 nodes on the axis, by z. */
+static int write_centreline(const sim *S, const char *path)
+{
+  int st = PF_OK, n = 0;
+  const mesh *m = S->m;
+  anode *nodes = NULL;
+  char *seen = NULL, tmp[PATHLEN];
+  FILE *f = NULL;
+  int n2 = fe_ndof(m, FE_P2);
+  PF_ALLOC(nodes, n2);
+  PF_CALLOC(seen, n2);
+  for (int e = 0; e < m->ne; e++) {
+    if (m->elabel[e] != MESH_AXIS) continue;
+    int d[3] = {m->ev[2 * e], m->ev[2 * e + 1], m->nv + e};
+    for (int k = 0; k < 3; k++)
+      if (!seen[d[k]]) {
+        double x[2];
+        fe_dof_coord(m, FE_P2, d[k], x);
+        seen[d[k]] = 1;
+        nodes[n].z = x[0];
+        nodes[n++].i = d[k];
+      }
+  }
+  qsort(nodes, (size_t)n, sizeof *nodes, cmp_anode);
+  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  fprintf(f, "# centreline (rho = 0) at t = %.6f\n# z u_z v_z phi c\n", S->t);
+  for (int k = 0; k < n; k++) {
+    int i = nodes[k].i;
+    fprintf(f, "%.6f %.6e %.6e %.6e %.6e\n", nodes[k].z, S->f[SIM_UZ][i], S->f[SIM_VZ][i], S->f[SIM_PHI][i],
+            S->f[SIM_C][i]);
+  }
+  PF_TRY(tmp_commit(f, tmp, path));
+  f = NULL;
+done:
+  if (f) fclose(f);
+  free(nodes);
+  free(seen);
+  return st;
+}
+
+/* ---- checkpoint ---- */
+
+enum { ST_T, ST_STEP, ST_V0, ST_M0, ST_LAST_ADAPT, ST_NREMESH, ST_N };
+
+int run_checkpoint_write(const sim *S, const char *dir)
+{
+  int st = PF_OK;
+  char h5[PATHLEN], xd[PATHLEN], fin[PATHLEN];
+  io_h5 *w = NULL;
+  const char *names[SIM_NP2 + 1];
+  fe_order orders[SIM_NP2 + 1];
+  const double *data[SIM_NP2 + 1];
+  snprintf(h5, sizeof h5, "%s/checkpoint.tmp.h5", dir);
+  snprintf(xd, sizeof xd, "%s/checkpoint.tmp.xdmf", dir);
+  snprintf(fin, sizeof fin, "%s/checkpoint.h5", dir);
+  for (int k = 0; k < SIM_NP2; k++) names[k] = sim_field_name(k), orders[k] = FE_P2, data[k] = S->f[k];
+  names[SIM_NP2] = "p";
+  orders[SIM_NP2] = FE_P1;
+  data[SIM_NP2] = S->p;
+  PF_TRY(io_h5_create(h5, xd, &w));
+  PF_TRY(io_h5_write_step(w, S->t, S->m, SIM_NP2 + 1, names, orders, data));
+  PF_TRY(io_h5_close(&w));
+  double state[ST_N] = {S->t, (double)S->step, S->V0, S->m0, (double)S->last_adapt, (double)S->nremesh};
+  PF_TRY(io_h5_write_array(h5, "state", 1, ST_N, state));
+  PF_CHECK(rename(h5, fin) == 0, PF_ERR_IO, "cannot rename %s to %s: %s", h5, fin, strerror(errno));
+  remove(xd);
+done:
+  io_h5_close(&w);
+  return st;
+}
+
+int run_checkpoint_read(sim *S, const char *path)
+{
+  int st = PF_OK, rows = 0, cols = 0;
+  mesh *m = NULL;
+  double *state = NULL, *f[SIM_NP2] = {NULL}, *p = NULL, t;
+  PF_TRY(io_h5_read_array(path, "state", &rows, &cols, &state));
+  PF_CHECK(rows * (cols ? cols : 1) >= ST_N, PF_ERR_IO, "%s: state has %d entries, expected %d", path, rows * cols, ST_N);
+  PF_TRY(io_h5_read_mesh(path, 0, &t, &m));
+  int n2 = fe_ndof(m, FE_P2);
+  for (int k = 0; k < SIM_NP2; k++) {
+    PF_ALLOC(f[k], n2);
+    PF_TRY(io_h5_read_field(path, 0, sim_field_name(k), m, FE_P2, f[k]));
+  }
+  PF_ALLOC(p, m->nv);
+  PF_TRY(io_h5_read_field(path, 0, "p", m, FE_P1, p));
+  PF_TRY(sim_set_state(S, m, f, p, state[ST_T], lround(state[ST_STEP]), state[ST_V0], state[ST_M0],
+                       lround(state[ST_LAST_ADAPT])));
+  S->nremesh = (int)lround(state[ST_NREMESH]);
+  m = NULL;
+  p = NULL;
+  for (int k = 0; k < SIM_NP2; k++) f[k] = NULL;
+done:
+  mesh_destroy(&m);
+  for (int k = 0; k < SIM_NP2; k++) free(f[k]);
+  free(p);
+  free(state);
+  return st;
+}
+
+/* ---- time series ---- */
+
+static const char *TS_HEADER =
+    "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof step_seconds\n";
+
+static void ts_row(FILE *f, long step, const sim_obs *o, double secs)
+{
+  fprintf(f, "%ld %.6f %.10f %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d %.4f\n", step, o->t, o->V_rel, o->m_rel,
+          o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, secs);
+  fflush(f);
+}
+
+/* Keep the header and the rows up to step `upto` (restart), atomically; reopen for append. */
+static int ts_open(const char *path, long upto, int fresh, FILE **out)
+{
+  int st = PF_OK;
+  char tmp[PATHLEN], line[4096];
+  FILE *in = NULL, *f = NULL;
+  *out = NULL;
+  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  fputs(TS_HEADER, f);
+  if (!fresh && (in = fopen(path, "r"))) {
+    while (fgets(line, sizeof line, in)) {
+      if (line[0] == '#') continue;
+      char *end;
+      long step = strtol(line, &end, 10);
+      if (end != line && step <= upto && strchr(line, '\n')) fputs(line, f);
+    }
+    fclose(in);
+    in = NULL;
+  }
+  PF_TRY(tmp_commit(f, tmp, path));
+  f = NULL;
+  PF_CHECK((*out = fopen(path, "a")) != NULL, PF_ERR_IO, "cannot append to %s: %s", path, strerror(errno));
+done:
+  if (f) fclose(f);
+  if (in) fclose(in);
+  return st;
+}
+
+/* ---- the run ---- */
+
+static int write_fields(io_h5 *w, const sim *S)
+{
+  const char *names[SIM_NP2 + 1];
+  fe_order orders[SIM_NP2 + 1];
+  const double *data[SIM_NP2 + 1];
+  for (int k = 0; k < SIM_NP2; k++) names[k] = sim_field_name(k), orders[k] = FE_P2, data[k] = S->f[k];
+  names[SIM_NP2] = "p";
+  orders[SIM_NP2] = FE_P1;
+  data[SIM_NP2] = S->p;
+  return io_h5_write_step(w, S->t, S->m, SIM_NP2 + 1, names, orders, data);
+}
+
+static int write_tables(const sim *S, const char *out, FILE *ts, double secs)
+{
+  int st = PF_OK;
+  char path[PATHLEN];
+  sim_obs o;
+  PF_TRY(sim_observe(S, &o));
+  ts_row(ts, S->step, &o, secs);
+  snprintf(path, sizeof path, "%s/profiles/surface_%08ld.dat", out, S->step);
+  PF_TRY(write_surface(S, path));
+  snprintf(path, sizeof path, "%s/profiles/centreline_%08ld.dat", out, S->step);
+  PF_TRY(write_centreline(S, path));
+done:
+  return st;
+}
+
+int run_scene(const scene *sc, const run_options *opt, int *stopped)
+{
+  int st = PF_OK;
+  sim *S = NULL;
+  io_h5 *fw = NULL;
+  FILE *ts = NULL, *f = NULL;
+  char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN];
+  const char *out = opt->out;
+  *stopped = 0;
+  PF_TRY(make_dir(out));
+  snprintf(path, sizeof path, "%s/profiles", out);
+  PF_TRY(make_dir(path));
+  PF_TRY(sim_create(sc, &S));
+  if (opt->restart) PF_TRY(run_checkpoint_read(S, opt->restart));
+
+  snprintf(path, sizeof path, "%s/scene.ini", out);
+  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  PF_TRY(scene_write(sc, f));
+  PF_TRY(tmp_commit(f, tmp, path));
+  f = NULL;
+
+  snprintf(path, sizeof path, "%s/timeseries.dat", out);
+  PF_TRY(ts_open(path, S->step, opt->restart == NULL, &ts));
+  snprintf(path, sizeof path, "%s/fields.h5", out);
+  snprintf(xpath, sizeof xpath, "%s/fields.xdmf", out);
+  if (opt->restart) PF_TRY(io_h5_open_append(path, xpath, S->t + 0.5 * sc->numerics.dt, &fw));
+  else PF_TRY(io_h5_create(path, xpath, &fw));
+
+  long n_table = every(sc->output.table_interval, sc->numerics.dt);
+  long n_field = every(sc->output.field_interval, sc->numerics.dt);
+  long n_ckpt = every(sc->output.checkpoint_interval, sc->numerics.dt);
+  long n_end = lround(sc->numerics.t_end / sc->numerics.dt), steps_here = 0;
+  double wall0 = pf_time();
+  if (!opt->restart) {
+    PF_TRY(write_tables(S, out, ts, 0));
+    PF_TRY(write_fields(fw, S));
+  }
+  while (S->step < n_end) {
+    if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && steps_here >= opt->max_steps)) {
+      *stopped = 1;
+      break;
+    }
+    double t0 = pf_time();
+    PF_TRY(sim_step(S));
+    steps_here++;
+    double secs = pf_time() - t0;
+    if (S->step % n_table == 0 || S->step == n_end) PF_TRY(write_tables(S, out, ts, secs));
+    if (S->step % n_field == 0 || S->step == n_end) PF_TRY(write_fields(fw, S));
+    if (S->step % n_ckpt == 0) PF_TRY(run_checkpoint_write(S, out));
+    if (opt->progress) {
+      sim_obs o;
+      PF_TRY(sim_observe(S, &o));
+      double per = (pf_time() - wall0) / (double)steps_here;
+      opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
+    }
+  }
+  PF_TRY(run_checkpoint_write(S, out));
+done:
+  if (f) fclose(f);
+  if (ts) fclose(ts);
+  if (fw) {
+    int s2 = io_h5_close(&fw);
+    if (st == PF_OK) st = s2;
+  }
+  sim_destroy(&S);
+  return st;
+}

@@ -1,0 +1,68 @@
+/* sim: the state of one simulation and its time step (MODEL.md "Time step").
+ *
+ * Step n (the paper's appendix scheme, coupling = split):
+ *   1. Cahn-Hilliard for (phi^n, mu^n), advected by v^{n-1}, W' linearised about phi^{n-1},
+ *      volume correction with the sharp volume of phi^{n-1}          (cahn_hilliard.h)
+ *   2. Stokes for (u^n, p^n) with geometry phi^{n-1}, c^{n-1} and the new mu^n:
+ *      force Pe 3 sqrt 2 sigma(c^{n-1}) mu^n grad phi^{n-1}            (stokes.h)
+ *   3. velocity extension v^n from phi^n and u^n (extension = off: v^n = u^n)
+ *   4. concentration c^n from phi^n, phi^{n-1}, v^n
+ * then, every adapt_interval steps or when the interface reaches the edge of the fine band,
+ * the mesh is rebuilt around phi^n and every field transferred (adapt.h).
+ * Sub-models (scene [model]): interface = frozen keeps phi (mu is its chemical potential,
+ * computed once per mesh); flow = off keeps u = 0; surface = passive has sigma = 1, off has
+ * sigma = 0 (no surface forces).  Steps 3-4 and surface = active come with the active
+ * surface (not yet available: sim_create says so).
+ * Fields: phi, mu, u_z, u_rho, v_z, v_rho, c (P2) and p (P1) on the current mesh. */
+#ifndef PF_SIM_H
+#define PF_SIM_H
+
+#include "adapt.h"
+#include "cahn_hilliard.h"
+#include "mesh.h"
+#include "scene.h"
+#include "stokes.h"
+
+enum { SIM_PHI, SIM_MU, SIM_UZ, SIM_UR, SIM_VZ, SIM_VR, SIM_C, SIM_NP2 };
+
+typedef struct {
+  double ch, stokes_assemble, stokes_factor, stokes_solve, adapt, total; /* seconds, last step */
+} sim_timing;
+
+typedef struct {
+  scene sc;
+  mesh *macro, *m;
+  double *f[SIM_NP2]; /* P2 fields */
+  double *p;          /* P1 pressure */
+  double t;
+  long step;
+  double V0, m0;       /* initial sharp volume and surface mass */
+  long last_adapt;     /* step of the last remesh */
+  int nremesh;
+  adapt_params ap;
+  adapt_report last_remesh;
+  stokes *st;
+  ch *chs;
+  sim_timing tm;
+} sim;
+
+/* Observables of MODEL.md at the current state. */
+typedef struct {
+  double t, V, V_rel, m_rel, u_cell;
+  double z_left, z_right, u_left, u_right, c_left, c_right;
+  int ndof; /* Stokes unknowns */
+} sim_obs;
+
+/* Mesh around the initial cell(s), initial fields. */
+int sim_create(const scene *sc, sim **out);
+void sim_destroy(sim **S);
+int sim_step(sim *S);
+int sim_observe(const sim *S, sim_obs *o);
+/* Replace mesh and fields (restart); takes ownership of m and the arrays. */
+int sim_set_state(sim *S, mesh *m, double **f, double *p, double t, long step, double V0, double m0, long last_adapt);
+/* sigma(c) = 2 c^2 / (c^2 + 1) and its derivative (surface = active). */
+double sim_sigma(double c);
+double sim_dsigma(double c);
+const char *sim_field_name(int k);
+
+#endif
