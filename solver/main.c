@@ -152,10 +152,10 @@ static void progress(const sim *S, const sim_obs *o, double secs, double eta, vo
   if (now - last < 1.0 && S->step * S->sc.numerics.dt < S->sc.numerics.t_end - 0.5 * S->sc.numerics.dt) return;
   last = now;
   fprintf(stderr,
-          "step %6ld  t %8.4f  ndof %7d  V/V0-1 %+.2e  u_cell %+.4e  %.2f s/step (CH %.2f, Stokes %.2f+%.2f+%.2f, "
-          "adapt %.2f)  ETA %.0f s\n",
-          S->step, S->t, o->ndof, o->V_rel - 1, o->u_cell, secs, S->tm.ch, S->tm.stokes_assemble, S->tm.stokes_factor,
-          S->tm.stokes_solve, S->tm.adapt, eta);
+          "step %6ld  t %8.4f  ndof %7d  V/V0-1 %+.2e  m/m0-1 %+.2e  u_cell %+.4e  %.2f s/step (CH %.2f, Stokes "
+          "%.2f+%.2f+%.2f, ext %.2f, c %.2f, adapt %.2f)  ETA %.0f s\n",
+          S->step, S->t, o->ndof, o->V_rel - 1, o->m_rel - 1, o->u_cell, secs, S->tm.ch, S->tm.stokes_assemble,
+          S->tm.stokes_factor, S->tm.stokes_solve, S->tm.extension, S->tm.concentration, S->tm.adapt, eta);
 }
 
 /* Load SCENE.ini and apply the section.key=value arguments; the rest stay for the caller. */

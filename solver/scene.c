@@ -46,6 +46,7 @@ static const char *const W_COUPLING[] = {"split", "monolithic", NULL};
 static const char *const W_LAPLACIAN[] = {"planar", "axisymmetric", NULL};
 static const char *const W_ENDS[] = {"open", "inflow", "pressure", "closed", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
+static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 
 #define OFF(m) offsetof(scene, m)
@@ -85,6 +86,8 @@ static const key_info KEYS[] = {
          "Cahn-Hilliard and Stokes solved together"),
   CHOICE("model", "mu_laplacian", model.mu_laplacian, W_LAPLACIAN, SCENE_LAPLACIAN_PLANAR,
          "operator in div(M grad mu): planar (the paper's, volume preserving) or axisymmetric"),
+  CHOICE("model", "mass_correction", model.mass_correction, W_MASSCORR, SCENE_MASSCORR_RESTORING,
+         "restoring: (alpha/dt)|grad phi|(m0 - m)/A removes a mass error; paper: the printed form"),
   NONNEG("model", "Pe", model.Pe, 25, "Peclet number (active tension against diffusion)"),
   NONNEG("model", "nu", model.nu, 1, "surface viscosity ratio eta_s/eta_b"),
   POS("model", "eta_in", model.eta_in, 1, "viscosity inside the cell, eta_1 R/eta_b"),

@@ -47,9 +47,10 @@ typedef enum { SCENE_COUPLING_SPLIT, SCENE_COUPLING_MONOLITHIC } scene_coupling;
 typedef enum { SCENE_LAPLACIAN_PLANAR, SCENE_LAPLACIAN_AXI } scene_laplacian;
 typedef enum { SCENE_ENDS_OPEN, SCENE_ENDS_INFLOW, SCENE_ENDS_PRESSURE, SCENE_ENDS_CLOSED } scene_ends;
 typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_init_c;
+typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 
-#define SCENE_NKEYS 51        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 52        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -69,6 +70,7 @@ typedef struct {
     scene_switch extension;
     scene_coupling coupling;
     scene_laplacian mu_laplacian;
+    scene_masscorr mass_correction;
     double Pe, nu, eta_in, eta_out, eta_out_left, eta_out_right;
     int eta_out_left_set, eta_out_right_set;  /* explicit in the file or command line */
     double friction_left, friction_right, friction_layer;

@@ -119,7 +119,11 @@ static int solvers_create(sim *S)
   int st = PF_OK;
   stokes_destroy(&S->st);
   ch_destroy(&S->chs);
+  ext_destroy(&S->ex);
+  conc_destroy(&S->cc);
   PF_TRY(ch_create(S->m, ordering(&S->sc), &S->chs));
+  if (S->sc.model.extension == SCENE_ON && S->sc.model.flow == SCENE_FLOW_STOKES) PF_TRY(ext_create(S->m, &S->ex));
+  if (S->sc.model.surface == SCENE_SURFACE_ACTIVE) PF_TRY(conc_create(S->m, ordering(&S->sc), &S->cc));
   if (S->sc.model.flow == SCENE_FLOW_STOKES) PF_TRY(stokes_create(S->m, ordering(&S->sc), &S->st));
   if (S->sc.model.interface == SCENE_INTERFACE_FROZEN) PF_TRY(frozen_mu(S));
 done:
@@ -131,13 +135,15 @@ done:
 typedef struct {
   const mesh *m;
   const double *phi, *mu, *c;
-  double Pe;
+  double Pe, grad_cut;
   int surface;
   int t;
   double pl[6], ml[6], cl[6];
 } force_ctx;
 
-/* f = Pe 3 sqrt 2 sigma(c) mu grad phi (capillary; sigma = 1 for a passive droplet). */
+/* f = Pe (3 sqrt 2 sigma(c) mu grad phi + |grad phi|* sigma'(c) P grad c): the capillary
+ * (normal) force and, for the active surface, the Marangoni (tangential) force; sigma = 1 and
+ * no Marangoni force for a passive droplet. */
 static void surface_force(const fe_elem *E, int q, double *f, void *vctx)
 {
   force_ctx *ctx = vctx;
@@ -149,10 +155,19 @@ static void surface_force(const fe_elem *E, int q, double *f, void *vctx)
   }
   double g[2], mu = fe_eval(E, FE_P2, ctx->ml, q);
   fe_eval_grad(E, FE_P2, ctx->pl, q, g);
-  double sigma = ctx->surface == SCENE_SURFACE_ACTIVE ? sim_sigma(fe_eval(E, FE_P2, ctx->cl, q)) : 1.0;
+  int active = ctx->surface == SCENE_SURFACE_ACTIVE;
+  double cq = active ? fe_eval(E, FE_P2, ctx->cl, q) : 1.0, sigma = active ? sim_sigma(cq) : 1.0;
   double a = ctx->Pe * 3 * sqrt(2.0) * sigma * mu;
   f[0] = a * g[0];
   f[1] = a * g[1];
+  double ng = hypot(g[0], g[1]);
+  if (active && ng > ctx->grad_cut) {
+    double gc[2], n[2] = {g[0] / ng, g[1] / ng};
+    fe_eval_grad(E, FE_P2, ctx->cl, q, gc);
+    double nc = n[0] * gc[0] + n[1] * gc[1], b = ctx->Pe * ng * sim_dsigma(cq);
+    f[0] += b * (gc[0] - nc * n[0]);
+    f[1] += b * (gc[1] - nc * n[1]);
+  }
 }
 
 static void stokes_params_from(const scene *sc, stokes_params *P)
@@ -191,6 +206,8 @@ void sim_destroy(sim **S)
   free((*S)->p);
   stokes_destroy(&(*S)->st);
   ch_destroy(&(*S)->chs);
+  ext_destroy(&(*S)->ex);
+  conc_destroy(&(*S)->cc);
   free(*S);
   *S = NULL;
 }
@@ -198,10 +215,6 @@ void sim_destroy(sim **S)
 static int check_supported(const scene *sc)
 {
   int st = PF_OK;
-  PF_CHECK(sc->model.surface != SCENE_SURFACE_ACTIVE, PF_ERR_INPUT,
-           "model.surface = active is not available yet (the active surface is the next stage); use passive or off");
-  PF_CHECK(sc->model.extension == SCENE_OFF, PF_ERR_INPUT,
-           "model.extension = on is not available yet (the velocity extension is the next stage); set extension = off");
   PF_CHECK(sc->model.coupling == SCENE_COUPLING_SPLIT, PF_ERR_INPUT,
            "model.coupling = monolithic is not available yet; use split");
 done:
@@ -304,7 +317,8 @@ int sim_step(sim *S)
   if (sc->model.flow == SCENE_FLOW_STOKES) {
     stokes_params P;
     stokes_params_from(sc, &P);
-    force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.surface, -1, {0}, {0}, {0}};
+    force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, -1,
+                    {0}, {0}, {0}};
     if (sc->model.surface != SCENE_SURFACE_OFF) {
       P.force = surface_force;
       P.force_ctx = &fc;
@@ -317,9 +331,37 @@ int sim_step(sim *S)
     S->tm.stokes_solve = tm->solve;
   }
 
-  /* 3. extension (off: v = u); 4. concentration: with the active surface */
-  memcpy(S->f[SIM_VZ], S->f[SIM_UZ], sizeof(double) * (size_t)n2);
-  memcpy(S->f[SIM_VR], S->f[SIM_UR], sizeof(double) * (size_t)n2);
+  /* 3. extension v^n from phi^n and u^n (off: v = u) */
+  t1 = pf_time();
+  if (S->ex) {
+    ext_params P;
+    ext_params_default(&P);
+    P.grad_cut = sc->model.grad_cut;
+    P.d_floor = sc->model.diffusion_floor;
+    PF_TRY(ext_solve(S->ex, &P, S->f[SIM_PHI], S->f[SIM_UZ], S->f[SIM_UR], S->f[SIM_VZ], S->f[SIM_VR]));
+  } else {
+    memcpy(S->f[SIM_VZ], S->f[SIM_UZ], sizeof(double) * (size_t)n2);
+    memcpy(S->f[SIM_VR], S->f[SIM_UR], sizeof(double) * (size_t)n2);
+  }
+  S->tm.extension = pf_time() - t1;
+
+  /* 4. concentration c^n with phi^{n-1}, phi^n, v^n */
+  t1 = pf_time();
+  if (S->cc) {
+    conc_params P;
+    conc_params_default(&P);
+    P.dt = sc->numerics.dt;
+    P.grad_cut = sc->model.grad_cut;
+    P.d_floor = sc->model.diffusion_floor;
+    P.alpha = sc->model.alpha;
+    P.correction = sc->model.mass_correction == SCENE_MASSCORR_PAPER ? CONC_CORR_PAPER : CONC_CORR_RESTORING;
+    P.m0 = S->m0;
+    P.m_prev = fe_surface_mass(m, phi_old, S->f[SIM_C], sc->model.grad_cut);
+    int adv = sc->model.flow == SCENE_FLOW_STOKES;
+    PF_TRY(conc_step(S->cc, &P, phi_old, S->f[SIM_PHI], S->f[SIM_C], adv ? S->f[SIM_VZ] : NULL,
+                     adv ? S->f[SIM_VR] : NULL, S->f[SIM_C]));
+  }
+  S->tm.concentration = pf_time() - t1;
 
   S->t = sc->numerics.dt * (double)(S->step + 1);
   S->step++;

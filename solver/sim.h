@@ -11,14 +11,17 @@
  * the mesh is rebuilt around phi^n and every field transferred (adapt.h).
  * Sub-models (scene [model]): interface = frozen keeps phi (mu is its chemical potential,
  * computed once per mesh); flow = off keeps u = 0; surface = passive has sigma = 1, off has
- * sigma = 0 (no surface forces).  Steps 3-4 and surface = active come with the active
- * surface (not yet available: sim_create says so).
+ * sigma = 0 (no surface forces); both keep c fixed (step 4 runs for surface = active only).
+ * surface = active adds the Marangoni force Pe |grad phi|* sigma'(c^{n-1}) P grad c^{n-1} to
+ * step 2, sigma(c) = 2 c^2 / (c^2 + 1).
  * Fields: phi, mu, u_z, u_rho, v_z, v_rho, c (P2) and p (P1) on the current mesh. */
 #ifndef PF_SIM_H
 #define PF_SIM_H
 
 #include "adapt.h"
 #include "cahn_hilliard.h"
+#include "concentration.h"
+#include "extension.h"
 #include "mesh.h"
 #include "scene.h"
 #include "stokes.h"
@@ -26,7 +29,7 @@
 enum { SIM_PHI, SIM_MU, SIM_UZ, SIM_UR, SIM_VZ, SIM_VR, SIM_C, SIM_NP2 };
 
 typedef struct {
-  double ch, stokes_assemble, stokes_factor, stokes_solve, adapt, total; /* seconds, last step */
+  double ch, stokes_assemble, stokes_factor, stokes_solve, extension, concentration, adapt, total; /* s, last step */
 } sim_timing;
 
 typedef struct {
@@ -43,6 +46,8 @@ typedef struct {
   adapt_report last_remesh;
   stokes *st;
   ch *chs;
+  ext *ex;
+  conc *cc;
   sim_timing tm;
 } sim;
 

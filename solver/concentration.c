@@ -1,0 +1,125 @@
+#include "concentration.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+struct conc {
+  const mesh *m;
+  asm_system *sys;
+  lin_lu *lu;
+  double *b, *x;
+};
+
+void conc_params_default(conc_params *P)
+{
+  memset(P, 0, sizeof *P);
+  P->dt = 0.01;
+  P->grad_cut = 1e-4;
+  P->d_floor = 0.1;
+  P->alpha = 0.25;
+}
+
+int conc_create(const mesh *m, lin_ordering ord, conc **out)
+{
+  int st = PF_OK;
+  conc *c = NULL;
+  const fe_order order[1] = {FE_P2};
+  *out = NULL;
+  PF_CALLOC(c, 1);
+  c->m = m;
+  PF_TRY(asm_create(m, 1, order, NULL, &c->sys));
+  PF_TRY(lin_lu_create(ord, &c->lu));
+  PF_ALLOC(c->b, c->sys->n);
+  PF_ALLOC(c->x, c->sys->n);
+  *out = c;
+  c = NULL;
+done:
+  conc_destroy(&c);
+  return st;
+}
+
+void conc_destroy(conc **c)
+{
+  if (!c || !*c) return;
+  asm_destroy(&(*c)->sys);
+  lin_lu_destroy(&(*c)->lu);
+  free((*c)->b);
+  free((*c)->x);
+  free(*c);
+  *c = NULL;
+}
+
+static double gradnorm_star(const fe_elem *E, const double *pl, int k, double cut)
+{
+  double g[2];
+  fe_eval_grad(E, FE_P2, pl, k, g);
+  double ng = hypot(g[0], g[1]);
+  return ng > cut ? ng : 0.0;
+}
+
+int conc_step(conc *c, const conc_params *P, const double *phi_old, const double *phi, const double *c_old,
+              const double *vz, const double *vr, double *c_new)
+{
+  int st = PF_OK;
+  const mesh *m = c->m;
+  const fe_quad *q = fe_quad_degree(6);
+  int n = c->sys->n, d[6];
+  double K[36], F[6], po[6], pn[6], cl[6], zl[6], rl[6];
+  fe_elem E;
+  PF_CHECK(P->dt > 0, PF_ERR_ARG, "conc_step: dt = %g", P->dt);
+  /* area A^n = int |grad phi^n|* rho for the correction */
+  double A = 0;
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) pn[i] = phi[d[i]];
+    for (int k = 0; k < E.nq; k++) A += E.w[k] * gradnorm_star(&E, pn, k, P->grad_cut);
+  }
+  double s = 0; /* source density per unit |grad phi|*, times dt */
+  if (P->alpha != 0 && A > 0) {
+    if (P->correction == CONC_CORR_RESTORING) s = P->alpha * (P->m0 - P->m_prev) / (2 * PF_PI * A);
+    else s = P->alpha * (P->m_prev - P->m0);
+  }
+  asm_zero(c->sys);
+  memset(c->b, 0, sizeof(double) * (size_t)n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) {
+      po[i] = phi_old[d[i]], pn[i] = phi[d[i]], cl[i] = c_old[d[i]];
+      zl[i] = vz ? vz[d[i]] : 0;
+      rl[i] = vr ? vr[d[i]] : 0;
+    }
+    memset(K, 0, sizeof K);
+    memset(F, 0, sizeof F);
+    for (int k = 0; k < E.nq; k++) {
+      double w = E.w[k], gn = gradnorm_star(&E, pn, k, P->grad_cut), go = gradnorm_star(&E, po, k, P->grad_cut);
+      double D = fmax(gn, P->d_floor), v[2] = {fe_eval(&E, FE_P2, zl, k), fe_eval(&E, FE_P2, rl, k)};
+      double rhs = (go * fe_eval(&E, FE_P2, cl, k) + s * gn) / P->dt;
+      for (int i = 0; i < 6; i++) {
+        const double *gi = E.dp2[k][i];
+        double vgi = v[0] * gi[0] + v[1] * gi[1];
+        for (int j = 0; j < 6; j++) {
+          const double *gj = E.dp2[k][j];
+          double cj = E.p2[k][j];
+          K[i * 6 + j] += w * (gn * cj * E.p2[k][i] / P->dt - gn * cj * vgi + D * (gi[0] * gj[0] + gi[1] * gj[1]));
+        }
+        F[i] += w * rhs * E.p2[k][i];
+      }
+    }
+    asm_add(c->sys, t, K);
+    for (int i = 0; i < 6; i++) c->b[d[i]] += F[i];
+  }
+  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
+  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
+  for (int i = 0; i < n; i++)
+    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "conc_step: non-finite concentration at node %d", i);
+  memcpy(c_new, c->x, sizeof(double) * (size_t)n);
+done:
+  return st;
+}
+
+const lin_stats *conc_lin_stats(const conc *c) { return lin_lu_stats(c->lu); }

@@ -1,0 +1,127 @@
+#include "extension.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+struct ext {
+  const mesh *m;
+  asm_system *sys;
+  lin_chol *ch;
+  double *b, *x;
+  double axis_res;
+};
+
+void ext_params_default(ext_params *P)
+{
+  P->grad_cut = 1e-4;
+  P->d_floor = 0.1;
+  P->delta_m = 1e-4;
+  P->delta_d = 1e-4;
+}
+
+int ext_create(const mesh *m, ext **out)
+{
+  int st = PF_OK;
+  ext *e = NULL;
+  const fe_order order[1] = {FE_P2};
+  *out = NULL;
+  PF_CALLOC(e, 1);
+  e->m = m;
+  PF_TRY(asm_create(m, 1, order, NULL, &e->sys));
+  PF_TRY(lin_chol_create(&e->ch));
+  PF_ALLOC(e->b, 2 * e->sys->n);
+  PF_ALLOC(e->x, 2 * e->sys->n);
+  *out = e;
+  e = NULL;
+done:
+  ext_destroy(&e);
+  return st;
+}
+
+void ext_destroy(ext **e)
+{
+  if (!e || !*e) return;
+  asm_destroy(&(*e)->sys);
+  lin_chol_destroy(&(*e)->ch);
+  free((*e)->b);
+  free((*e)->x);
+  free(*e);
+  *e = NULL;
+}
+
+int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+              double *vr)
+{
+  int st = PF_OK;
+  const mesh *m = e->m;
+  const fe_quad *q = fe_quad_degree(6);
+  int n = e->sys->n, d[6], *idx = NULL, nd = 0;
+  double K[36], F[12], pl[6], zl[6], rl[6], *val = NULL;
+  char *wall = NULL;
+  fe_elem E;
+  asm_zero(e->sys);
+  memset(e->b, 0, sizeof(double) * 2 * (size_t)n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]], zl[i] = uz[d[i]], rl[i] = ur[d[i]];
+    memset(K, 0, sizeof K);
+    memset(F, 0, sizeof F);
+    for (int k = 0; k < E.nq; k++) {
+      double g[2], w = E.w[k];
+      fe_eval_grad(&E, FE_P2, pl, k, g);
+      double ng = hypot(g[0], g[1]), gs = ng > P->grad_cut ? ng : 0.0;
+      double nz = gs > 0 ? g[0] / ng : 0, nr = gs > 0 ? g[1] / ng : 0, D = fmax(gs, P->d_floor);
+      double uzq = fe_eval(&E, FE_P2, zl, k), urq = fe_eval(&E, FE_P2, rl, k);
+      for (int i = 0; i < 6; i++) {
+        const double *gi = E.dp2[k][i];
+        double vi = E.p2[k][i], dni = nz * gi[0] + nr * gi[1];
+        for (int j = 0; j < 6; j++) {
+          const double *gj = E.dp2[k][j];
+          double dnj = nz * gj[0] + nr * gj[1];
+          K[i * 6 + j] += w * ((gs + P->delta_m) * vi * E.p2[k][j] + D * dni * dnj +
+                               P->delta_d * (gi[0] * gj[0] + gi[1] * gj[1]));
+        }
+        F[i] += w * gs * uzq * vi;
+        F[6 + i] += w * gs * urq * vi;
+      }
+    }
+    asm_add(e->sys, t, K);
+    for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
+  }
+  /* walls: v = 0 for both components (same rows, so one matrix) */
+  PF_CALLOC(wall, n);
+  for (int k = 0; k < m->ne; k++)
+    if (m->elabel[k] == MESH_WALL) wall[m->ev[2 * k]] = wall[m->ev[2 * k + 1]] = wall[m->nv + k] = 1;
+  PF_ALLOC(idx, n);
+  PF_CALLOC(val, n);
+  for (int i = 0; i < n; i++)
+    if (wall[i]) idx[nd++] = i;
+  for (int i = 0; i < nd; i++) e->b[n + idx[i]] = 0; /* second right-hand side: zero data too */
+  PF_TRY(asm_dirichlet(e->sys, nd, idx, val, e->b));
+  for (int i = 0; i < nd; i++) e->b[n + idx[i]] = 0;
+  PF_TRY(lin_chol_factor(e->ch, e->sys->A));
+  PF_TRY(lin_chol_solve(e->ch, 2, e->b, e->x));
+  memcpy(vz, e->x, sizeof(double) * (size_t)n);
+  memcpy(vr, e->x + n, sizeof(double) * (size_t)n);
+  e->axis_res = 0;
+  for (int k = 0; k < m->ne; k++)
+    if (m->elabel[k] == MESH_AXIS) {
+      int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
+      for (int j = 0; j < 3; j++) {
+        e->axis_res = fmax(e->axis_res, fabs(vr[a[j]]));
+        vr[a[j]] = 0;
+      }
+    }
+done:
+  free(wall);
+  free(idx);
+  free(val);
+  return st;
+}
+
+double ext_axis_residual(const ext *e) { return e->axis_res; }
+const lin_stats *ext_lin_stats(const ext *e) { return lin_chol_stats(e->ch); }

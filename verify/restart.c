@@ -1,0 +1,112 @@
+/* Restart determinism: a passive droplet run for 2N steps in one go, and the same scene run
+ * for N steps, stopped (checkpoint), and continued with --restart for N more, must give the
+ * same time series (every column but the wall-clock step_seconds) and the same final fields
+ * bit for bit.  The remesh interval is 2 so the runs remesh across the restart. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fe.h"
+#include "io_h5.h"
+#include "pf_util.h"
+#include "run.h"
+#include "scene.h"
+#include "vcommon.h"
+
+static void droplet(scene *sc)
+{
+  scene_defaults(sc);
+  sc->domain.length = 6;
+  sc->model.surface = SCENE_SURFACE_PASSIVE;
+  sc->model.extension = SCENE_OFF;
+  sc->model.eps = 0.08;
+  sc->numerics.h_int = 0.04;
+  sc->numerics.dt = 0.01;
+  sc->numerics.t_end = 0.08;
+  sc->numerics.adapt_interval = 2;
+  sc->output.table_interval = 0.01;
+  sc->output.field_interval = 0.02;
+  sc->output.checkpoint_interval = 1;
+}
+
+/* The rows of a time series without the last column, concatenated. */
+static char *rows(const char *path)
+{
+  FILE *f = fopen(path, "r");
+  if (!f) { fprintf(stderr, "restart: cannot read %s\n", path); exit(2); }
+  size_t cap = 1 << 16, n = 0;
+  char *out = malloc(cap), line[4096];
+  out[0] = 0;
+  while (fgets(line, sizeof line, f)) {
+    if (line[0] == '#') continue;
+    char *last = strrchr(line, ' ');
+    if (last) *last = 0;
+    size_t l = strlen(line);
+    if (n + l + 2 > cap) out = realloc(out, cap *= 2);
+    memcpy(out + n, line, l);
+    n += l;
+    out[n++] = '\n';
+    out[n] = 0;
+  }
+  fclose(f);
+  return out;
+}
+
+int main(int argc, char **argv)
+{
+  vc_opts o = {"build/verify-fast", 0, 0};
+  pf_debug_init();
+  vc_parse(argc, argv, &o, NULL, "[--out DIR]");
+  char a[1024], b[1024], ck[1100], ta[1100], tb[1100];
+  snprintf(a, sizeof a, "%s/restart_whole", o.out);
+  snprintf(b, sizeof b, "%s/restart_split", o.out);
+  scene sc;
+  droplet(&sc);
+  int stopped = 0;
+  run_options whole = {a, NULL, NULL, 0, NULL, NULL};
+  vc_die_on(run_scene(&sc, &whole, &stopped), "whole run");
+  run_options first = {b, NULL, NULL, 4, NULL, NULL};
+  vc_die_on(run_scene(&sc, &first, &stopped), "first half");
+  vc_expect(stopped == 1, "the first half stops after 4 steps");
+  snprintf(ck, sizeof ck, "%s/checkpoint.h5", b);
+  run_options second = {b, ck, NULL, 0, NULL, NULL};
+  vc_die_on(run_scene(&sc, &second, &stopped), "restarted half");
+  snprintf(ta, sizeof ta, "%s/timeseries.dat", a);
+  snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
+  char *ra = rows(ta), *rb = rows(tb);
+  vc_expect(strcmp(ra, rb) == 0, "time series differ:\n--- whole\n%s--- restarted\n%s", ra, rb);
+  int nrow = 0;
+  for (char *p = ra; *p; p++) nrow += *p == '\n';
+  vc_expect(nrow == 9, "%d rows in the time series, expected 9 (t = 0 .. 0.08)", nrow);
+  /* final fields, bit for bit */
+  char ca[1100];
+  snprintf(ca, sizeof ca, "%s/checkpoint.h5", a);
+  mesh *ma = NULL, *mb = NULL;
+  double t1, t2;
+  vc_die_on(io_h5_read_mesh(ca, 0, &t1, &ma), "read mesh");
+  vc_die_on(io_h5_read_mesh(ck, 0, &t2, &mb), "read mesh");
+  vc_expect(t1 == t2 && ma->nt == mb->nt && ma->nv == mb->nv, "final meshes differ (%d vs %d triangles)", ma->nt, mb->nt);
+  if (ma->nt == mb->nt && ma->nv == mb->nv) {
+    static const char *names[] = {"phi", "mu", "u_z", "u_rho", "c"};
+    int n2 = fe_ndof(ma, FE_P2);
+    double *ua = malloc(sizeof(double) * n2), *ub = malloc(sizeof(double) * n2);
+    for (int k = 0; k < 5; k++) {
+      vc_die_on(io_h5_read_field(ca, 0, names[k], ma, FE_P2, ua), "read field");
+      vc_die_on(io_h5_read_field(ck, 0, names[k], mb, FE_P2, ub), "read field");
+      vc_expect(memcmp(ua, ub, sizeof(double) * n2) == 0, "final field %s differs after the restart", names[k]);
+    }
+    free(ua);
+    free(ub);
+  }
+  int ns = 0;
+  char fb[1100];
+  snprintf(fb, sizeof fb, "%s/fields.h5", b);
+  vc_die_on(io_h5_nsteps(fb, &ns), "fields");
+  vc_expect(ns == 5, "restarted fields.h5 holds %d steps, expected 5 (t = 0, 0.02, .., 0.08)", ns);
+  mesh_destroy(&ma);
+  mesh_destroy(&mb);
+  free(ra);
+  free(rb);
+  return vc_finish("restart");
+}
