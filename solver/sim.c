@@ -367,7 +367,7 @@ int sim_step(sim *S)
   S->step++;
 
   /* adapt */
-  if (sc->model.interface == SCENE_INTERFACE_CH &&
+  if (sc->model.interface == SCENE_INTERFACE_CH && !S->fixed_mesh &&
       (S->step - S->last_adapt >= sc->numerics.adapt_interval || adapt_needed(S->m, S->f[SIM_PHI], &S->ap))) {
     double ta = pf_time();
     PF_TRY(remesh(S));

@@ -41,6 +41,7 @@ typedef struct {
   long step;
   double V0, m0;       /* initial sharp volume and surface mass */
   long last_adapt;     /* step of the last remesh */
+  int fixed_mesh;      /* never remesh (verification of the conservation on a fixed mesh) */
   int nremesh;
   adapt_params ap;
   adapt_report last_remesh;

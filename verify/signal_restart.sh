@@ -23,7 +23,7 @@ rc=$?
 check "exit status after SIGINT is $rc, expected 130" '[ $rc -eq 130 ]'
 check "checkpoint written on SIGINT" '[ -s "$out/sig_split/checkpoint.h5" ]'
 rows_before=$(grep -vc '^#' "$out/sig_split/timeseries.dat")
-check "the run was interrupted before its end X
+check "the run was interrupted before its end ($rows_before rows of 16)" '[ "$rows_before" -lt 16 ]'
 "$pf" run "${args[@]}" --out "$out/sig_split" --restart "$out/sig_split/checkpoint.h5" --quiet
 check "restart completes" '[ $? -eq 0 ]'
 strip() { grep -v '^#' "$1" | awk '{NF--; print}'; }

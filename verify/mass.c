@@ -1,0 +1,122 @@
+/* Surface-mass conservation of the concentration scheme (solver/concentration.h).
+ *
+ * 1. Fixed mesh, alpha = 0, the full model (active surface, extension, Cahn-Hilliard, Stokes):
+ *    m(t) = 2 pi int |grad phi|* c rho must stay at m(0) to round-off (test function 1).
+ * 2. Adaptive remeshing, alpha = 0: each remesh changes m a little (nodal transfer); the drift
+ *    accumulates.  Restoring correction, alpha = 0.25: the error is removed geometrically,
+ *    m^n - m0 = (1 - alpha)(m^{n-1} - m0), so it stays of the order of one remesh's change.
+ *    The paper's printed correction, alpha = 0.25: m^n - m0 = (1 + alpha A)(m^{n-1} - m0) grows.
+ * 3. Stable range of alpha for the restoring form: an imposed 1% mass error on a fixed sphere
+ *    (frozen interface, no flow) decays like |1 - alpha|^n for alpha = 0.5, 1, 1.5 and grows for
+ *    alpha = 2.5.
+ * Table reports/verify/mass.dat: case alpha step t m_rel_minus_1 (one row per step). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fe.h"
+#include "pf_util.h"
+#include "scene.h"
+#include "sim.h"
+#include "vcommon.h"
+
+static void coarse(scene *sc)
+{
+  scene_defaults(sc);
+  sc->domain.length = 6;
+  sc->model.eps = 0.08;
+  sc->numerics.h_int = 0.04;
+  sc->numerics.adapt_interval = 5;
+}
+
+static double mrel(const sim *S)
+{
+  sim_obs o;
+  sim_observe(S, &o);
+  return o.m_rel - 1;
+}
+
+/* Run nsteps; rows into the table; returns the largest |m/m0 - 1| and the last value. */
+static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_scale, FILE *f, double *last)
+{
+  sim *S = NULL;
+  vc_die_on(sim_create(sc, &S), name);
+  S->fixed_mesh = fixed;
+  S->m0 *= m0_scale;
+  double emax = 0, e = mrel(S);
+  fprintf(f, "%s %.3f 0 0 %.6e\n", name, sc->model.alpha, e);
+  for (int k = 1; k <= nsteps; k++) {
+    vc_die_on(sim_step(S), name);
+    e = mrel(S);
+    if (m0_scale == 1.0) emax = fmax(emax, fabs(e));
+    fprintf(f, "%s %.3f %d %.4f %.6e\n", name, sc->model.alpha, k, S->t, e);
+  }
+  fprintf(f, "\n\n");
+  printf("%-22s alpha=%.2f  steps=%d  remeshes=%d  max|m/m0-1|=%.3e  final=%.3e\n", name, sc->model.alpha, nsteps,
+         S->nremesh, emax, e);
+  fflush(stdout);
+  *last = e;
+  sim_destroy(&S);
+  return emax;
+}
+
+int main(int argc, char **argv)
+{
+  static const char *const sw[] = {"--quick", NULL};
+  vc_opts o = {"reports/verify", 0, 0};
+  pf_debug_init();
+  vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
+  int quick = o.flags & 1, n_fixed = quick ? 20 : 200, n_adapt = quick ? 15 : 100;
+  vc_table t;
+  if (vc_table_open(&t, o.out, "mass.dat") != 0) return 2;
+  fprintf(t.f, "# surface mass m/m0 - 1 per step (verify/mass.c); blocks per case\n# case alpha step t m_rel_minus_1\n");
+  scene sc;
+  double last;
+
+  coarse(&sc);
+  sc.model.alpha = 0;
+  double e_fixed = run("fixed_full_alpha0", &sc, 1, n_fixed, 1.0, t.f, &last);
+  vc_expect(e_fixed < 1e-11, "fixed mesh, alpha = 0: max |m/m0 - 1| = %.3e over %d steps, expected round-off (< 1e-11)",
+            e_fixed, n_fixed);
+
+  double d_none, d_rest, d_paper, l_none, l_rest, l_paper;
+  coarse(&sc);
+  sc.model.alpha = 0;
+  d_none = run("adaptive_alpha0", &sc, 0, n_adapt, 1.0, t.f, &l_none);
+  coarse(&sc);
+  sc.model.alpha = 0.25;
+  d_rest = run("adaptive_restoring", &sc, 0, n_adapt, 1.0, t.f, &l_rest);
+  coarse(&sc);
+  sc.model.alpha = 0.25;
+  sc.model.mass_correction = SCENE_MASSCORR_PAPER;
+  d_paper = run("adaptive_paper", &sc, 0, n_adapt, 1.0, t.f, &l_paper);
+  vc_expect(fabs(l_rest) < fabs(l_none), "restoring correction: final error %.3e not below the uncorrected %.3e",
+            fabs(l_rest), fabs(l_none));
+  vc_expect(fabs(l_paper) >= fabs(l_none), "paper's correction: final error %.3e below the uncorrected %.3e "
+            "(it should amplify)", fabs(l_paper), fabs(l_none));
+  (void)d_none;
+  (void)d_rest;
+  (void)d_paper;
+
+  /* stable range: impose m0 = 1.01 m on a fixed sphere, no flow */
+  double alphas[] = {0.5, 1.0, 1.5, 2.5};
+  for (int k = 0; k < 4; k++) {
+    coarse(&sc);
+    sc.cell.shape = SCENE_SPHERE;
+    sc.cell.radius = 0.8;
+    sc.model.interface = SCENE_INTERFACE_FROZEN;
+    sc.model.flow = SCENE_FLOW_OFF;
+    sc.model.alpha = alphas[k];
+    char name[64];
+    snprintf(name, sizeof name, "range_alpha_%.1f", alphas[k]);
+    run(name, &sc, 1, 12, 1.0 / 1.01, t.f, &last);
+    /* m/m0' - 1 with m0' = m0 / 1.01: starts at 0.01, then (1 - alpha)^n 0.01 */
+    double expect = 0.01 * pow(fabs(1 - alphas[k]), 12);
+    vc_expect(fabs(fabs(last) - expect) <= 1e-6 + 1e-6 * expect,
+              "alpha = %.1f: error after 12 steps %.4e, expected |1 - alpha|^12 * 1e-2 = %.4e", alphas[k], fabs(last),
+              expect);
+  }
+  if (vc_table_close(&t) != 0) return 2;
+  return vc_finish("mass");
+}
