@@ -112,7 +112,7 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     if (m->elabel[k] == MESH_AXIS) {
       int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
       for (int j = 0; j < 3; j++) {
-        e->axis_res = fmax(e->axis_res, fabs(vr[a[j]]));
+        if (phi[a[j]] > 0.05 && phi[a[j]] < 0.95) e->axis_res = fmax(e->axis_res, fabs(vr[a[j]]));
         vr[a[j]] = 0;
       }
     }

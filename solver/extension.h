@@ -13,8 +13,11 @@
  * never used (phi and c are constant there).  The matrix is symmetric positive definite and the
  * same for both components (CHOLMOD, one factorisation, two right-hand sides); walls carry
  * v = 0 (no slip).  The axis condition v_rho = 0 would need a second matrix; instead v_rho is set
- * to 0 at the axis nodes after the solve: its computed values there are at the level of the
- * extension error, since u_rho = 0 on the axis (extension_stats reports the largest). */
+ * to 0 at the axis nodes after the solve.  In the band (0.05 < phi < 0.95, where v advects phi
+ * and c) the values removed are at the level of the extension error, since u_rho = 0 on the axis
+ * (ext_axis_residual reports the largest); deep inside a cell, where the normal lines of the
+ * interface meet on the axis, the extension is not defined by the interface and v_rho there is
+ * whatever the regularisation makes it (an average), irrelevant to the dynamics. */
 #ifndef PF_EXTENSION_H
 #define PF_EXTENSION_H
 
@@ -34,7 +37,7 @@ void ext_destroy(ext **e);
 /* v from u (P2 components) on the geometry of phi (P2). */
 int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
               double *vr);
-/* The largest |v_rho| removed on the axis in the last solve, and solver timings. */
+/* The largest |v_rho| removed at axis nodes in the band in the last solve; solver timings. */
 double ext_axis_residual(const ext *e);
 const lin_stats *ext_lin_stats(const ext *e);
 
