@@ -28,6 +28,7 @@ build: $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j$(JOBS)
 
 run: deps build
+	./$(BUILD)/pfcell run data/scenes/default.ini numerics.t_end=0.05 --out $(OUT)/default
 	./$(BUILD)/pfcell demo --out $(OUT)/demo
 	gnuplot -e "dir='$(OUT)/demo'" reproduce/demo_stokes.gp && rm -f $(OUT)/demo/phi_contour.tmp
 	@echo "picture: $(OUT)/demo/demo.png"

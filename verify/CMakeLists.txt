@@ -4,7 +4,7 @@ add_library(pfverify STATIC taylor.c vcommon.c)
 target_include_directories(pfverify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfverify PUBLIC pfcell_core)
 
-foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion)
+foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet)
   add_executable(${prog} ${prog}.c)
   target_link_libraries(${prog} PRIVATE pfverify)
 endforeach()
@@ -33,6 +33,10 @@ add_test(NAME mass COMMAND mass --out ${REPORT_DIR})
 add_test(NAME extension COMMAND extension --out ${REPORT_DIR})
 add_test(NAME surface_diffusion COMMAND surface_diffusion --out ${REPORT_DIR})
 set_tests_properties(stokes_mms stokes_surface_mms stokes_poiseuille_report mesh_tanh ch_mms ch_mms_axi laplace mass extension surface_diffusion PROPERTIES LABELS "verify")
+
+# the long runs: make verify-full
+add_test(NAME droplet COMMAND droplet --out ${REPORT_DIR})
+set_tests_properties(droplet PROPERTIES LABELS "full")
 
 if(CHECK_FOUND)
   file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.c)

@@ -1,0 +1,97 @@
+/* Passive droplet relaxing in the channel (scene data/scenes/droplet.ini: uniform tension,
+ * sigma = 1, no active surface): from the cigar shape (length 3.24, height 1.84) it settles to
+ * the equilibrium shape of a confined droplet.  Checked: the volume loss stays within 1% (the
+ * paper's figure) with the volume correction beta = 0.01, and is larger without it (beta = 0);
+ * the droplet comes to rest (the largest velocity at the end is a small fraction of the
+ * initial transient); the equilibrium length converges as the mesh is refined.
+ * Coarse interface (eps = 0.08, so the runs take minutes): h_int = 0.04, 0.028, 0.02.
+ * Table reports/verify/droplet.dat:
+ *   h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "fe.h"
+#include "pf_util.h"
+#include "scene.h"
+#include "sim.h"
+#include "vcommon.h"
+
+typedef struct { double h, beta; int ndof; double vmin, vend, upeak, uend, len; } row;
+
+static double umax(const sim *S)
+{
+  double u = 0;
+  int n2 = fe_ndof(S->m, FE_P2);
+  for (int i = 0; i < n2; i++) u = fmax(u, hypot(S->f[SIM_UZ][i], S->f[SIM_UR][i]));
+  return u;
+}
+
+static void run(double h_int, double beta, double t_end, row *r)
+{
+  scene sc;
+  vc_die_on(scene_defaults(&sc), "defaults");
+  sc.domain.length = 8;
+  sc.model.surface = SCENE_SURFACE_PASSIVE;
+  sc.model.extension = SCENE_OFF;
+  sc.model.eps = 0.08;
+  sc.model.beta = beta;
+  sc.numerics.h_int = h_int;
+  sc.numerics.t_end = t_end;
+  sim *S = NULL;
+  vc_die_on(sim_create(&sc, &S), "sim_create");
+  long n = lround(t_end / sc.numerics.dt);
+  r->h = h_int;
+  r->beta = beta;
+  r->vmin = 1;
+  r->upeak = 0;
+  for (long k = 0; k < n; k++) {
+    vc_die_on(sim_step(S), "sim_step");
+    sim_obs o;
+    sim_observe(S, &o);
+    r->vmin = fmin(r->vmin, o.V_rel);
+    r->upeak = fmax(r->upeak, umax(S));
+    r->vend = o.V_rel;
+    r->len = o.z_right - o.z_left;
+    r->ndof = o.ndof;
+  }
+  r->uend = umax(S);
+  printf("h_int=%.3f beta=%.3f ndof=%d  min V/V0 %.5f  end V/V0 %.5f  max|u| peak %.3e end %.3e  length %.5f\n", h_int,
+         beta, r->ndof, r->vmin, r->vend, r->upeak, r->uend, r->len);
+  fflush(stdout);
+  sim_destroy(&S);
+}
+
+int main(int argc, char **argv)
+{
+  static const char *const sw[] = {"--quick", NULL};
+  vc_opts o = {"reports/verify", 0, 0};
+  pf_debug_init();
+  vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
+  double t_end = (o.flags & 1) ? 0.5 : 4.0;
+  double hs[] = {0.04, 0.028, 0.02};
+  int nh = (o.flags & 1) ? 1 : 3;
+  row r[4];
+  vc_table t;
+  if (vc_table_open(&t, o.out, "droplet.dat") != 0) return 2;
+  fprintf(t.f, "# passive droplet relaxing in the channel, eps = 0.08 (verify/droplet.c)\n");
+  fprintf(t.f, "# h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end\n");
+  for (int k = 0; k < nh; k++) {
+    run(hs[k], 0.01, t_end, &r[k]);
+    fprintf(t.f, "%.4f %.3f %d %.2f %.6f %.6f %.4e %.4e %.6f\n", r[k].h, r[k].beta, r[k].ndof, t_end, r[k].vmin,
+            r[k].vend, r[k].upeak, r[k].uend, r[k].len);
+  }
+  run(hs[nh - 1], 0.0, t_end, &r[3]);
+  fprintf(t.f, "%.4f %.3f %d %.2f %.6f %.6f %.4e %.4e %.6f\n", r[3].h, r[3].beta, r[3].ndof, t_end, r[3].vmin, r[3].vend,
+          r[3].upeak, r[3].uend, r[3].len);
+  if (vc_table_close(&t) != 0) return 2;
+  int L = nh - 1;
+  vc_expect(r[L].vmin > 0.99, "beta = 0.01: volume loss %.3f%% exceeds 1%%", 100 * (1 - r[L].vmin));
+  vc_expect(r[3].vend < r[L].vend, "beta = 0: end volume %.5f not below the corrected %.5f", r[3].vend, r[L].vend);
+  if (!(o.flags & 1)) {
+    vc_expect(r[L].uend < 0.05 * r[L].upeak, "not at rest: max|u| %.3e at the end, %.3e at the peak", r[L].uend, r[L].upeak);
+    double d1 = fabs(r[1].len - r[0].len), d2 = fabs(r[2].len - r[1].len);
+    vc_expect(d2 < d1, "equilibrium length does not converge: changes %.2e then %.2e", d1, d2);
+  }
+  return vc_finish("droplet");
+}
