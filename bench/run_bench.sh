@@ -25,7 +25,7 @@ build=$(cd "$1" && pwd)
 out=${BENCH_OUT:-$root/reports/bench}
 mkdir -p "$out"
 
-BENCHES=${BENCHES:-stokes}
+BENCHES=${BENCHES:-stokes adapt}
 BENCH_MAX_NDOF=${BENCH_MAX_NDOF:-200000}
 BENCH_ORDERINGS=${BENCH_ORDERINGS:-default amd metis cholmod}
 BENCH_BLAS=${BENCH_BLAS:-ref openblas}
@@ -127,6 +127,18 @@ bench_stokes() {
   else
     log "warning: gnuplot not found (package gnuplot-nox); reports/bench/stokes.png not made"
   fi
+}
+
+# adapt: rebuild + transfer cost against the number of triangles (reports/bench/adapt.dat)
+bench_adapt() {
+  local exe=$build/bench/bench_adapt tmpd
+  tmpd=$(mktemp -d)
+  "$exe" --out "$tmpd/adapt.dat" && publish "$tmpd/adapt.dat" "$out/adapt.dat"
+  if command -v gnuplot >/dev/null; then
+    gnuplot -e "datafile='$out/adapt.dat'; outfile='$tmpd/adapt.png'" "$here/adapt.gp" &&
+      publish "$tmpd/adapt.png" "$out/adapt.png"
+  fi
+  rm -rf "$tmpd"
 }
 
 t_all=$SECONDS
