@@ -132,21 +132,14 @@ done:
 
 /* ---- Stokes set-up ---- */
 
-typedef struct {
-  const mesh *m;
-  const double *phi, *mu, *c;
-  double Pe, grad_cut;
-  int surface;
-  int t;
-  double pl[6], ml[6], cl[6];
-} force_ctx;
+
 
 /* f = Pe (3 sqrt 2 sigma(c) mu grad phi + |grad phi|* sigma'(c) P grad c): the capillary
  * (normal) force and, for the active surface, the Marangoni (tangential) force; sigma = 1 and
  * no Marangoni force for a passive droplet. */
-static void surface_force(const fe_elem *E, int q, double *f, void *vctx)
+void sim_surface_force(const fe_elem *E, int q, double *f, void *vctx)
 {
-  force_ctx *ctx = vctx;
+  sim_force_ctx *ctx = vctx;
   if (ctx->t != E->t) {
     int d[6];
     fe_dofs(ctx->m, FE_P2, E->t, d);
@@ -170,7 +163,7 @@ static void surface_force(const fe_elem *E, int q, double *f, void *vctx)
   }
 }
 
-static void stokes_params_from(const scene *sc, stokes_params *P)
+void sim_stokes_params(const scene *sc, stokes_params *P)
 {
   stokes_params_default(P);
   P->eta_in = sc->model.eta_in;
@@ -316,12 +309,12 @@ int sim_step(sim *S)
   /* 2. Stokes with geometry phi^{n-1}, c^{n-1} and mu^n */
   if (sc->model.flow == SCENE_FLOW_STOKES) {
     stokes_params P;
-    stokes_params_from(sc, &P);
-    force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, -1,
+    sim_stokes_params(sc, &P);
+    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, -1,
                     {0}, {0}, {0}};
     if (sc->model.surface != SCENE_SURFACE_OFF) {
-      P.force = surface_force;
-      P.force_ctx = &fc;
+      P.force = sim_surface_force;
+      P.sim_force_ctx = &fc;
     }
     PF_TRY(stokes_assemble(S->st, &P, phi_old));
     PF_TRY(stokes_solve(S->st, S->f[SIM_UZ], S->f[SIM_UR], S->p));

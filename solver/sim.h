@@ -66,6 +66,21 @@ int sim_step(sim *S);
 int sim_observe(const sim *S, sim_obs *o);
 /* Replace mesh and fields (restart); takes ownership of m and the arrays. */
 int sim_set_state(sim *S, mesh *m, double **f, double *p, double t, long step, double V0, double m0, long last_adapt);
+/* The Stokes problem of step 2, for verification programs that change parts of it:
+ * sim_stokes_params fills viscosity, surface viscosity, friction and the channel boundary
+ * conditions from the scene; sim_surface_force is the force callback (stokes_params.force)
+ * with a sim_force_ctx: Pe (3 sqrt 2 sigma(c) mu grad phi + |grad phi|* sigma'(c) P grad c),
+ * sigma = 1 and no Marangoni term unless surface = active.  Set t = -1 before use. */
+typedef struct {
+  const mesh *m;
+  const double *phi, *mu, *c;
+  double Pe, grad_cut;
+  int surface; /* scene_surface */
+  int t;       /* cache: element whose local values are held */
+  double pl[6], ml[6], cl[6];
+} sim_force_ctx;
+void sim_stokes_params(const scene *sc, stokes_params *P);
+void sim_surface_force(const fe_elem *E, int q, double *f, void *ctx);
 /* sigma(c) = 2 c^2 / (c^2 + 1) and its derivative (surface = active). */
 double sim_sigma(double c);
 double sim_dsigma(double c);
