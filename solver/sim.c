@@ -314,7 +314,7 @@ int sim_step(sim *S)
                     {0}, {0}, {0}};
     if (sc->model.surface != SCENE_SURFACE_OFF) {
       P.force = sim_surface_force;
-      P.sim_force_ctx = &fc;
+      P.force_ctx = &fc;
     }
     PF_TRY(stokes_assemble(S->st, &P, phi_old));
     PF_TRY(stokes_solve(S->st, S->f[SIM_UZ], S->f[SIM_UR], S->p));
