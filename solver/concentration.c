@@ -32,6 +32,7 @@ int conc_create(const mesh *m, lin_ordering ord, conc **out)
   c->m = m;
   PF_TRY(asm_create(m, 1, order, NULL, &c->sys));
   PF_TRY(lin_lu_create(ord, &c->lu));
+  lin_lu_prefer_symmetric(c->lu); /* structurally symmetric */
   PF_ALLOC(c->b, c->sys->n);
   PF_ALLOC(c->x, c->sys->n);
   *out = c;

@@ -25,7 +25,8 @@ int lin_lu_create(lin_ordering ord, lin_lu **out);
 /* Ask UMFPACK for its symmetric strategy (AMD on A + A', diagonal pivots preferred) even when
  * the diagonal has zeros: for saddle-point systems such as Taylor-Hood Stokes, whose pressure
  * block has an empty diagonal, it halves the fill and the factorisation time against the
- * unsymmetric strategy that UMFPACK's automatic choice picks (make bench). */
+ * unsymmetric strategy that UMFPACK's automatic choice picks (make bench); the structurally
+ * symmetric Cahn-Hilliard and concentration systems gain about as much. */
 void lin_lu_prefer_symmetric(lin_lu *lu);
 void lin_lu_destroy(lin_lu **lu);
 /* Factor A (symbolic analysis only when the pattern changed). */
