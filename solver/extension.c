@@ -9,9 +9,8 @@
 struct ext {
   const mesh *m;
   asm_system *sys;
-  lin_chol *ch;
-  double *b, *x;
-  double axis_res;
+  lin_chol *chz, *chr; /* v_z: walls fixed; v_rho: walls and axis fixed */
+  double *b, *x, *Ax;  /* Ax: the operator before boundary conditions */
 };
 
 void ext_params_default(ext_params *P)
@@ -31,9 +30,11 @@ int ext_create(const mesh *m, ext **out)
   PF_CALLOC(e, 1);
   e->m = m;
   PF_TRY(asm_create(m, 1, order, NULL, &e->sys));
-  PF_TRY(lin_chol_create(&e->ch));
+  PF_TRY(lin_chol_create(&e->chz));
+  PF_TRY(lin_chol_create(&e->chr));
   PF_ALLOC(e->b, 2 * e->sys->n);
   PF_ALLOC(e->x, 2 * e->sys->n);
+  PF_ALLOC(e->Ax, e->sys->A->nnz);
   *out = e;
   e = NULL;
 done:
@@ -45,7 +46,9 @@ void ext_destroy(ext **e)
 {
   if (!e || !*e) return;
   asm_destroy(&(*e)->sys);
-  lin_chol_destroy(&(*e)->ch);
+  lin_chol_destroy(&(*e)->chz);
+  lin_chol_destroy(&(*e)->chr);
+  free((*e)->Ax);
   free((*e)->b);
   free((*e)->x);
   free(*e);
@@ -92,30 +95,30 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     asm_add(e->sys, t, K);
     for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
   }
-  /* walls: v = 0 for both components (same rows, so one matrix) */
+  /* v_z: v = 0 on the walls; v_rho: also 0 on the axis.  The assembled operator is the same;
+   * the Dirichlet rows differ, hence two factorisations with the same (reused) pattern. */
+  memcpy(e->Ax, e->sys->A->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
   PF_CALLOC(wall, n);
-  for (int k = 0; k < m->ne; k++)
-    if (m->elabel[k] == MESH_WALL) wall[m->ev[2 * k]] = wall[m->ev[2 * k + 1]] = wall[m->nv + k] = 1;
+  for (int k = 0; k < m->ne; k++) {
+    int lab = m->elabel[k];
+    if (lab == MESH_WALL || lab == MESH_AXIS) {
+      char flag = lab == MESH_WALL ? 3 : 2; /* bit 1: v_z, bit 2: v_rho */
+      int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
+      for (int j = 0; j < 3; j++) wall[a[j]] |= flag;
+    }
+  }
   PF_ALLOC(idx, n);
   PF_CALLOC(val, n);
-  for (int i = 0; i < n; i++)
-    if (wall[i]) idx[nd++] = i;
-  for (int i = 0; i < nd; i++) e->b[n + idx[i]] = 0; /* second right-hand side: zero data too */
-  PF_TRY(asm_dirichlet(e->sys, nd, idx, val, e->b));
-  for (int i = 0; i < nd; i++) e->b[n + idx[i]] = 0;
-  PF_TRY(lin_chol_factor(e->ch, e->sys->A));
-  PF_TRY(lin_chol_solve(e->ch, 2, e->b, e->x));
-  memcpy(vz, e->x, sizeof(double) * (size_t)n);
-  memcpy(vr, e->x + n, sizeof(double) * (size_t)n);
-  e->axis_res = 0;
-  for (int k = 0; k < m->ne; k++)
-    if (m->elabel[k] == MESH_AXIS) {
-      int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
-      for (int j = 0; j < 3; j++) {
-        if (phi[a[j]] > 0.05 && phi[a[j]] < 0.95) e->axis_res = fmax(e->axis_res, fabs(vr[a[j]]));
-        vr[a[j]] = 0;
-      }
-    }
+  for (int comp = 0; comp < 2; comp++) {
+    nd = 0;
+    for (int i = 0; i < n; i++)
+      if (wall[i] & (comp == 0 ? 1 : 2)) idx[nd++] = i;
+    if (comp == 1) memcpy(e->sys->A->Ax, e->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
+    PF_TRY(asm_dirichlet(e->sys, nd, idx, val, e->b + comp * n));
+    lin_chol *ch = comp == 0 ? e->chz : e->chr;
+    PF_TRY(lin_chol_factor(ch, e->sys->A));
+    PF_TRY(lin_chol_solve(ch, 1, e->b + comp * n, comp == 0 ? vz : vr));
+  }
 done:
   free(wall);
   free(idx);
@@ -123,5 +126,4 @@ done:
   return st;
 }
 
-double ext_axis_residual(const ext *e) { return e->axis_res; }
-const lin_stats *ext_lin_stats(const ext *e) { return lin_chol_stats(e->ch); }
+const lin_stats *ext_lin_stats(const ext *e) { return lin_chol_stats(e->chr); }

@@ -10,14 +10,14 @@
  * a rank-one or zero diffusion tensor), so two small terms make the matrix regular:
  * delta_m = 1e-4 (mass) and delta_d = 1e-4 (isotropic diffusion), both tiny against
  * |grad phi| ~ 1/(4 eps) on the interface; there v decays to 0 away from the band, where it is
- * never used (phi and c are constant there).  The matrix is symmetric positive definite and the
- * same for both components (CHOLMOD, one factorisation, two right-hand sides); walls carry
- * v = 0 (no slip).  The axis condition v_rho = 0 would need a second matrix; instead v_rho is set
- * to 0 at the axis nodes after the solve.  In the band (0.05 < phi < 0.95, where v advects phi
- * and c) the values removed are at the level of the extension error, since u_rho = 0 on the axis
- * (ext_axis_residual reports the largest); deep inside a cell, where the normal lines of the
- * interface meet on the axis, the extension is not defined by the interface and v_rho there is
- * whatever the regularisation makes it (an average), irrelevant to the dynamics. */
+ * never used (phi and c are constant there).  The matrix is symmetric positive definite
+ * (CHOLMOD).  Boundary conditions: v = 0 on the walls (no slip) and v_rho = 0 on the axis.
+ * The paper solves one matrix for all Cartesian components; in the meridian plane the axis
+ * condition applies to v_rho only, so the two components share the assembled operator but
+ * not the Dirichlet rows: two factorisations (each symbolic analysis reused while the mesh is
+ * unchanged).  Setting v_rho = 0 on the axis after a solve with the natural condition instead
+ * left an error of 3e-3 on the interface near the axis that did not fall with eps
+ * (verify/extension.c). */
 #ifndef PF_EXTENSION_H
 #define PF_EXTENSION_H
 
@@ -37,8 +37,7 @@ void ext_destroy(ext **e);
 /* v from u (P2 components) on the geometry of phi (P2). */
 int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
               double *vr);
-/* The largest |v_rho| removed at axis nodes in the band in the last solve; solver timings. */
-double ext_axis_residual(const ext *e);
+/* Timings of the last factorisation and solve (of the v_rho system). */
 const lin_stats *ext_lin_stats(const ext *e);
 
 #endif
