@@ -16,6 +16,8 @@ struct ch {
   double t_assemble;
 };
 
+double ch_volume_correction(const ch_params *P) { return P->beta / P->dt * (P->V0 - P->V); }
+
 double ch_W(double p) { return p * p * (1 - p) * (1 - p); }
 double ch_dW(double p) { return 2 * p * (1 - p) * (1 - 2 * p); }
 double ch_d2W(double p) { return 2 * (1 - 6 * p + 6 * p * p); }
@@ -62,8 +64,8 @@ void ch_destroy(ch **c)
   *c = NULL;
 }
 
-static void element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
-                    double corr, double *K, double *F)
+void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
+                double corr, double *K, double *F)
 {
   memset(K, 0, sizeof(double) * NL * NL);
   memset(F, 0, sizeof(double) * NL);
@@ -102,7 +104,7 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
   double K[NL * NL], F[NL], po[6], lz[6], lr[6], *val = NULL;
   char *mark = NULL;
   fe_elem E;
-  double t0 = pf_time(), corr = P->beta / P->dt * (P->V0 - P->V);
+  double t0 = pf_time(), corr = ch_volume_correction(P);
   PF_CHECK(P->dt > 0 && P->eps > 0 && P->M >= 0, PF_ERR_ARG, "ch_step: dt = %g, eps = %g, M = %g", P->dt, P->eps, P->M);
   asm_zero(c->sys);
   memset(c->b, 0, sizeof(double) * (size_t)c->sys->n);
@@ -113,7 +115,7 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
       po[i] = phi_old[d[i]];
       if (vz) lz[i] = vz[d[i]], lr[i] = vr[d[i]];
     }
-    element(P, &E, po, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
+    ch_element(P, &E, po, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
     asm_add(c->sys, t, K);
     asm_local_dofs(c->sys, t, g);
     for (int i = 0; i < NL; i++) c->b[g[i]] += F[i];

@@ -48,6 +48,12 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
 const lin_stats *ch_lin_stats(const ch *c);
 double ch_assemble_seconds(const ch *c);
 
+/* Building blocks for the coupled step: the 12 x 12 element matrix and load [phi 0..5 | mu 6..11]
+ * (local phi^{n-1} values po, local advecting velocity or NULL, corr = ch_volume_correction). */
+void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
+                double corr, double *K, double *F);
+double ch_volume_correction(const ch_params *P);
+
 /* Double well and its derivatives. */
 double ch_W(double phi);
 double ch_dW(double phi);

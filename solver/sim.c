@@ -121,7 +121,9 @@ static int solvers_create(sim *S)
   ch_destroy(&S->chs);
   ext_destroy(&S->ex);
   conc_destroy(&S->cc);
+  coupled_destroy(&S->cp);
   PF_TRY(ch_create(S->m, ordering(&S->sc), &S->chs));
+  if (S->sc.model.coupling == SCENE_COUPLING_MONOLITHIC) PF_TRY(coupled_create(S->m, ordering(&S->sc), &S->cp));
   if (S->sc.model.extension == SCENE_ON && S->sc.model.flow == SCENE_FLOW_STOKES) PF_TRY(ext_create(S->m, &S->ex));
   if (S->sc.model.surface == SCENE_SURFACE_ACTIVE) PF_TRY(conc_create(S->m, ordering(&S->sc), &S->cc));
   if (S->sc.model.flow == SCENE_FLOW_STOKES) PF_TRY(stokes_create(S->m, ordering(&S->sc), &S->st));
@@ -150,7 +152,7 @@ void sim_surface_force(const fe_elem *E, int q, double *f, void *vctx)
   fe_eval_grad(E, FE_P2, ctx->pl, q, g);
   int active = ctx->surface == SCENE_SURFACE_ACTIVE;
   double cq = active ? fe_eval(E, FE_P2, ctx->cl, q) : 1.0, sigma = active ? sim_sigma(cq) : 1.0;
-  double a = ctx->Pe * 3 * sqrt(2.0) * sigma * mu;
+  double a = ctx->capillary ? ctx->Pe * 3 * sqrt(2.0) * sigma * mu : 0.0;
   f[0] = a * g[0];
   f[1] = a * g[1];
   double ng = hypot(g[0], g[1]);
@@ -201,6 +203,7 @@ void sim_destroy(sim **S)
   ch_destroy(&(*S)->chs);
   ext_destroy(&(*S)->ex);
   conc_destroy(&(*S)->cc);
+  coupled_destroy(&(*S)->cp);
   free(*S);
   *S = NULL;
 }
@@ -208,8 +211,10 @@ void sim_destroy(sim **S)
 static int check_supported(const scene *sc)
 {
   int st = PF_OK;
-  PF_CHECK(sc->model.coupling == SCENE_COUPLING_SPLIT, PF_ERR_INPUT,
-           "model.coupling = monolithic is not available yet; use split");
+  PF_CHECK(sc->model.coupling == SCENE_COUPLING_SPLIT ||
+               (sc->model.interface == SCENE_INTERFACE_CH && sc->model.flow == SCENE_FLOW_STOKES),
+           PF_ERR_INPUT, "model.coupling = monolithic couples Cahn-Hilliard and Stokes: it needs "
+           "model.interface = cahn-hilliard and model.flow = stokes");
 done:
   return st;
 }
@@ -294,8 +299,27 @@ int sim_step(sim *S)
   memcpy(phi_old, S->f[SIM_PHI], sizeof(double) * (size_t)n2);
   memset(&S->tm, 0, sizeof S->tm);
 
+  /* 1 + 2 together (coupling = monolithic) */
+  if (S->cp) {
+    ch_params CP;
+    ch_params_from(S, &CP);
+    CP.V = contour_volume(m, phi_old, 0.5);
+    stokes_params SP;
+    sim_stokes_params(sc, &SP);
+    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, 0,
+                        -1, {0}, {0}, {0}};
+    if (sc->model.surface == SCENE_SURFACE_ACTIVE) {
+      SP.force = sim_surface_force; /* Marangoni only: capillary = 0 */
+      SP.force_ctx = &fc;
+    }
+    double Pe = sc->model.surface == SCENE_SURFACE_OFF ? 0.0 : sc->model.Pe;
+    PF_TRY(coupled_step(S->cp, &CP, &SP, Pe, S->f[SIM_C], sc->model.surface == SCENE_SURFACE_ACTIVE ? sim_sigma : NULL,
+                        phi_old, S->f[SIM_UZ], S->f[SIM_UR], S->p, S->f[SIM_PHI], S->f[SIM_MU]));
+    t1 = pf_time();
+    S->tm.ch = t1 - t0;
+  }
   /* 1. Cahn-Hilliard */
-  if (sc->model.interface == SCENE_INTERFACE_CH) {
+  if (!S->cp && sc->model.interface == SCENE_INTERFACE_CH) {
     ch_params P;
     ch_params_from(S, &P);
     P.V = contour_volume(m, phi_old, 0.5);
@@ -307,11 +331,11 @@ int sim_step(sim *S)
   S->tm.ch = t1 - t0;
 
   /* 2. Stokes with geometry phi^{n-1}, c^{n-1} and mu^n */
-  if (sc->model.flow == SCENE_FLOW_STOKES) {
+  if (!S->cp && sc->model.flow == SCENE_FLOW_STOKES) {
     stokes_params P;
     sim_stokes_params(sc, &P);
-    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, -1,
-                    {0}, {0}, {0}};
+    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, 1,
+                        -1, {0}, {0}, {0}};
     if (sc->model.surface != SCENE_SURFACE_OFF) {
       P.force = sim_surface_force;
       P.force_ctx = &fc;

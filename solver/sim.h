@@ -9,6 +9,8 @@
  *   4. concentration c^n from phi^n, phi^{n-1}, v^n
  * then, every adapt_interval steps or when the interface reaches the edge of the fine band,
  * the mesh is rebuilt around phi^n and every field transferred (adapt.h).
+ * coupling = monolithic solves steps 1 and 2 as one system (coupled.h): phi advected by
+ * u^n (linearised about phi^{n-1}), the capillary force with mu^n on the left-hand side.
  * Sub-models (scene [model]): interface = frozen keeps phi (mu is its chemical potential,
  * computed once per mesh); flow = off keeps u = 0; surface = passive has sigma = 1, off has
  * sigma = 0 (no surface forces); both keep c fixed (step 4 runs for surface = active only).
@@ -21,6 +23,7 @@
 #include "adapt.h"
 #include "cahn_hilliard.h"
 #include "concentration.h"
+#include "coupled.h"
 #include "extension.h"
 #include "mesh.h"
 #include "scene.h"
@@ -49,6 +52,7 @@ typedef struct {
   ch *chs;
   ext *ex;
   conc *cc;
+  coupled *cp; /* coupling = monolithic */
   sim_timing tm;
 } sim;
 
@@ -76,6 +80,7 @@ typedef struct {
   const double *phi, *mu, *c;
   double Pe, grad_cut;
   int surface; /* scene_surface */
+  int capillary; /* include the capillary term (0 in the monolithic step, where it is implicit) */
   int t;       /* cache: element whose local values are held */
   double pl[6], ml[6], cl[6];
 } sim_force_ctx;

@@ -235,6 +235,57 @@ static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char
   }
 }
 
+void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F)
+{
+  element_matrix(P, m, E, phil, K);
+  element_rhs(P, E, F);
+}
+
+int stokes_boundary(const mesh *m, const stokes_params *P, double *b, int *idx, double *val, int *nd)
+{
+  int st = PF_OK, n2 = fe_ndof(m, FE_P2), pressure_fixed = 0;
+  char *mark = NULL;
+  double *v = NULL;
+  static const int order[] = {MESH_AXIS, MESH_LEFT, MESH_RIGHT, MESH_WALL};
+  for (int k = 0; k < 4; k++) {
+    int lab = order[k];
+    stokes_bc_type ty = P->bc[lab].type;
+    if (ty == STOKES_BC_OPEN || ty == STOKES_BC_PRESSURE || ty == STOKES_BC_PARALLEL || ty == STOKES_BC_TRACTION) {
+      boundary_traction(m, &P->bc[lab], lab, b);
+      pressure_fixed = 1;
+    }
+  }
+  PF_CALLOC(mark, 2 * n2);
+  PF_ALLOC(v, 2 * n2);
+  for (int k = 0; k < 4; k++) boundary_dirichlet(m, &P->bc[order[k]], order[k], mark, v);
+  *nd = 0;
+  for (int i = 0; i < 2 * n2; i++)
+    if (mark[i]) idx[*nd] = i, val[(*nd)++] = v[i];
+  if (!pressure_fixed) idx[*nd] = 2 * n2, val[(*nd)++] = 0.0; /* pressure at vertex 0 */
+done:
+  free(mark);
+  free(v);
+  return st;
+}
+
+void stokes_pressure_zero_mean(const mesh *m, double *p)
+{
+  const fe_quad *q = fe_quad_degree(2);
+  fe_elem E;
+  double ip = 0, vol = 0, pl[3];
+  int d[3];
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P1, t, d);
+    for (int i = 0; i < 3; i++) pl[i] = p[d[i]];
+    for (int k = 0; k < E.nq; k++) {
+      ip += E.w[k] * fe_eval(&E, FE_P1, pl, k);
+      vol += E.w[k];
+    }
+  }
+  for (int i = 0; i < m->nv; i++) p[i] -= ip / vol;
+}
+
 int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
 {
   int st = PF_OK;
@@ -242,12 +293,8 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
   const fe_quad *q = fe_quad_degree(8);
   int n = S->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
   double K[NL * NL], F[NL], phil[6];
-  char *mark = NULL;
-  double *val = NULL;
   fe_elem E;
   double t0 = pf_time();
-  static const int order[] = {MESH_AXIS, MESH_LEFT, MESH_RIGHT, MESH_WALL};
-
   asm_zero(S->sys);
   memset(S->b, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
@@ -257,41 +304,16 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
       fe_dofs(m, FE_P2, t, d);
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
-    element_matrix(P, m, &E, phi ? phil : NULL, K);
-    element_rhs(P, &E, F);
+    stokes_element(P, m, &E, phi ? phil : NULL, K, F);
     asm_add(S->sys, t, K);
     asm_local_dofs(S->sys, t, g);
     for (int i = 0; i < NL; i++) S->b[g[i]] += F[i];
   }
-
-  int pressure_fixed = 0;
-  for (int k = 0; k < 4; k++) {
-    int lab = order[k];
-    stokes_bc_type ty = P->bc[lab].type;
-    if (ty == STOKES_BC_OPEN || ty == STOKES_BC_PRESSURE || ty == STOKES_BC_PARALLEL || ty == STOKES_BC_TRACTION) {
-      boundary_traction(m, &P->bc[lab], lab, S->b);
-      pressure_fixed = 1;
-    }
-  }
-  PF_CALLOC(mark, 2 * n2);
-  PF_ALLOC(val, 2 * n2);
-  for (int k = 0; k < 4; k++) boundary_dirichlet(m, &P->bc[order[k]], order[k], mark, val);
-  S->ndir = 0;
-  for (int i = 0; i < 2 * n2; i++)
-    if (mark[i]) {
-      S->dir_idx[S->ndir] = i;
-      S->dir_val[S->ndir++] = val[i];
-    }
-  S->pin_pressure = !pressure_fixed;
-  if (S->pin_pressure) {
-    S->dir_idx[S->ndir] = 2 * n2; /* pressure at vertex 0 */
-    S->dir_val[S->ndir++] = 0.0;
-  }
+  PF_TRY(stokes_boundary(m, P, S->b, S->dir_idx, S->dir_val, &S->ndir));
+  S->pin_pressure = S->ndir > 0 && S->dir_idx[S->ndir - 1] == 2 * n2;
   PF_TRY(asm_dirichlet(S->sys, S->ndir, S->dir_idx, S->dir_val, S->b));
   S->tm.assemble = pf_time() - t0;
 done:
-  free(mark);
-  free(val);
   return st;
 }
 
@@ -308,22 +330,7 @@ int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
   S->tm.solve = ls->t_solve;
   for (int i = 0; i < S->sys->n; i++)
     PF_CHECK(isfinite(S->x[i]), PF_ERR_NUMERIC, "stokes_solve: non-finite solution at unknown %d", i);
-  if (S->pin_pressure) { /* shift p to zero mean */
-    const fe_quad *q = fe_quad_degree(2);
-    fe_elem E;
-    double ip = 0, vol = 0, pl[3];
-    int d[3];
-    for (int t = 0; t < m->nt; t++) {
-      fe_elem_eval(m, t, q, &E);
-      fe_dofs(m, FE_P1, t, d);
-      for (int i = 0; i < 3; i++) pl[i] = S->x[2 * n2 + d[i]];
-      for (int k = 0; k < E.nq; k++) {
-        ip += E.w[k] * fe_eval(&E, FE_P1, pl, k);
-        vol += E.w[k];
-      }
-    }
-    for (int i = 0; i < n1; i++) S->x[2 * n2 + i] -= ip / vol;
-  }
+  if (S->pin_pressure) stokes_pressure_zero_mean(m, S->x + 2 * n2);
   memcpy(u_z, S->x, sizeof(double) * (size_t)n2);
   memcpy(u_rho, S->x + n2, sizeof(double) * (size_t)n2);
   memcpy(p, S->x + 2 * n2, sizeof(double) * (size_t)n1);

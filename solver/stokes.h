@@ -83,6 +83,16 @@ const asm_system *stokes_system(const stokes *S);
 const double *stokes_rhs(const stokes *S);
 int stokes_ndof(const stokes *S);
 
+/* Building blocks for systems that contain this one (the coupled Cahn-Hilliard-Stokes step):
+ * the 15 x 15 element matrix and load vector in the local order [u_z 0..5 | u_rho 6..11 | p 12..14]
+ * (phil: local phi values or NULL); the boundary terms added to b (velocity rows u_z at i,
+ * u_rho at n2 + i) and the Dirichlet list in the same numbering, ending with the pressure pin at
+ * 2 n2 (vertex 0) when no boundary fixes the pressure level (idx, val hold 2 n2 + 1); and the
+ * shift of a P1 pressure to zero mean. */
+void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F);
+int stokes_boundary(const mesh *m, const stokes_params *P, double *b, int *idx, double *val, int *nd);
+void stokes_pressure_zero_mean(const mesh *m, double *p);
+
 /* ||div u||_{L2} and ||grad u||_{L2} (axisymmetric, with hoop terms) of a P2 velocity. */
 void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, double *div_l2, double *grad_l2);
 

@@ -1,0 +1,136 @@
+#include "coupled.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "pf_util.h"
+
+#define NS 15 /* Stokes block: u_z 0..5, u_rho 6..11, p 12..14 */
+#define NC 12 /* Cahn-Hilliard block: phi 15..20, mu 21..26 */
+#define NL (NS + NC)
+
+struct coupled {
+  const mesh *m;
+  asm_system *sys;
+  lin_lu *lu;
+  double *b, *x;
+  int *idx;
+  double *val;
+};
+
+int coupled_create(const mesh *m, lin_ordering ord, coupled **out)
+{
+  int st = PF_OK;
+  coupled *c = NULL;
+  const fe_order order[5] = {FE_P2, FE_P2, FE_P1, FE_P2, FE_P2};
+  *out = NULL;
+  PF_CALLOC(c, 1);
+  c->m = m;
+  PF_TRY(asm_create(m, 5, order, NULL, &c->sys));
+  PF_TRY(lin_lu_create(ord, &c->lu));
+  lin_lu_prefer_symmetric(c->lu);
+  PF_ALLOC(c->b, c->sys->n);
+  PF_ALLOC(c->x, c->sys->n);
+  PF_ALLOC(c->idx, 3 * fe_ndof(m, FE_P2) + 1);
+  PF_ALLOC(c->val, 3 * fe_ndof(m, FE_P2) + 1);
+  *out = c;
+  c = NULL;
+done:
+  coupled_destroy(&c);
+  return st;
+}
+
+void coupled_destroy(coupled **c)
+{
+  if (!c || !*c) return;
+  asm_destroy(&(*c)->sys);
+  lin_lu_destroy(&(*c)->lu);
+  free((*c)->b);
+  free((*c)->x);
+  free((*c)->idx);
+  free((*c)->val);
+  free(*c);
+  *c = NULL;
+}
+
+/* The coupling blocks at one quadrature point. */
+static void coupling(const ch_params *CP, const fe_elem *E, int q, const double *po, double cap, double *K)
+{
+  double g[2], w = E->w[q], wm = CP->planar_mu ? E->wp[q] : E->w[q];
+  fe_eval_grad(E, FE_P2, po, q, g);
+  for (int i = 0; i < 6; i++) {
+    double Ni = E->p2[q][i];
+    for (int j = 0; j < 6; j++) {
+      double Nj = E->p2[q][j];
+      /* phi row i, velocity columns: (u . grad phi^{n-1}) psi */
+      K[(NS + i) * NL + j] += wm * Nj * g[0] * Ni;
+      K[(NS + i) * NL + 6 + j] += wm * Nj * g[1] * Ni;
+      /* velocity rows, mu columns: - cap mu grad phi^{n-1} . w */
+      K[i * NL + NS + 6 + j] -= w * cap * Nj * g[0] * Ni;
+      K[(6 + i) * NL + NS + 6 + j] -= w * cap * Nj * g[1] * Ni;
+    }
+  }
+}
+
+int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, const double *conc,
+                 double (*sigma)(double), const double *phi_old, double *uz, double *ur, double *p, double *phi,
+                 double *mu)
+{
+  int st = PF_OK;
+  const mesh *m = c->m;
+  const fe_quad *q = fe_quad_degree(8);
+  int n2 = fe_ndof(m, FE_P2), n1 = m->nv, off_phi = 2 * n2 + n1, nd = 0, g[NL], d[6];
+  double K[NL * NL], Ks[NS * NS], Fs[NS], Kc[NC * NC], Fc[NC], F[NL], po[6], cl[6];
+  fe_elem E;
+  double corr = ch_volume_correction(CP);
+  asm_zero(c->sys);
+  memset(c->b, 0, sizeof(double) * (size_t)c->sys->n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) po[i] = phi_old[d[i]], cl[i] = conc ? conc[d[i]] : 1.0;
+    stokes_element(SP, m, &E, po, Ks, Fs);
+    ch_element(CP, &E, po, NULL, NULL, corr, Kc, Fc);
+    memset(K, 0, sizeof K);
+    for (int i = 0; i < NS; i++) {
+      memcpy(K + i * NL, Ks + i * NS, sizeof(double) * NS);
+      F[i] = Fs[i];
+    }
+    for (int i = 0; i < NC; i++) {
+      memcpy(K + (NS + i) * NL + NS, Kc + i * NC, sizeof(double) * NC);
+      F[NS + i] = Fc[i];
+    }
+    for (int k = 0; k < E.nq; k++) {
+      double s = sigma ? sigma(fe_eval(&E, FE_P2, cl, k)) : 1.0;
+      coupling(CP, &E, k, po, Pe * 3 * sqrt(2.0) * s, K);
+    }
+    asm_add(c->sys, t, K);
+    asm_local_dofs(c->sys, t, g);
+    for (int i = 0; i < NL; i++) c->b[g[i]] += F[i];
+  }
+  PF_TRY(stokes_boundary(m, SP, c->b, c->idx, c->val, &nd));
+  int pin = nd > 0 && c->idx[nd - 1] == 2 * n2;
+  if (CP->wall_dirichlet)
+    for (int e = 0; e < m->ne; e++) {
+      if (m->elabel[e] != MESH_WALL) continue;
+      int a[3] = {m->ev[2 * e], m->ev[2 * e + 1], m->nv + e};
+      for (int j = 0; j < 3; j++) c->idx[nd] = off_phi + a[j], c->val[nd++] = CP->wall_value;
+    }
+  /* wall nodes appear in up to two wall edges: asm_dirichlet accepts repeated entries */
+  PF_TRY(asm_dirichlet(c->sys, nd, c->idx, c->val, c->b));
+  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
+  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
+  for (int i = 0; i < c->sys->n; i++)
+    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "coupled_step: non-finite solution at unknown %d", i);
+  if (pin) stokes_pressure_zero_mean(m, c->x + 2 * n2);
+  memcpy(uz, c->x, sizeof(double) * (size_t)n2);
+  memcpy(ur, c->x + n2, sizeof(double) * (size_t)n2);
+  memcpy(p, c->x + 2 * n2, sizeof(double) * (size_t)n1);
+  memcpy(phi, c->x + off_phi, sizeof(double) * (size_t)n2);
+  memcpy(mu, c->x + off_phi + n2, sizeof(double) * (size_t)n2);
+done:
+  return st;
+}
+
+const lin_stats *coupled_lin_stats(const coupled *c) { return lin_lu_stats(c->lu); }
