@@ -4,7 +4,9 @@
  * paper's figure) with the volume correction beta = 0.01, and is larger without it (beta = 0);
  * the droplet comes to rest (the largest velocity at the end is a small fraction of the
  * initial transient); the equilibrium length converges as the mesh is refined.
- * Coarse interface (eps = 0.08, so the runs take minutes): h_int = 0.04, 0.028, 0.02.
+ * eps = 0.04, h_int = 0.02, 0.014, 0.01 to t = 4 (tens of minutes: make verify-full).  A first run at
+ * eps = 0.08, h_int = 0.04 lost 2.4% of the volume in the initial transient (recovering to 0.998
+ * by t = 4) and elongated from 3.24 to 3.89: the wall film scales with eps and squeezes the cell.
  * Table reports/verify/droplet.dat:
  *   h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end */
 #include <math.h>
@@ -34,7 +36,7 @@ static void run(double h_int, double beta, double t_end, row *r)
   sc.domain.length = 8;
   sc.model.surface = SCENE_SURFACE_PASSIVE;
   sc.model.extension = SCENE_OFF;
-  sc.model.eps = 0.08;
+  sc.model.eps = 0.04;
   sc.model.beta = beta;
   sc.numerics.h_int = h_int;
   sc.numerics.t_end = t_end;
@@ -69,12 +71,12 @@ int main(int argc, char **argv)
   pf_debug_init();
   vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
   double t_end = (o.flags & 1) ? 0.5 : 4.0;
-  double hs[] = {0.04, 0.028, 0.02};
+  double hs[] = {0.02, 0.014, 0.01};
   int nh = (o.flags & 1) ? 1 : 3;
   row r[4];
   vc_table t;
   if (vc_table_open(&t, o.out, "droplet.dat") != 0) return 2;
-  fprintf(t.f, "# passive droplet relaxing in the channel, eps = 0.08 (verify/droplet.c)\n");
+  fprintf(t.f, "# passive droplet relaxing in the channel, eps = 0.04 (verify/droplet.c)\n");
   fprintf(t.f, "# h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end\n");
   for (int k = 0; k < nh; k++) {
     run(hs[k], 0.01, t_end, &r[k]);
