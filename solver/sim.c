@@ -306,8 +306,8 @@ int sim_step(sim *S)
     CP.V = contour_volume(m, phi_old, 0.5);
     stokes_params SP;
     sim_stokes_params(sc, &SP);
-    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, 0,
-                        -1, {0}, {0}, {0}};
+    sim_force_ctx fc = {.m = m, .phi = phi_old, .mu = S->f[SIM_MU], .c = S->f[SIM_C], .Pe = sc->model.Pe,
+                        .grad_cut = sc->model.grad_cut, .surface = sc->model.surface, .capillary = 0, .t = -1};
     if (sc->model.surface == SCENE_SURFACE_ACTIVE) {
       SP.force = sim_surface_force; /* Marangoni only: capillary = 0 */
       SP.force_ctx = &fc;
@@ -334,8 +334,8 @@ int sim_step(sim *S)
   if (!S->cp && sc->model.flow == SCENE_FLOW_STOKES) {
     stokes_params P;
     sim_stokes_params(sc, &P);
-    sim_force_ctx fc = {m, phi_old, S->f[SIM_MU], S->f[SIM_C], sc->model.Pe, sc->model.grad_cut, sc->model.surface, 1,
-                        -1, {0}, {0}, {0}};
+    sim_force_ctx fc = {.m = m, .phi = phi_old, .mu = S->f[SIM_MU], .c = S->f[SIM_C], .Pe = sc->model.Pe,
+                        .grad_cut = sc->model.grad_cut, .surface = sc->model.surface, .capillary = 1, .t = -1};
     if (sc->model.surface != SCENE_SURFACE_OFF) {
       P.force = sim_surface_force;
       P.force_ctx = &fc;
