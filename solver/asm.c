@@ -1,5 +1,6 @@
 #include "asm.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -166,5 +167,45 @@ int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, doub
 done:
   free(isfix);
   free(fixed);
+  return st;
+}
+
+int asm_lu_create(const mesh *m, int nfield, const fe_order *order, lin_ordering ord, int symmetric, asm_lu **out)
+{
+  int st = PF_OK;
+  asm_lu *s = NULL;
+  *out = NULL;
+  PF_CALLOC(s, 1);
+  PF_TRY(asm_create(m, nfield, order, NULL, &s->sys));
+  PF_TRY(lin_lu_create(ord, &s->lu));
+  if (symmetric) lin_lu_prefer_symmetric(s->lu);
+  PF_ALLOC(s->b, s->sys->n);
+  PF_ALLOC(s->x, s->sys->n);
+  *out = s;
+  s = NULL;
+done:
+  asm_lu_destroy(&s);
+  return st;
+}
+
+void asm_lu_destroy(asm_lu **s)
+{
+  if (!s || !*s) return;
+  asm_destroy(&(*s)->sys);
+  lin_lu_destroy(&(*s)->lu);
+  free((*s)->b);
+  free((*s)->x);
+  free(*s);
+  *s = NULL;
+}
+
+int asm_lu_solve(asm_lu *s, const char *what)
+{
+  int st = PF_OK;
+  PF_TRY(lin_lu_factor(s->lu, s->sys->A));
+  PF_TRY(lin_lu_solve(s->lu, s->sys->A, s->b, s->x));
+  for (int i = 0; i < s->sys->n; i++)
+    PF_CHECK(isfinite(s->x[i]), PF_ERR_NUMERIC, "%s: non-finite solution at unknown %d", what, i);
+done:
   return st;
 }

@@ -9,6 +9,7 @@
 #define PF_ASM_H
 
 #include "fe.h"
+#include "lin.h"
 #include "sp.h"
 
 #define ASM_MAXFIELD 6
@@ -36,5 +37,18 @@ void asm_add(asm_system *s, int t, const double *K);
 /* Impose u[idx[k]] = val[k] by symmetric elimination: b -= A(:, d) val, zero row and column d,
  * A(d, d) = 1, b[d] = val.  Entries stay in the pattern (set to zero). */
 int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b);
+
+/* asm_lu: an assembled system with its UMFPACK solver, right-hand side b and solution x: what
+ * every linear step owns (symmetric: prefer UMFPACK's symmetric strategy, lin.h). */
+typedef struct {
+  asm_system *sys;
+  lin_lu *lu;
+  double *b, *x;
+} asm_lu;
+
+int asm_lu_create(const mesh *m, int nfield, const fe_order *order, lin_ordering ord, int symmetric, asm_lu **out);
+void asm_lu_destroy(asm_lu **s);
+/* x = A \ b (factorisation with symbolic reuse), checked finite; `what` names the system in messages. */
+int asm_lu_solve(asm_lu *s, const char *what);
 
 #endif

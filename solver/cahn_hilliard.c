@@ -10,9 +10,7 @@
 
 struct ch {
   const mesh *m;
-  asm_system *sys;
-  lin_lu *lu;
-  double *b, *x;
+  asm_lu *L;
   double t_assemble;
 };
 
@@ -41,11 +39,8 @@ int ch_create(const mesh *m, lin_ordering ord, ch **out)
   *out = NULL;
   PF_CALLOC(c, 1);
   c->m = m;
-  PF_TRY(asm_create(m, 2, order, NULL, &c->sys));
-  PF_TRY(lin_lu_create(ord, &c->lu));
-  lin_lu_prefer_symmetric(c->lu); /* structurally symmetric: 0.55 x the time of the automatic choice */
-  PF_ALLOC(c->b, c->sys->n);
-  PF_ALLOC(c->x, c->sys->n);
+  /* structurally symmetric: the symmetric strategy takes 0.55 x the time of the automatic choice */
+  PF_TRY(asm_lu_create(m, 2, order, ord, 1, &c->L));
   *out = c;
   c = NULL;
 done:
@@ -56,10 +51,7 @@ done:
 void ch_destroy(ch **c)
 {
   if (!c || !*c) return;
-  asm_destroy(&(*c)->sys);
-  lin_lu_destroy(&(*c)->lu);
-  free((*c)->b);
-  free((*c)->x);
+  asm_lu_destroy(&(*c)->L);
   free(*c);
   *c = NULL;
 }
@@ -106,8 +98,8 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
   fe_elem E;
   double t0 = pf_time(), corr = ch_volume_correction(P);
   PF_CHECK(P->dt > 0 && P->eps > 0 && P->M >= 0, PF_ERR_ARG, "ch_step: dt = %g, eps = %g, M = %g", P->dt, P->eps, P->M);
-  asm_zero(c->sys);
-  memset(c->b, 0, sizeof(double) * (size_t)c->sys->n);
+  asm_zero(c->L->sys);
+  memset(c->L->b, 0, sizeof(double) * (size_t)c->L->sys->n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
@@ -116,9 +108,9 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
       if (vz) lz[i] = vz[d[i]], lr[i] = vr[d[i]];
     }
     ch_element(P, &E, po, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
-    asm_add(c->sys, t, K);
-    asm_local_dofs(c->sys, t, g);
-    for (int i = 0; i < NL; i++) c->b[g[i]] += F[i];
+    asm_add(c->L->sys, t, K);
+    asm_local_dofs(c->L->sys, t, g);
+    for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];
   }
   if (P->wall_dirichlet) {
     PF_CALLOC(mark, n2);
@@ -128,15 +120,12 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
     PF_ALLOC(val, n2);
     for (int i = 0; i < n2; i++)
       if (mark[i]) idx[nd] = i, val[nd++] = P->wall_value;
-    PF_TRY(asm_dirichlet(c->sys, nd, idx, val, c->b));
+    PF_TRY(asm_dirichlet(c->L->sys, nd, idx, val, c->L->b));
   }
   c->t_assemble = pf_time() - t0;
-  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
-  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
-  for (int i = 0; i < 2 * n2; i++)
-    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "ch_step: non-finite solution at unknown %d", i);
-  memcpy(phi, c->x, sizeof(double) * (size_t)n2);
-  memcpy(mu, c->x + n2, sizeof(double) * (size_t)n2);
+  PF_TRY(asm_lu_solve(c->L, "ch_step"));
+  memcpy(phi, c->L->x, sizeof(double) * (size_t)n2);
+  memcpy(mu, c->L->x + n2, sizeof(double) * (size_t)n2);
 done:
   free(mark);
   free(idx);
@@ -144,5 +133,5 @@ done:
   return st;
 }
 
-const lin_stats *ch_lin_stats(const ch *c) { return lin_lu_stats(c->lu); }
+const lin_stats *ch_lin_stats(const ch *c) { return lin_lu_stats(c->L->lu); }
 double ch_assemble_seconds(const ch *c) { return c->t_assemble; }

@@ -8,9 +8,7 @@
 
 struct conc {
   const mesh *m;
-  asm_system *sys;
-  lin_lu *lu;
-  double *b, *x;
+  asm_lu *L;
 };
 
 void conc_params_default(conc_params *P)
@@ -30,11 +28,7 @@ int conc_create(const mesh *m, lin_ordering ord, conc **out)
   *out = NULL;
   PF_CALLOC(c, 1);
   c->m = m;
-  PF_TRY(asm_create(m, 1, order, NULL, &c->sys));
-  PF_TRY(lin_lu_create(ord, &c->lu));
-  lin_lu_prefer_symmetric(c->lu); /* structurally symmetric */
-  PF_ALLOC(c->b, c->sys->n);
-  PF_ALLOC(c->x, c->sys->n);
+  PF_TRY(asm_lu_create(m, 1, order, ord, 1, &c->L)); /* structurally symmetric */
   *out = c;
   c = NULL;
 done:
@@ -45,10 +39,7 @@ done:
 void conc_destroy(conc **c)
 {
   if (!c || !*c) return;
-  asm_destroy(&(*c)->sys);
-  lin_lu_destroy(&(*c)->lu);
-  free((*c)->b);
-  free((*c)->x);
+  asm_lu_destroy(&(*c)->L);
   free(*c);
   *c = NULL;
 }
@@ -67,7 +58,7 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
   int st = PF_OK;
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
-  int n = c->sys->n, d[6];
+  int n = c->L->sys->n, d[6];
   double K[36], F[6], po[6], pn[6], cl[6], zl[6], rl[6];
   fe_elem E;
   PF_CHECK(P->dt > 0, PF_ERR_ARG, "conc_step: dt = %g", P->dt);
@@ -84,8 +75,8 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
     if (P->correction == CONC_CORR_RESTORING) s = P->alpha * (P->m0 - P->m_prev) / (2 * PF_PI * A);
     else s = P->alpha * (P->m_prev - P->m0);
   }
-  asm_zero(c->sys);
-  memset(c->b, 0, sizeof(double) * (size_t)n);
+  asm_zero(c->L->sys);
+  memset(c->L->b, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
@@ -111,16 +102,13 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
         F[i] += w * rhs * E.p2[k][i];
       }
     }
-    asm_add(c->sys, t, K);
-    for (int i = 0; i < 6; i++) c->b[d[i]] += F[i];
+    asm_add(c->L->sys, t, K);
+    for (int i = 0; i < 6; i++) c->L->b[d[i]] += F[i];
   }
-  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
-  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
-  for (int i = 0; i < n; i++)
-    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "conc_step: non-finite concentration at node %d", i);
-  memcpy(c_new, c->x, sizeof(double) * (size_t)n);
+  PF_TRY(asm_lu_solve(c->L, "conc_step"));
+  memcpy(c_new, c->L->x, sizeof(double) * (size_t)n);
 done:
   return st;
 }
 
-const lin_stats *conc_lin_stats(const conc *c) { return lin_lu_stats(c->lu); }
+const lin_stats *conc_lin_stats(const conc *c) { return lin_lu_stats(c->L->lu); }

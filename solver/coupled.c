@@ -12,9 +12,7 @@
 
 struct coupled {
   const mesh *m;
-  asm_system *sys;
-  lin_lu *lu;
-  double *b, *x;
+  asm_lu *L;
   int *idx;
   double *val;
 };
@@ -27,11 +25,7 @@ int coupled_create(const mesh *m, lin_ordering ord, coupled **out)
   *out = NULL;
   PF_CALLOC(c, 1);
   c->m = m;
-  PF_TRY(asm_create(m, 5, order, NULL, &c->sys));
-  PF_TRY(lin_lu_create(ord, &c->lu));
-  lin_lu_prefer_symmetric(c->lu);
-  PF_ALLOC(c->b, c->sys->n);
-  PF_ALLOC(c->x, c->sys->n);
+  PF_TRY(asm_lu_create(m, 5, order, ord, 1, &c->L));
   PF_ALLOC(c->idx, 3 * fe_ndof(m, FE_P2) + 1);
   PF_ALLOC(c->val, 3 * fe_ndof(m, FE_P2) + 1);
   *out = c;
@@ -44,10 +38,7 @@ done:
 void coupled_destroy(coupled **c)
 {
   if (!c || !*c) return;
-  asm_destroy(&(*c)->sys);
-  lin_lu_destroy(&(*c)->lu);
-  free((*c)->b);
-  free((*c)->x);
+  asm_lu_destroy(&(*c)->L);
   free((*c)->idx);
   free((*c)->val);
   free(*c);
@@ -84,8 +75,8 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
   double K[NL * NL], Ks[NS * NS], Fs[NS], Kc[NC * NC], Fc[NC], F[NL], po[6], cl[6];
   fe_elem E;
   double corr = ch_volume_correction(CP);
-  asm_zero(c->sys);
-  memset(c->b, 0, sizeof(double) * (size_t)c->sys->n);
+  asm_zero(c->L->sys);
+  memset(c->L->b, 0, sizeof(double) * (size_t)c->L->sys->n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
@@ -105,11 +96,11 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
       double s = sigma ? sigma(fe_eval(&E, FE_P2, cl, k)) : 1.0;
       coupling(CP, &E, k, po, Pe * 3 * sqrt(2.0) * s, K);
     }
-    asm_add(c->sys, t, K);
-    asm_local_dofs(c->sys, t, g);
-    for (int i = 0; i < NL; i++) c->b[g[i]] += F[i];
+    asm_add(c->L->sys, t, K);
+    asm_local_dofs(c->L->sys, t, g);
+    for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];
   }
-  PF_TRY(stokes_boundary(m, SP, c->b, c->idx, c->val, &nd));
+  PF_TRY(stokes_boundary(m, SP, c->L->b, c->idx, c->val, &nd));
   int pin = nd > 0 && c->idx[nd - 1] == 2 * n2;
   if (CP->wall_dirichlet)
     for (int e = 0; e < m->ne; e++) {
@@ -118,19 +109,16 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
       for (int j = 0; j < 3; j++) c->idx[nd] = off_phi + a[j], c->val[nd++] = CP->wall_value;
     }
   /* wall nodes appear in up to two wall edges: asm_dirichlet accepts repeated entries */
-  PF_TRY(asm_dirichlet(c->sys, nd, c->idx, c->val, c->b));
-  PF_TRY(lin_lu_factor(c->lu, c->sys->A));
-  PF_TRY(lin_lu_solve(c->lu, c->sys->A, c->b, c->x));
-  for (int i = 0; i < c->sys->n; i++)
-    PF_CHECK(isfinite(c->x[i]), PF_ERR_NUMERIC, "coupled_step: non-finite solution at unknown %d", i);
-  if (pin) stokes_pressure_zero_mean(m, c->x + 2 * n2);
-  memcpy(uz, c->x, sizeof(double) * (size_t)n2);
-  memcpy(ur, c->x + n2, sizeof(double) * (size_t)n2);
-  memcpy(p, c->x + 2 * n2, sizeof(double) * (size_t)n1);
-  memcpy(phi, c->x + off_phi, sizeof(double) * (size_t)n2);
-  memcpy(mu, c->x + off_phi + n2, sizeof(double) * (size_t)n2);
+  PF_TRY(asm_dirichlet(c->L->sys, nd, c->idx, c->val, c->L->b));
+  PF_TRY(asm_lu_solve(c->L, "coupled_step"));
+  if (pin) stokes_pressure_zero_mean(m, c->L->x + 2 * n2);
+  memcpy(uz, c->L->x, sizeof(double) * (size_t)n2);
+  memcpy(ur, c->L->x + n2, sizeof(double) * (size_t)n2);
+  memcpy(p, c->L->x + 2 * n2, sizeof(double) * (size_t)n1);
+  memcpy(phi, c->L->x + off_phi, sizeof(double) * (size_t)n2);
+  memcpy(mu, c->L->x + off_phi + n2, sizeof(double) * (size_t)n2);
 done:
   return st;
 }
 
-const lin_stats *coupled_lin_stats(const coupled *c) { return lin_lu_stats(c->lu); }
+const lin_stats *coupled_lin_stats(const coupled *c) { return lin_lu_stats(c->L->lu); }
