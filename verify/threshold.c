@@ -1,0 +1,249 @@
+/* Polarisation threshold: growth or decay rate of a small mode-1 concentration perturbation on a
+ * frozen sphere against Pe, compared with the linear stability of the sharp model
+ * (derivation: docs/threshold_theory.md; flow: docs/marangoni_exact.md).
+ *
+ * Sphere r < a (a = 0.5), interface frozen, c = 1 + b P_1(cos theta), b = 1e-3, sigma'(1) = 1.
+ * Mode l of c drives the surface flow u_r = Q_l P_l, u_theta = W_l dP_l/dtheta with
+ * (Q_l, W_l) = Pe delta c_l (q_l, w_l) from the 2x2 stress balance (mode_qw, as in marangoni.c).
+ * On a frozen interface the diffuse equation d_t(|grad phi| c) + div(|grad phi| c v) = ... moves
+ * surface mass along each ray but never across rays by the normal velocity (int d_r(r^2 f) dr = 0),
+ * so its sharp limit is d_t c + div_Gamma(c u_t) - Lap_Gamma c = 0 (model A, no c H u_n term):
+ *   lambda_l = -L/a^2 + Pe L w_l / a,              L = l (l + 1);
+ *   l = 1: lambda_1 = -2/a^2 + 2 Pe / (3 (5a + 2)),  Pe_c(1) = 3 (5a + 2) / a^2 = 54 (a = 0.5).
+ * A drop free to move (model B, div_Gamma(c u) with the normal part) has
+ *   lambda_l = -L/a^2 + Pe (L w_l - 2 q_l) / a,  Pe_c(1) = (5a + 2) / a^2 = 18.
+ * The scheme (implicit Euler for c, flow from c^{n-1}) has the per-step factor
+ * (1 + dt m) / (1 + dt k), k = L/a^2, m = Pe L w_l / a: the comparison uses
+ * lambda_dt = ln((1 + dt m) / (1 + dt k)) / dt (within 2% of lambda for dt k = 0.04).
+ * Runs: sim_step with the box z in [-2, 2], rho in [0, 2] (closed: no-slip on all sides; open ends
+ * let the held drop pump fluid through the box; the mode-1 far field is a dipole ~ r^-3), extension on (the paper's model), alpha = 0, eps = 0.04,
+ * h_int = 0.01, dt = 0.005, 24 steps (quick: eps = 0.08, h_int = 0.02, 16 steps), Pe / Pe_c(1) =
+ * 0, 0.5, 0.8, 1.2, 1.5.  Measured: c_1(t) = int (c - 1) cos theta dA / int cos^2 theta dA on the
+ * phi = 1/2 contour (2-point Gauss per segment), its log-linear least-squares rate from step 2 on,
+ * and W_eff = int u_theta (-sin theta) dA / int sin^2 theta dA after step 1, the diffuse
+ * solver's own mode-1 surface velocity, giving lambda_eff (model A with w_1 -> W_eff / (Pe b)).
+ * Asserted: the theory's closed forms; the Pe = 0 rate within 3% of -2/a^2 (time-discrete);
+ * |lambda - lambda_eff| < 0.1 (k + m) (the transport is model A's; model B would be off by 2 m).
+ * Reported, not asserted: lambda against model A and the fitted Pe_c.  The diffuse tangential
+ * surface velocity on the phi = 1/2 contour is far below the sharp W (W_eff / W = 0.05 at eps = 0.08,
+ * 0.55 at eps = 0.04, a = 0.5), so the diffuse threshold lies well above 54 at these eps.
+ * Table reports/verify/threshold.dat. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "contour.h"
+#include "fe.h"
+#include "locate.h"
+#include "pf_util.h"
+#include "scene.h"
+#include "sim.h"
+#include "vcommon.h"
+
+/* Surface values (Q, W) of mode l for the force amplitude S = Pe s_l (docs/marangoni_exact.md). */
+static void mode_qw(int l, double a, double nu, double S, double *Q, double *W)
+{
+  double L = l * (l + 1.0), k = 2 * l + 1.0, g = 1 / a;
+  double m11 = -k * (2 * L + 3) / L - 4 * g, m12 = 3 * k + 2 * L * g;
+  double m21 = 3 * k / L + 2 * g, m22 = -2 * k - (L + nu * (L - 2)) * g;
+  double det = m11 * m22 - m12 * m21;
+  *Q = (2 * S * m22 + S * m12) / det;
+  *W = (-S * m11 - 2 * S * m21) / det;
+}
+
+/* Growth rate per unit Pe of mode l: model A (frozen sphere, tangential transport) or B (with the
+ * c div_Gamma(u_n n) = c (2/a) u_n term). */
+static double growth_per_pe(int l, double a, double nu, int model_b)
+{
+  double q, w, L = l * (l + 1.0);
+  mode_qw(l, a, nu, 1, &q, &w);
+  return (L * w - (model_b ? 2 * q : 0)) / a;
+}
+
+static double pe_crit(int l, double a, double nu, int model_b)
+{
+  return l * (l + 1.0) / (a * a) / growth_per_pe(l, a, nu, model_b);
+}
+
+/* Rate of the time-discrete linear scheme: k diffusion (implicit), m Marangoni (explicit). */
+static double rate_dt(double k, double m, double dt) { return log((1 + dt * m) / (1 + dt * k)) / dt; }
+
+static void check_theory(double a, double nu)
+{
+  double q1, w1, q2, w2, D = 175 * a * a + 100 * a * nu + 110 * a + 32 * nu;
+  mode_qw(1, a, nu, 1, &q1, &w1);
+  mode_qw(2, a, nu, 1, &q2, &w2);
+  vc_expect(fabs(q1 + 2 * a / (3 * (5 * a + 2))) < 1e-14 && fabs(w1 + q1 / 2) < 1e-14,
+            "mode 1: Q = %.15g, W = %.15g, expected Q = -2a/(3(5a+2)), W = -Q/2", q1, w1);
+  vc_expect(fabs(q2 + 2 * a * (5 * a + 8 * nu) / D) < 1e-14 && fabs(w2 - 15 * a * a / D) < 1e-14,
+            "mode 2: Q = %.15g, W = %.15g differ from the closed forms", q2, w2);
+  vc_expect(fabs(pe_crit(1, a, nu, 0) - 3 * (5 * a + 2) / (a * a)) < 1e-10 &&
+                fabs(pe_crit(1, a, nu, 1) - (5 * a + 2) / (a * a)) < 1e-10 &&
+                fabs(pe_crit(2, a, nu, 0) - D / (15 * a * a * a)) < 1e-10 &&
+                fabs(pe_crit(2, a, nu, 1) - 6 * D / (a * a * (110 * a + 32 * nu))) < 1e-10,
+            "Pe_c closed forms disagree with mode_qw");
+  printf("theory a = %g nu = %g: model A (frozen) Pe_c(1) = %.4f Pe_c(2) = %.4f; model B (moving) Pe_c(1) = %.4f "
+         "Pe_c(2) = %.4f\n", a, nu, pe_crit(1, a, nu, 0), pe_crit(2, a, nu, 0), pe_crit(1, a, nu, 1),
+         pe_crit(2, a, nu, 1));
+}
+
+/* Mode-1 amplitudes on the phi = 1/2 contour: c_1 of c - 1 and W of u_theta = W dP_1/dtheta. */
+static int surface_modes(const sim *S, const locator *Lc, const contour *ct, double *c1, double *w1)
+{
+  double s[4] = {0, 0, 0, 0}, gs[2] = {0.5 - 0.5 / sqrt(3.0), 0.5 + 0.5 / sqrt(3.0)};
+  for (int k = 0; k < ct->n; k++) {
+    const double *g = ct->seg + 4 * k;
+    double len = hypot(g[2] - g[0], g[3] - g[1]);
+    for (int j = 0; j < 2; j++) {
+      double x[2] = {g[0] + gs[j] * (g[2] - g[0]), g[1] + gs[j] * (g[3] - g[1])}, c, uz, ur;
+      if (locate_eval(Lc, FE_P2, S->f[SIM_C], x, &c) || locate_eval(Lc, FE_P2, S->f[SIM_UZ], x, &uz) ||
+          locate_eval(Lc, FE_P2, S->f[SIM_UR], x, &ur))
+        return -1;
+      double r = hypot(x[0], x[1]), cth = x[0] / r, sth = x[1] / r, dA = 0.5 * len * x[1];
+      double ut = -uz * sth + ur * cth;
+      s[0] += dA * (c - S->sc.init.c0) * cth, s[1] += dA * cth * cth;
+      s[2] += dA * ut * (-sth), s[3] += dA * sth * sth;
+    }
+  }
+  *c1 = s[0] / s[1];
+  *w1 = s[2] / s[3];
+  return 0;
+}
+
+typedef struct {
+  double Pe, eps, h, dt;
+  int steps;
+  double rate, resid, weff, secs;
+  int ndof;
+} run;
+
+/* Least-squares slope of log c_1 against t over samples n0..n, and the rms residual. */
+static double fit_rate(const double *t, const double *c1, int n0, int n, double *resid)
+{
+  double st = 0, sy = 0, stt = 0, sty = 0, N = n - n0 + 1;
+  for (int i = n0; i <= n; i++) {
+    double y = log(fabs(c1[i]));
+    st += t[i], sy += y, stt += t[i] * t[i], sty += t[i] * y;
+  }
+  double k = (N * sty - st * sy) / (N * stt - st * st), b = (sy - k * st) / N, r = 0;
+  for (int i = n0; i <= n; i++) {
+    double e = log(fabs(c1[i])) - (b + k * t[i]);
+    r += e * e;
+  }
+  *resid = sqrt(r / N);
+  return k;
+}
+
+static void simulate(double a, double nu, double b, run *R)
+{
+  double t0 = pf_time(), tt[64], c1[64], w;
+  scene sc;
+  scene_defaults(&sc);
+  sc.domain.length = 4;
+  sc.domain.radius = 2;
+  sc.boundary.ends = SCENE_ENDS_CLOSED; /* open ends would let the held drop pump fluid through the box */
+  sc.cell.shape = SCENE_SPHERE;
+  sc.cell.radius = a;
+  sc.cell.center = 0;
+  sc.model.interface = SCENE_INTERFACE_FROZEN;
+  sc.model.flow = SCENE_FLOW_STOKES;
+  sc.model.surface = SCENE_SURFACE_ACTIVE;
+  sc.model.extension = SCENE_ON;
+  sc.model.Pe = R->Pe;
+  sc.model.nu = nu;
+  sc.model.eps = R->eps;
+  sc.model.alpha = 0;
+  sc.init.concentration = SCENE_INIT_MODE;
+  sc.init.mode = 1;
+  sc.init.amplitude = b;
+  sc.init.c0 = 1;
+  sc.numerics.h_int = R->h;
+  sc.numerics.dt = R->dt;
+  sim *S = NULL;
+  locator *Lc = NULL;
+  contour *ct = NULL;
+  vc_die_on(sim_create(&sc, &S), "sim_create");
+  vc_die_on(locate_create(S->m, &Lc), "locate_create");
+  vc_die_on(contour_create(S->m, S->f[SIM_PHI], 0.5, &ct), "contour_create");
+  vc_die_on(surface_modes(S, Lc, ct, &c1[0], &w), "surface_modes");
+  tt[0] = 0;
+  for (int n = 1; n <= R->steps; n++) {
+    vc_die_on(sim_step(S), "sim_step");
+    vc_die_on(surface_modes(S, Lc, ct, &c1[n], &w), "surface_modes");
+    tt[n] = S->t;
+    if (n == 1) R->weff = w; /* u^1 from c^0 = 1 + b P_1 exactly */
+  }
+  R->rate = fit_rate(tt, c1, 2, R->steps, &R->resid);
+  sim_obs o;
+  sim_observe(S, &o);
+  R->ndof = o.ndof;
+  contour_destroy(&ct);
+  locate_destroy(&Lc);
+  sim_destroy(&S);
+  R->secs = pf_time() - t0;
+}
+
+int main(int argc, char **argv)
+{
+  static const char *const sw[] = {"--quick", NULL};
+  vc_opts o = {"reports/verify", 0, 0};
+  pf_debug_init();
+  vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
+  int quick = o.flags & 1;
+  double a = 0.5, nu = 1, b = 1e-3, t0 = pf_time();
+  double eps = quick ? 0.08 : 0.04, h = quick ? 0.02 : 0.01, dt = 0.005;
+  int steps = quick ? 16 : 24;
+  check_theory(a, nu);
+  double k = 2 / (a * a), g = growth_per_pe(1, a, nu, 0), gB = growth_per_pe(1, a, nu, 1), Pc = pe_crit(1, a, nu, 0);
+  double ratio[] = {0, 0.5, 0.8, 1.2, 1.5};
+  int nr = sizeof ratio / sizeof ratio[0];
+  vc_table t;
+  if (vc_table_open(&t, o.out, "threshold.dat") != 0) return 2;
+  fprintf(t.f, "# Polarisation threshold: rate of c = 1 + %g P_1 on a frozen sphere a = %g, nu = %g, box z in [-2, 2], "
+               "rho in [0, 2] (closed, no-slip), extension on, alpha = 0 (verify/threshold.c, "
+               "docs/threshold_theory.md)\n", b, a, nu);
+  fprintf(t.f, "# theory (model A, frozen sphere): lambda = -2/a^2 + Pe %.6f, Pe_c = %.4f; model B (moving drop): "
+               "lambda = -2/a^2 + Pe %.6f, Pe_c = %.4f; lambda_dt = ln((1 + dt m)/(1 + dt k))/dt, k = 2/a^2, m = Pe g\n",
+          g, Pc, gB, pe_crit(1, a, nu, 1));
+  fprintf(t.f, "# lambda: fitted rate of c_1 on the phi = 1/2 contour (steps 2..N); fit_rms: rms of the log fit; "
+               "W_ratio = W_eff / W_exact (the diffuse mode-1 surface velocity after step 1); lambda_eff: model A "
+               "with W_eff (time-discrete)\n");
+  fprintf(t.f, "# Pe Pe/Pe_c eps h_int dt steps lambda lambda_A lambda_A_dt lambda_eff lambda_B W_ratio fit_rms ndof "
+               "seconds\n");
+  run R[8];
+  for (int i = 0; i < nr; i++) {
+    R[i] = (run){.Pe = ratio[i] * Pc, .eps = eps, .h = h, .dt = dt, .steps = steps};
+    simulate(a, nu, b, &R[i]);
+    double m = R[i].Pe * g, lA = -k + m, lAd = rate_dt(k, m, dt), lB = -k + R[i].Pe * gB;
+    double Wex = R[i].Pe * b * g * a / 2, meff = R[i].Pe > 0 ? 2 * R[i].weff / (a * b) : 0;
+    double leff = rate_dt(k, meff, dt), wr = R[i].Pe > 0 ? R[i].weff / Wex : NAN;
+    fprintf(t.f, "%.4f %.2f %.3f %.4f %.4f %d %.5f %.5f %.5f %.5f %.5f %.5f %.2e %d %.1f\n", R[i].Pe, ratio[i], eps, h,
+            dt, steps, R[i].rate, lA, lAd, leff, lB, wr, R[i].resid, R[i].ndof, R[i].secs);
+    fflush(t.f);
+    printf("Pe %7.3f (%.2f Pe_c): lambda %+.4f, model A %+.4f (dt: %+.4f), with W_eff %+.4f, model B %+.4f; "
+           "W_eff/W %.4f; fit rms %.1e; %d dofs, %.1f s\n", R[i].Pe, ratio[i], R[i].rate, lA, lAd, leff, lB, wr,
+           R[i].resid, R[i].ndof, R[i].secs);
+    fflush(stdout);
+    if (ratio[i] == 0)
+      vc_expect(fabs(R[i].rate - lAd) < 0.03 * k, "Pe = 0: rate %.4f, expected %.4f (surface diffusion) within 3%%",
+                R[i].rate, lAd);
+    vc_expect(fabs(R[i].rate - leff) < 0.1 * (k + m), "Pe = %.2f Pe_c: rate %.4f against %.4f from the diffuse "
+              "W_eff: transport differs from model A by more than 10%% of k + m", ratio[i], R[i].rate, leff);
+    if (ratio[i] > 0 && (R[i].rate > 0) != (ratio[i] > 1))
+      printf("NOTE: Pe = %.2f Pe_c: rate %+.4f has the opposite sign to model A (W_eff / W = %.3f)\n", ratio[i],
+             R[i].rate, wr);
+  }
+  /* Pe_c from the least-squares line lambda(Pe) through the runs */
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < nr; i++) sx += R[i].Pe, sy += R[i].rate, sxx += R[i].Pe * R[i].Pe, sxy += R[i].Pe * R[i].rate;
+  double slope = (nr * sxy - sx * sy) / (nr * sxx - sx * sx), icpt = (sy - slope * sx) / nr, Pfit = -icpt / slope;
+  /* lambda_dt vanishes where m = k too: the time step does not move Pe_c */
+  fprintf(t.f, "\n\n# fitted line lambda = %.5f + %.6f Pe: Pe_c = %.4f (theory %.4f, slope %.6f)\n", icpt, slope,
+          Pfit, Pc, g);
+  printf("fitted lambda = %.4f + %.6f Pe: Pe_c = %.3f, theory %.3f (slope theory %.6f)\n", icpt, slope, Pfit, Pc, g);
+  /* not asserted: at eps = 0.08 and 0.04 the diffuse W_eff is 5% and 55% of W (docs/threshold_theory.md) */
+  if (vc_table_close(&t) != 0) return 2;
+  printf("total %.0f s\n", pf_time() - t0);
+  return vc_finish("threshold");
+}
