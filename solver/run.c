@@ -297,13 +297,11 @@ static int write_fields(io_h5 *w, const sim *S)
   return io_h5_write_step(w, S->t, S->m, SIM_NP2 + 1, names, orders, data);
 }
 
-static int write_tables(const sim *S, const char *out, FILE *ts, double secs)
+static int write_tables(const sim *S, const sim_obs *o, const char *out, FILE *ts, double secs)
 {
   int st = PF_OK;
   char path[PATHLEN];
-  sim_obs o;
-  PF_TRY(sim_observe(S, &o));
-  ts_row(ts, S->step, &o, secs);
+  ts_row(ts, S->step, o, secs);
   snprintf(path, sizeof path, "%s/profiles/surface_%08ld.dat", out, S->step);
   PF_TRY(write_surface(S, path));
   snprintf(path, sizeof path, "%s/profiles/centreline_%08ld.dat", out, S->step);
@@ -345,8 +343,10 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   long n_ckpt = every(sc->output.checkpoint_interval, sc->numerics.dt);
   long n_end = lround(sc->numerics.t_end / sc->numerics.dt), steps_here = 0;
   double wall0 = pf_time();
+  sim_obs o;
   if (!opt->restart) {
-    PF_TRY(write_tables(S, out, ts, 0));
+    PF_TRY(sim_observe(S, &o));
+    PF_TRY(write_tables(S, &o, out, ts, 0));
     PF_TRY(write_fields(fw, S));
   }
   while (S->step < n_end) {
@@ -358,12 +358,12 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     PF_TRY(sim_step(S));
     steps_here++;
     double secs = pf_time() - t0;
-    if (S->step % n_table == 0 || S->step == n_end) PF_TRY(write_tables(S, out, ts, secs));
+    int table = S->step % n_table == 0 || S->step == n_end;
+    if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
+    if (table) PF_TRY(write_tables(S, &o, out, ts, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(write_fields(fw, S));
     if (S->step % n_ckpt == 0) PF_TRY(run_checkpoint_write(S, out));
     if (opt->progress) {
-      sim_obs o;
-      PF_TRY(sim_observe(S, &o));
       double per = (pf_time() - wall0) / (double)steps_here;
       opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
     }

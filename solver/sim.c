@@ -315,8 +315,6 @@ int sim_step(sim *S)
     double Pe = sc->model.surface == SCENE_SURFACE_OFF ? 0.0 : sc->model.Pe;
     PF_TRY(coupled_step(S->cp, &CP, &SP, Pe, S->f[SIM_C], sc->model.surface == SCENE_SURFACE_ACTIVE ? sim_sigma : NULL,
                         phi_old, S->f[SIM_UZ], S->f[SIM_UR], S->p, S->f[SIM_PHI], S->f[SIM_MU]));
-    t1 = pf_time();
-    S->tm.ch = t1 - t0;
   }
   /* 1. Cahn-Hilliard */
   if (!S->cp && sc->model.interface == SCENE_INTERFACE_CH) {

@@ -10,9 +10,7 @@
 
 struct stokes {
   const mesh *m;
-  asm_system *sys;
-  lin_lu *lu;
-  double *b, *x;
+  asm_lu *L;
   int *dir_idx;
   double *dir_val;
   int ndir, pin_pressure;
@@ -40,11 +38,7 @@ int stokes_create(const mesh *m, lin_ordering ord, stokes **out)
   *out = NULL;
   PF_CALLOC(S, 1);
   S->m = m;
-  PF_TRY(asm_create(m, 3, order, NULL, &S->sys));
-  PF_TRY(lin_lu_create(ord, &S->lu));
-  lin_lu_prefer_symmetric(S->lu);
-  PF_ALLOC(S->b, S->sys->n);
-  PF_ALLOC(S->x, S->sys->n);
+  PF_TRY(asm_lu_create(m, 3, order, ord, 1, &S->L));
   PF_ALLOC(S->dir_idx, 2 * fe_ndof(m, FE_P2) + 1);
   PF_ALLOC(S->dir_val, 2 * fe_ndof(m, FE_P2) + 1);
   *out = S;
@@ -57,10 +51,7 @@ done:
 void stokes_destroy(stokes **S)
 {
   if (!S || !*S) return;
-  asm_destroy(&(*S)->sys);
-  lin_lu_destroy(&(*S)->lu);
-  free((*S)->b);
-  free((*S)->x);
+  asm_lu_destroy(&(*S)->L);
   free((*S)->dir_idx);
   free((*S)->dir_val);
   free(*S);
@@ -291,12 +282,12 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
   int st = PF_OK;
   const mesh *m = S->m;
   const fe_quad *q = fe_quad_degree(8);
-  int n = S->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
+  int n = S->L->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
   double K[NL * NL], F[NL], phil[6];
   fe_elem E;
   double t0 = pf_time();
-  asm_zero(S->sys);
-  memset(S->b, 0, sizeof(double) * (size_t)n);
+  asm_zero(S->L->sys);
+  memset(S->L->b, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     if (phi) {
@@ -305,13 +296,13 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
     stokes_element(P, m, &E, phi ? phil : NULL, K, F);
-    asm_add(S->sys, t, K);
-    asm_local_dofs(S->sys, t, g);
-    for (int i = 0; i < NL; i++) S->b[g[i]] += F[i];
+    asm_add(S->L->sys, t, K);
+    asm_local_dofs(S->L->sys, t, g);
+    for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
   }
-  PF_TRY(stokes_boundary(m, P, S->b, S->dir_idx, S->dir_val, &S->ndir));
+  PF_TRY(stokes_boundary(m, P, S->L->b, S->dir_idx, S->dir_val, &S->ndir));
   S->pin_pressure = S->ndir > 0 && S->dir_idx[S->ndir - 1] == 2 * n2;
-  PF_TRY(asm_dirichlet(S->sys, S->ndir, S->dir_idx, S->dir_val, S->b));
+  PF_TRY(asm_dirichlet(S->L->sys, S->ndir, S->dir_idx, S->dir_val, S->L->b));
   S->tm.assemble = pf_time() - t0;
 done:
   return st;
@@ -322,26 +313,23 @@ int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
   int st = PF_OK;
   const mesh *m = S->m;
   int n2 = fe_ndof(m, FE_P2), n1 = m->nv;
-  PF_TRY(lin_lu_factor(S->lu, S->sys->A));
-  PF_TRY(lin_lu_solve(S->lu, S->sys->A, S->b, S->x));
-  const lin_stats *ls = lin_lu_stats(S->lu);
+  PF_TRY(asm_lu_solve(S->L, "stokes_solve"));
+  const lin_stats *ls = lin_lu_stats(S->L->lu);
   S->tm.symbolic = ls->t_symbolic;
   S->tm.numeric = ls->t_numeric;
   S->tm.solve = ls->t_solve;
-  for (int i = 0; i < S->sys->n; i++)
-    PF_CHECK(isfinite(S->x[i]), PF_ERR_NUMERIC, "stokes_solve: non-finite solution at unknown %d", i);
-  if (S->pin_pressure) stokes_pressure_zero_mean(m, S->x + 2 * n2);
-  memcpy(u_z, S->x, sizeof(double) * (size_t)n2);
-  memcpy(u_rho, S->x + n2, sizeof(double) * (size_t)n2);
-  memcpy(p, S->x + 2 * n2, sizeof(double) * (size_t)n1);
+  if (S->pin_pressure) stokes_pressure_zero_mean(m, S->L->x + 2 * n2);
+  memcpy(u_z, S->L->x, sizeof(double) * (size_t)n2);
+  memcpy(u_rho, S->L->x + n2, sizeof(double) * (size_t)n2);
+  memcpy(p, S->L->x + 2 * n2, sizeof(double) * (size_t)n1);
 done:
   return st;
 }
 
 const stokes_timing *stokes_timings(const stokes *S) { return &S->tm; }
-const asm_system *stokes_system(const stokes *S) { return S->sys; }
-const double *stokes_rhs(const stokes *S) { return S->b; }
-int stokes_ndof(const stokes *S) { return S->sys->n; }
+const asm_system *stokes_system(const stokes *S) { return S->L->sys; }
+const double *stokes_rhs(const stokes *S) { return S->L->b; }
+int stokes_ndof(const stokes *S) { return S->L->sys->n; }
 
 void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, double *div_l2, double *grad_l2)
 {
