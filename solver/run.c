@@ -74,7 +74,7 @@ static int cmp_cpoint(const void *a, const void *b)
 /* Surface profile: midpoints of the phi = 1/2 segments of each cell, ordered by the polar
  * angle about the cell's centre (cells are star-shaped about it), from the left end (angle pi)
  * to the right end (angle 0); arc length s from the left end. */
-static int write_surface(const sim *S, const char *path)
+int run_write_surface(const sim *S, const char *path)
 {
   int st = PF_OK;
   contour *c = NULL;
@@ -303,7 +303,7 @@ static int write_tables(const sim *S, const sim_obs *o, const char *out, FILE *t
   char path[PATHLEN];
   ts_row(ts, S->step, o, secs);
   snprintf(path, sizeof path, "%s/profiles/surface_%08ld.dat", out, S->step);
-  PF_TRY(write_surface(S, path));
+  PF_TRY(run_write_surface(S, path));
   snprintf(path, sizeof path, "%s/profiles/centreline_%08ld.dat", out, S->step);
   PF_TRY(write_centreline(S, path));
 done:

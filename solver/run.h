@@ -30,6 +30,9 @@ typedef struct {
 int run_scene(const scene *sc, const run_options *opt, int *stopped);
 /* Write the checkpoint of S to dir/checkpoint.h5 (atomically). */
 int run_checkpoint_write(const sim *S, const char *dir);
+/* The surface profile of S (the profiles/surface_*.dat format: columns cell s z rho c u_z u_rho
+ * u_tangential sigma along the phi = 1/2 contour of each cell, from its left end), atomically. */
+int run_write_surface(const sim *S, const char *path);
 /* Replace the state of S by the checkpoint at path. */
 int run_checkpoint_read(sim *S, const char *path);
 

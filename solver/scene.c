@@ -120,6 +120,9 @@ static const key_info KEYS[] = {
       "mode: Legendre index of P_mode(cos theta), theta from the +z axis"),
   ANY("init", "amplitude", init.amplitude, 0.002, "mode: amplitude (|amplitude| <= c0)"),
   INT("init", "seed", init.seed, 0, INT_MAX, 1, "noise: random seed"),
+  NONNEG("init", "noise_length", init.noise_length, 0,
+         "noise: 0: a value at every P2 node (mesh dependent); > 0: values on a lattice of this spacing, "
+         "interpolated bilinearly (the same field on every mesh)"),
   POS("numerics", "dt", numerics.dt, 0.01, "time step"),
   NONNEG("numerics", "t_end", numerics.t_end, 15, "end time"),
   POS("numerics", "h_int", numerics.h_int, 5.52e-3, "grid size at the interface (0.05 < phi < 0.95)"),

@@ -50,7 +50,7 @@ typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_ini
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 
-#define SCENE_NKEYS 52        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 53        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -86,6 +86,7 @@ typedef struct {
     int mode;
     double amplitude;
     int seed;
+    double noise_length;
   } init;
   struct {
     double dt, t_end, h_int, h_bulk;

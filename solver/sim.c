@@ -44,20 +44,47 @@ static double phi_init(const double *x, void *ctx)
   return 0.5 * (1 + tanh(d / (sqrt(2.0) * sc->model.eps)));
 }
 
-/* Initial concentration at P2 node i (noise: c0 + width (U - 1/2), seeded, in node order). */
-static void concentration_init(const scene *sc, const mesh *m, double *c)
+/* Initial concentration at the P2 nodes.  Noise: c0 + width (U - 1/2), seeded; U is drawn per
+ * node in node order (noise_length = 0), or on a lattice of spacing noise_length covering the
+ * domain (z from -length/2 - l, rho from 0, row by row) and interpolated bilinearly, so that
+ * the field does not depend on the mesh (its values stay in the same range; the variance is
+ * smaller between lattice points). */
+static int concentration_init(const scene *sc, const mesh *m, double *c)
 {
-  int n = fe_ndof(m, FE_P2);
+  int n = fe_ndof(m, FE_P2), st = PF_OK;
   gsl_rng *r = NULL;
+  double *lat = NULL, ell = sc->init.noise_length, z0 = -0.5 * sc->domain.length - ell;
+  int nz = 0, nr = 0;
   if (sc->init.concentration == SCENE_INIT_NOISE) {
-    r = gsl_rng_alloc(gsl_rng_mt19937);
+    PF_CHECK((r = gsl_rng_alloc(gsl_rng_mt19937)) != NULL, PF_ERR_MEM, "gsl_rng_alloc failed");
     gsl_rng_set(r, (unsigned long)sc->init.seed);
+    if (ell > 0) {
+      double rmax = sc->domain.radius + fabs(tan(sc->domain.slant_deg * PF_PI / 180)) * 0.5 * sc->domain.length;
+      nz = (int)ceil((sc->domain.length + 2 * ell) / ell) + 1;
+      nr = (int)ceil((rmax + ell) / ell) + 1;
+      PF_ALLOC(lat, (size_t)nz * (size_t)nr);
+      for (int i = 0; i < nz * nr; i++) lat[i] = gsl_rng_uniform(r);
+    }
   }
   for (int i = 0; i < n; i++) {
     double x[2];
     fe_dof_coord(m, FE_P2, i, x);
     if (sc->init.concentration == SCENE_INIT_NOISE) {
-      c[i] = sc->init.c0 + sc->init.width * (gsl_rng_uniform(r) - 0.5);
+      double u;
+      if (lat) {
+        double fz = (x[0] - z0) / ell, fr = x[1] / ell;
+        int iz = (int)floor(fz), ir = (int)floor(fr);
+        if (iz < 0) iz = 0;
+        if (iz > nz - 2) iz = nz - 2;
+        if (ir < 0) ir = 0;
+        if (ir > nr - 2) ir = nr - 2;
+        double a = fz - iz, b = fr - ir;
+        const double *L0 = lat + (size_t)iz * nr + ir, *L1 = L0 + nr;
+        u = (1 - a) * ((1 - b) * L0[0] + b * L0[1]) + a * ((1 - b) * L1[0] + b * L1[1]);
+      } else {
+        u = gsl_rng_uniform(r);
+      }
+      c[i] = sc->init.c0 + sc->init.width * (u - 0.5);
     } else if (sc->init.concentration == SCENE_INIT_MODE) {
       /* nearest cell centre; theta measured from +z */
       int k = 0;
@@ -68,7 +95,10 @@ static void concentration_init(const scene *sc, const mesh *m, double *c)
       c[i] = sc->init.c0;
     }
   }
+done:
+  free(lat);
   if (r) gsl_rng_free(r);
+  return st;
 }
 
 /* ---- solver objects, rebuilt with the mesh ---- */
@@ -241,7 +271,7 @@ int sim_create(const scene *sc, sim **out)
   for (int k = 0; k < SIM_NP2; k++) PF_CALLOC(S->f[k], n2);
   PF_CALLOC(S->p, S->m->nv);
   fe_interpolate(S->m, FE_P2, phi_init, (void *)&S->sc, S->f[SIM_PHI]);
-  concentration_init(sc, S->m, S->f[SIM_C]);
+  PF_TRY(concentration_init(sc, S->m, S->f[SIM_C]));
   S->V0 = contour_volume(S->m, S->f[SIM_PHI], 0.5);
   S->m0 = fe_surface_mass(S->m, S->f[SIM_PHI], S->f[SIM_C], sc->model.grad_cut);
   PF_TRY(solvers_create(S));

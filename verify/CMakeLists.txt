@@ -34,9 +34,11 @@ add_test(NAME ch_mms_axi COMMAND ch_mms --axisymmetric --levels 5 --out ${REPORT
 add_test(NAME laplace COMMAND laplace --out ${REPORT_DIR})
 add_test(NAME marangoni COMMAND marangoni --out ${REPORT_DIR})
 set_tests_properties(marangoni PROPERTIES LABELS "verify")
-# the eps = 0.08 run (the eps = 0.04 one, threshold without --quick, is not yet validated)
+# eps = 0.08 (quick); the full run: W_eff against eps and the diffuse threshold at eps = 0.02
 add_test(NAME threshold COMMAND threshold --quick --out ${REPORT_DIR})
 set_tests_properties(threshold PROPERTIES LABELS "verify")
+add_test(NAME threshold_full COMMAND threshold --out ${REPORT_DIR})
+set_tests_properties(threshold_full PROPERTIES LABELS "full")
 add_test(NAME mass COMMAND mass --out ${REPORT_DIR})
 add_test(NAME extension COMMAND extension --out ${REPORT_DIR})
 add_test(NAME surface_diffusion COMMAND surface_diffusion --out ${REPORT_DIR})

@@ -16,18 +16,27 @@
  * (1 + dt m) / (1 + dt k), k = L/a^2, m = Pe L w_l / a: the comparison uses
  * lambda_dt = ln((1 + dt m) / (1 + dt k)) / dt (within 2% of lambda for dt k = 0.04).
  * Runs: sim_step with the box z in [-2, 2], rho in [0, 2] (closed: no-slip on all sides; open ends
- * let the held drop pump fluid through the box; the mode-1 far field is a dipole ~ r^-3), extension on (the paper's model), alpha = 0, eps = 0.04,
- * h_int = 0.01, dt = 0.005, 24 steps (quick: eps = 0.08, h_int = 0.02, 16 steps), Pe / Pe_c(1) =
- * 0, 0.5, 0.8, 1.2, 1.5.  Measured: c_1(t) = int (c - 1) cos theta dA / int cos^2 theta dA on the
- * phi = 1/2 contour (2-point Gauss per segment), its log-linear least-squares rate from step 2 on,
- * and W_eff = int u_theta (-sin theta) dA / int sin^2 theta dA after step 1, the diffuse
- * solver's own mode-1 surface velocity, giving lambda_eff (model A with w_1 -> W_eff / (Pe b)).
- * Asserted: the theory's closed forms; the Pe = 0 rate within 3% of -2/a^2 (time-discrete);
+ * let the held drop pump fluid through the box; the mode-1 far field is a dipole ~ r^-3), extension
+ * on (the paper's model), alpha = 0, dt = 0.005.  Measured: c_1(t) = int (c - 1) cos theta dA /
+ * int cos^2 theta dA on the phi = 1/2 contour (2-point Gauss per segment), its log-linear
+ * least-squares rate from step 2 on, and W_eff = int u_theta (-sin theta) dA / int sin^2 theta dA
+ * per unit c_1 after the last step, the diffuse solver's own mode-1 surface velocity (it settles
+ * within 3 to 5 steps, while the off-band c relaxes), giving lambda_eff (model A with
+ * w_1 -> W_eff / Pe).
+ * Full run (make verify-full):
+ *   block 1: W_eff / W at Pe = Pe_c^A for eps = 0.08, 0.04, 0.02 (h_int = eps/4, 6 steps).  The
+ *     diffuse surface velocity falls short of the sharp one by a deficit 1 - W_eff/W of O(eps)
+ *     (surface viscosity spread over the band resists the kink of u_theta across it); asserted:
+ *     the deficit's order in eps on the finest pair within [0.8, 1.6] and W_eff/W > 0.7 at eps = 0.02.
+ *   block 2: eps = 0.02, h_int = 0.005, 24 steps, Pe = 0, 0.8 and 1.2 times the diffuse threshold
+ *     Pe_c(eps) = Pe_c^A / (W_eff/W); asserted: the rate changes sign across it.
+ * Quick run (make verify): block 1 and block 2 at eps = 0.04 (h_int = 0.01), 16 steps.
+ * W_eff is measured from the extension v, which carries c (u on the contour is reported too).
+ * The diffusion floor of the c and v equations is 1e-4 here, so that only the Marangoni
+ * transport is tested; block 3 (full) runs Pe = 0 with the paper's 0.1 against k + k_leak.
+ * Asserted in both: the theory's closed forms; the Pe = 0 rate within 3% of -2/a^2 (time-discrete);
  * |lambda - lambda_eff| < 0.1 (k + m) (the transport is model A's; model B would be off by 2 m).
- * Reported, not asserted: lambda against model A and the fitted Pe_c.  The diffuse tangential
- * surface velocity on the phi = 1/2 contour is far below the sharp W (W_eff / W = 0.05 at eps = 0.08,
- * 0.55 at eps = 0.04, a = 0.5), so the diffuse threshold lies well above 54 at these eps.
- * Table reports/verify/threshold.dat. */
+ * Tables reports/verify/threshold.dat (full), threshold_quick.dat (quick). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -89,7 +98,7 @@ static void check_theory(double a, double nu)
 }
 
 /* Mode-1 amplitudes on the phi = 1/2 contour: c_1 of c - 1 and W of u_theta = W dP_1/dtheta. */
-static int surface_modes(const sim *S, const locator *Lc, const contour *ct, double *c1, double *w1)
+static int surface_modes(const sim *S, const locator *Lc, const contour *ct, int fz, int fr, double *c1, double *w1)
 {
   double s[4] = {0, 0, 0, 0}, gs[2] = {0.5 - 0.5 / sqrt(3.0), 0.5 + 0.5 / sqrt(3.0)};
   for (int k = 0; k < ct->n; k++) {
@@ -97,8 +106,8 @@ static int surface_modes(const sim *S, const locator *Lc, const contour *ct, dou
     double len = hypot(g[2] - g[0], g[3] - g[1]);
     for (int j = 0; j < 2; j++) {
       double x[2] = {g[0] + gs[j] * (g[2] - g[0]), g[1] + gs[j] * (g[3] - g[1])}, c, uz, ur;
-      if (locate_eval(Lc, FE_P2, S->f[SIM_C], x, &c) || locate_eval(Lc, FE_P2, S->f[SIM_UZ], x, &uz) ||
-          locate_eval(Lc, FE_P2, S->f[SIM_UR], x, &ur))
+      if (locate_eval(Lc, FE_P2, S->f[SIM_C], x, &c) || locate_eval(Lc, FE_P2, S->f[fz], x, &uz) ||
+          locate_eval(Lc, FE_P2, S->f[fr], x, &ur))
         return -1;
       double r = hypot(x[0], x[1]), cth = x[0] / r, sth = x[1] / r, dA = 0.5 * len * x[1];
       double ut = -uz * sth + ur * cth;
@@ -112,10 +121,11 @@ static int surface_modes(const sim *S, const locator *Lc, const contour *ct, dou
 }
 
 typedef struct {
-  double Pe, eps, h, dt;
+  double Pe, eps, h, dt, floor;
   int steps;
-  double rate, resid, weff, secs;
+  double rate, resid, secs;
   int ndof;
+  double wt[64], vt[64]; /* per unit c_1 after each step: W of u and of its extension v */
 } run;
 
 /* Least-squares slope of log c_1 against t over samples n0..n, and the rms residual. */
@@ -160,19 +170,23 @@ static void simulate(double a, double nu, double b, run *R)
   sc.init.c0 = 1;
   sc.numerics.h_int = R->h;
   sc.numerics.dt = R->dt;
+  sc.model.diffusion_floor = R->floor;
   sim *S = NULL;
   locator *Lc = NULL;
   contour *ct = NULL;
   vc_die_on(sim_create(&sc, &S), "sim_create");
   vc_die_on(locate_create(S->m, &Lc), "locate_create");
   vc_die_on(contour_create(S->m, S->f[SIM_PHI], 0.5, &ct), "contour_create");
-  vc_die_on(surface_modes(S, Lc, ct, &c1[0], &w), "surface_modes");
+  vc_die_on(surface_modes(S, Lc, ct, SIM_UZ, SIM_UR, &c1[0], &w), "surface_modes");
   tt[0] = 0;
   for (int n = 1; n <= R->steps; n++) {
+    double cv;
     vc_die_on(sim_step(S), "sim_step");
-    vc_die_on(surface_modes(S, Lc, ct, &c1[n], &w), "surface_modes");
+    vc_die_on(surface_modes(S, Lc, ct, SIM_VZ, SIM_VR, &cv, &w), "surface_modes");
+    R->vt[n] = w / c1[n - 1]; /* u^n and v^n are driven by c^{n-1} */
+    vc_die_on(surface_modes(S, Lc, ct, SIM_UZ, SIM_UR, &c1[n], &w), "surface_modes");
+    R->wt[n] = w / c1[n - 1];
     tt[n] = S->t;
-    if (n == 1) R->weff = w; /* u^1 from c^0 = 1 + b P_1 exactly */
   }
   R->rate = fit_rate(tt, c1, 2, R->steps, &R->resid);
   sim_obs o;
@@ -184,6 +198,41 @@ static void simulate(double a, double nu, double b, run *R)
   R->secs = pf_time() - t0;
 }
 
+/* Extra decay of mode l through the diffusion floor D0 = diffusion_floor: off the band the c
+ * equation reduces to D0 Lap c = 0, so c continues harmonically (r^l P_l inside, r^-(l+1) P_l
+ * outside) and the band loses D0 (2l + 1)/a c_l per unit area: k -> k + D0 (2l + 1)/a (for a
+ * band thin against a; docs/threshold_theory.md). */
+static double k_leak(int l, double a, double floor) { return floor * (2 * l + 1) / a; }
+
+/* Rate runs at one eps for Pe = ratio[i] * Pref: the table rows and the assertions. */
+static void rate_runs(vc_table *t, double a, double nu, double b, double eps, double h, double dt, int steps,
+                      double floor, const double *ratio, int nr, double Pref, run *R)
+{
+  double k = 2 / (a * a), kl = k + k_leak(1, a, floor), g = growth_per_pe(1, a, nu, 0), gB = growth_per_pe(1, a, nu, 1);
+  for (int i = 0; i < nr; i++) {
+    R[i] = (run){.Pe = ratio[i] * Pref, .eps = eps, .h = h, .dt = dt, .steps = steps, .floor = floor};
+    simulate(a, nu, b, &R[i]);
+    double m = R[i].Pe * g, lA = -k + m, lAd = rate_dt(k, m, dt), lB = -k + R[i].Pe * gB;
+    /* the transport velocity is the extension v; per unit c_1 after the last step (the off-band c
+     * relaxes over the first steps) */
+    double wv = R[i].vt[steps], wu = R[i].wt[steps], meff = 2 * wv / a, Wex = R[i].Pe * g * a / 2;
+    double leff = rate_dt(kl, meff, dt), wr = R[i].Pe > 0 ? wv / Wex : NAN, wru = R[i].Pe > 0 ? wu / Wex : NAN;
+    fprintf(t->f, "%.4f %.3f %.3f %.4f %.4f %d %.0e %.5f %.5f %.5f %.5f %.5f %.5f %.5f %.2e %d %.1f\n", R[i].Pe,
+            R[i].Pe / pe_crit(1, a, nu, 0), eps, h, dt, steps, floor, R[i].rate, lA, lAd, leff, lB, wr, wru,
+            R[i].resid, R[i].ndof, R[i].secs);
+    fflush(t->f);
+    printf("eps %.3f floor %.0e Pe %7.3f (%.3f Pe_c^A): lambda %+.4f, model A %+.4f (dt: %+.4f), with W_eff and the "
+           "leak %+.4f, model B %+.4f; W_v/W %.4f, W_u/W %.4f; fit rms %.1e; %d dofs, %.1f s\n", eps, floor, R[i].Pe,
+           R[i].Pe / pe_crit(1, a, nu, 0), R[i].rate, lA, lAd, leff, lB, wr, wru, R[i].resid, R[i].ndof, R[i].secs);
+    fflush(stdout);
+    if (ratio[i] == 0)
+      vc_expect(fabs(R[i].rate - leff) < 0.03 * kl, "Pe = 0, floor %g: rate %.4f, expected %.4f (surface diffusion "
+                "and the floor leak) within 3%%", floor, R[i].rate, leff);
+    vc_expect(fabs(R[i].rate - leff) < 0.1 * (kl + meff), "Pe = %.2f: rate %.4f against %.4f from the diffuse "
+              "W_eff: transport differs from model A by more than 10%% of k + m", R[i].Pe, R[i].rate, leff);
+  }
+}
+
 int main(int argc, char **argv)
 {
   static const char *const sw[] = {"--quick", NULL};
@@ -191,58 +240,78 @@ int main(int argc, char **argv)
   pf_debug_init();
   vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
   int quick = o.flags & 1;
-  double a = 0.5, nu = 1, b = 1e-3, t0 = pf_time();
-  double eps = quick ? 0.08 : 0.04, h = quick ? 0.02 : 0.01, dt = 0.005;
-  int steps = quick ? 16 : 24;
+  /* floor: the c and v equations' diffusion floor; 1e-4 isolates the Marangoni transport (the
+   * paper's 0.1 adds the leak k_leak, shown by one run of the full study) */
+  double a = 0.5, nu = 1, b = 1e-3, t0 = pf_time(), dt = 0.005, floor = 1e-4;
   check_theory(a, nu);
-  double k = 2 / (a * a), g = growth_per_pe(1, a, nu, 0), gB = growth_per_pe(1, a, nu, 1), Pc = pe_crit(1, a, nu, 0);
-  double ratio[] = {0, 0.5, 0.8, 1.2, 1.5};
-  int nr = sizeof ratio / sizeof ratio[0];
+  double g = growth_per_pe(1, a, nu, 0), gB = growth_per_pe(1, a, nu, 1), Pc = pe_crit(1, a, nu, 0);
   vc_table t;
-  if (vc_table_open(&t, o.out, "threshold.dat") != 0) return 2;
+  if (vc_table_open(&t, o.out, quick ? "threshold_quick.dat" : "threshold.dat") != 0) return 2;
   fprintf(t.f, "# Polarisation threshold: rate of c = 1 + %g P_1 on a frozen sphere a = %g, nu = %g, box z in [-2, 2], "
                "rho in [0, 2] (closed, no-slip), extension on, alpha = 0 (verify/threshold.c, "
                "docs/threshold_theory.md)\n", b, a, nu);
   fprintf(t.f, "# theory (model A, frozen sphere): lambda = -2/a^2 + Pe %.6f, Pe_c = %.4f; model B (moving drop): "
-               "lambda = -2/a^2 + Pe %.6f, Pe_c = %.4f; lambda_dt = ln((1 + dt m)/(1 + dt k))/dt, k = 2/a^2, m = Pe g\n",
-          g, Pc, gB, pe_crit(1, a, nu, 1));
-  fprintf(t.f, "# lambda: fitted rate of c_1 on the phi = 1/2 contour (steps 2..N); fit_rms: rms of the log fit; "
-               "W_ratio = W_eff / W_exact (the diffuse mode-1 surface velocity after step 1); lambda_eff: model A "
-               "with W_eff (time-discrete)\n");
-  fprintf(t.f, "# Pe Pe/Pe_c eps h_int dt steps lambda lambda_A lambda_A_dt lambda_eff lambda_B W_ratio fit_rms ndof "
-               "seconds\n");
-  run R[8];
-  for (int i = 0; i < nr; i++) {
-    R[i] = (run){.Pe = ratio[i] * Pc, .eps = eps, .h = h, .dt = dt, .steps = steps};
-    simulate(a, nu, b, &R[i]);
-    double m = R[i].Pe * g, lA = -k + m, lAd = rate_dt(k, m, dt), lB = -k + R[i].Pe * gB;
-    double Wex = R[i].Pe * b * g * a / 2, meff = R[i].Pe > 0 ? 2 * R[i].weff / (a * b) : 0;
-    double leff = rate_dt(k, meff, dt), wr = R[i].Pe > 0 ? R[i].weff / Wex : NAN;
-    fprintf(t.f, "%.4f %.2f %.3f %.4f %.4f %d %.5f %.5f %.5f %.5f %.5f %.5f %.2e %d %.1f\n", R[i].Pe, ratio[i], eps, h,
-            dt, steps, R[i].rate, lA, lAd, leff, lB, wr, R[i].resid, R[i].ndof, R[i].secs);
+               "lambda = -2/a^2 + Pe %.6f, Pe_c = %.4f; lambda_dt = ln((1 + dt m)/(1 + dt k))/dt, k = 2/a^2, m = Pe g; "
+               "the diffusion floor D0 adds k_leak = 3 D0 / a to k\n", g, Pc, gB, pe_crit(1, a, nu, 1));
+  /* Block 1: the diffuse mode-1 surface velocity W_eff / W against eps (h_int = eps/4, Pe = Pe_c^A,
+   * 6 steps: W_eff per unit c_1 is steady after 3 to 5 steps); its deficit 1 - W_eff/W is O(eps).
+   * Quick: eps = 0.04 only. */
+  double esf[] = {0.08, 0.04, 0.02}, esq[] = {0.04}, def[3];
+  const double *es = quick ? esq : esf;
+  int ne = quick ? 1 : 3;
+  double eps_r = es[ne - 1];
+  fprintf(t.f, "# block 1: eps h_int W_v_ratio deficit order W_u_ratio ndof seconds (W_v: the extension v, which "
+               "carries c; W_u: u on the contour; after 6 steps; deficit = 1 - W_v_ratio; order = log2 of the "
+               "deficit ratio)\n");
+  for (int i = 0; i < ne; i++) {
+    run r = {.Pe = Pc, .eps = es[i], .h = es[i] / 4, .dt = dt, .steps = 6, .floor = floor};
+    simulate(a, nu, b, &r);
+    double W = Pc * g * a / 2, wr = r.vt[6] / W;
+    def[i] = 1 - wr;
+    double ord = i > 0 ? log(def[i - 1] / def[i]) / log(es[i - 1] / es[i]) : NAN;
+    fprintf(t.f, "%.3f %.4f %.5f %.5f %.3f %.5f %d %.1f\n", es[i], es[i] / 4, wr, def[i], ord, r.wt[6] / W, r.ndof,
+            r.secs);
     fflush(t.f);
-    printf("Pe %7.3f (%.2f Pe_c): lambda %+.4f, model A %+.4f (dt: %+.4f), with W_eff %+.4f, model B %+.4f; "
-           "W_eff/W %.4f; fit rms %.1e; %d dofs, %.1f s\n", R[i].Pe, ratio[i], R[i].rate, lA, lAd, leff, lB, wr,
-           R[i].resid, R[i].ndof, R[i].secs);
+    printf("eps %.3f: W_v/W %.4f (steps 1..6: %.4f %.4f %.4f %.4f %.4f %.4f), W_u/W %.4f, deficit order %.3f; "
+           "%d dofs, %.1f s\n", es[i], wr, r.vt[1] / W, r.vt[2] / W, r.vt[3] / W, r.vt[4] / W, r.vt[5] / W, wr,
+           r.wt[6] / W, ord, r.ndof, r.secs);
     fflush(stdout);
-    if (ratio[i] == 0)
-      vc_expect(fabs(R[i].rate - lAd) < 0.03 * k, "Pe = 0: rate %.4f, expected %.4f (surface diffusion) within 3%%",
-                R[i].rate, lAd);
-    vc_expect(fabs(R[i].rate - leff) < 0.1 * (k + m), "Pe = %.2f Pe_c: rate %.4f against %.4f from the diffuse "
-              "W_eff: transport differs from model A by more than 10%% of k + m", ratio[i], R[i].rate, leff);
-    if (ratio[i] > 0 && (R[i].rate > 0) != (ratio[i] > 1))
-      printf("NOTE: Pe = %.2f Pe_c: rate %+.4f has the opposite sign to model A (W_eff / W = %.3f)\n", ratio[i],
-             R[i].rate, wr);
+    if (i > 0 && i == ne - 1) /* the finest pair: eps = 0.08 (eps/a = 0.16) is not yet asymptotic */
+      vc_expect(ord > 0.8 && ord < 1.6, "W_eff deficit order %.3f between eps %.2f and %.2f, expected 1 (0.8 to 1.6)",
+                ord, es[i - 1], es[i]);
   }
+  if (!quick) vc_expect(def[2] < 0.3, "eps = 0.02: W_eff / W = %.3f, expected above 0.7", 1 - def[2]);
+  /* the diffuse model's own threshold at the finest eps */
+  double Pref = Pc * (1 + k_leak(1, a, floor) / (2 / (a * a))) / (1 - def[ne - 1]);
+  fprintf(t.f, "\n\n# block 2: eps = %.3f, Pe relative to the diffuse threshold Pe_c(eps) = Pe_c^A (1 + k_leak/k) / "
+               "W_ratio = %.4f\n", eps_r, Pref);
+  fprintf(t.f, "# lambda: fitted rate of c_1 on the phi = 1/2 contour (steps 2..N); fit_rms: rms of the log fit; "
+               "W_v_ratio, W_u_ratio = W_eff / W_exact of v and of u per unit c_1 after the last step; lambda_eff: "
+               "model A with W_v and the floor leak (time-discrete)\n");
+  fprintf(t.f, "# Pe Pe/Pe_c eps h_int dt steps floor lambda lambda_A lambda_A_dt lambda_eff lambda_B W_v_ratio "
+               "W_u_ratio fit_rms ndof seconds\n");
+  double ratio[] = {0, 0.8, 1.2};
+  int nr = 3, steps = quick ? 16 : 24;
+  run R[8];
+  rate_runs(&t, a, nu, b, eps_r, eps_r / 4, dt, steps, floor, ratio, nr, Pref, R);
+  /* across the diffuse threshold the rate changes sign */
+  vc_expect(R[1].rate < 0 && R[2].rate > 0, "eps = %.2f: rates %.4f at 0.8 Pe_c(eps) and %.4f at 1.2 Pe_c(eps): "
+              "no sign change at the diffuse threshold %.2f", eps_r, R[1].rate, R[2].rate, Pref);
   /* Pe_c from the least-squares line lambda(Pe) through the runs */
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
   for (int i = 0; i < nr; i++) sx += R[i].Pe, sy += R[i].rate, sxx += R[i].Pe * R[i].Pe, sxy += R[i].Pe * R[i].rate;
   double slope = (nr * sxy - sx * sy) / (nr * sxx - sx * sx), icpt = (sy - slope * sx) / nr, Pfit = -icpt / slope;
   /* lambda_dt vanishes where m = k too: the time step does not move Pe_c */
-  fprintf(t.f, "\n\n# fitted line lambda = %.5f + %.6f Pe: Pe_c = %.4f (theory %.4f, slope %.6f)\n", icpt, slope,
-          Pfit, Pc, g);
-  printf("fitted lambda = %.4f + %.6f Pe: Pe_c = %.3f, theory %.3f (slope theory %.6f)\n", icpt, slope, Pfit, Pc, g);
-  /* not asserted: at eps = 0.08 and 0.04 the diffuse W_eff is 5% and 55% of W (docs/threshold_theory.md) */
+  fprintf(t.f, "\n\n# fitted line lambda = %.5f + %.6f Pe: Pe_c = %.4f (diffuse Pe_c(eps) %.4f, sharp %.4f)\n", icpt,
+          slope, Pfit, Pref, Pc);
+  printf("fitted lambda = %.4f + %.6f Pe: Pe_c = %.3f (diffuse %.3f, sharp %.3f)\n", icpt, slope, Pfit, Pref, Pc);
+  if (!quick) {
+    /* block 3: the paper's floor 0.1 at Pe = 0: the leak k_leak = 3 D0 / a = 0.6 (7.5% of k) */
+    fprintf(t.f, "\n\n# block 3: the paper's diffusion floor, Pe = 0 (same columns as block 2)\n");
+    double r0 = 0;
+    run Rp[1];
+    rate_runs(&t, a, nu, b, eps_r, eps_r / 4, dt, steps, 0.1, &r0, 1, Pref, Rp);
+  }
   if (vc_table_close(&t) != 0) return 2;
   printf("total %.0f s\n", pf_time() - t0);
   return vc_finish("threshold");

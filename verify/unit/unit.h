@@ -22,6 +22,7 @@ Suite *suite_alloc(void);
 Suite *suite_io(void);
 Suite *suite_scene(void);
 Suite *suite_adapt(void);
+Suite *suite_sim(void);
 
 /* Pseudo-random number in [-1, 1) from a 64-bit LCG (Knuth's MMIX constants). */
 double unit_rand(unsigned long long *state);

@@ -1,0 +1,85 @@
+# Fig. 2: gnuplot -e "dir='reports/fig2'" reproduce/fig2.gp  (tables written by reproduce/fig2.c)
+if (!exists("dir")) dir = 'reports/fig2'
+cases = "caseI caseII"
+set terminal pngcairo size 1200,760 font ",11"
+set key top left
+set grid lc rgb "#dddddd"
+
+# (c) velocities of the cell ends
+set output dir.'/fig2_ends.png'
+set multiplot layout 2,1 title "Velocity of the cell ends (fluid velocity on the axis where phi = 1/2)"
+do for [k=1:2] {
+  c = word(cases, k)
+  set title c
+  set xlabel "t"
+  set ylabel "u"
+  plot dir.'/'.c.'/timeseries.dat' u 2:8 w l dt 3 lw 2 lc rgb "#1f5fbf" title "left end", \
+       dir.'/'.c.'/timeseries.dat' u 2:9 w l dt 2 lw 2 lc rgb "#2a9d3a" title "right end"
+}
+unset multiplot
+
+# cell speed
+set output dir.'/fig2_speed.png'
+set terminal pngcairo size 1000,500 font ",11"
+set title "Cell speed u_{cell} = int phi u_z dx / V(0)"
+set ylabel "u_{cell}"
+plot dir.'/caseI/timeseries.dat' u 2:5 w l lw 2 lc rgb "#b2182b" title "case I", \
+     dir.'/caseII/timeseries.dat' u 2:5 w l lw 2 lc rgb "#2b3a8c" title "case II", \
+     0 w l lc rgb "black" notitle
+
+# (d) concentration along the surface at several times
+set output dir.'/fig2_profiles.png'
+set terminal pngcairo size 1200,760 font ",11"
+set multiplot layout 2,1 title "Myosin concentration c along the surface (phi = 1/2 contour) against z"
+set key top right
+do for [k=1:2] {
+  c = word(cases, k)
+  files = system("ls ".dir."/".c."/surface_t*.dat 2>/dev/null | sort -t t -k2 -g")
+  set title c
+  set xlabel "z"
+  set ylabel "c"
+  plot for [f in files] f u 3:5 w l lw 2 title "t = ".substr(f, strstrt(f, "surface_t") + 9, strlen(f) - 4)
+}
+unset multiplot
+
+# (b, e) snapshots: phi (grey), the surface coloured by c, the flow as arrows (lab frame)
+set terminal pngcairo size 1400,460 font ",11"
+set view map
+set size ratio -1
+set palette defined (0 "#2b3a8c", 0.5 "#f7f7f7", 1 "#b2182b")
+set cblabel "c on the surface"
+set xlabel "z"
+set ylabel "rho"
+set key off
+g(x) = 255 * (1 - 0.3 * x)
+do for [k=1:2] {
+  c = word(cases, k)
+  snaps = system("ls ".dir."/".c."/snap_t*.dat 2>/dev/null")
+  do for [s in snaps] {
+    tag = substr(s, strstrt(s, "snap_t") + 5, strlen(s) - 4)
+    a = dir.'/'.c.'/arrows_'.tag.'.dat'
+    sf = dir.'/'.c.'/surface_'.tag.'.dat'
+    set yrange [*:*]
+    set xrange [*:*]
+    stats a u (sqrt($3**2 + $4**2)) nooutput
+    sc = STATS_max > 0 ? 0.09 / STATS_max : 1
+    umax = STATS_max
+    stats s u 1 nooutput
+    set xrange [STATS_min:STATS_max]
+    stats sf u 5 nooutput
+    set cbrange [STATS_min:STATS_max]
+    set yrange [-1:1]
+    set title sprintf("%s, %s: phi (grey), c on the surface (colour), flow (arrows; longest = |u| %.3g), lab frame", c, tag, umax)
+    set output dir.'/fig2_'.c.'_'.tag.'.png'
+    set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lw 3 lc rgb "black" front
+    set arrow 2 from graph 0, first -1 to graph 1, first -1 nohead lw 3 lc rgb "black" front
+    plot s u 1:2:(g($3)):(g($3)):(g($3)) w rgbimage notitle, \
+         s u 1:(-$2):(g($3)):(g($3)):(g($3)) w rgbimage notitle, \
+         a u 1:2:($3 * sc):($4 * sc) w vectors head size 0.02,20 filled lc rgb "#222222", \
+         a u 1:(-$2):($3 * sc):(-$4 * sc) w vectors head size 0.02,20 filled lc rgb "#222222", \
+         sf u 3:4:5 w l lw 5 lc palette, \
+         sf u 3:(-$4):5 w l lw 5 lc palette
+    unset arrow 1
+    unset arrow 2
+  }
+}

@@ -1,0 +1,80 @@
+/* sim: the initial state.  Lattice noise (init.noise_length > 0) is a function of position and
+ * seed only: two meshes give the same c at the points they share, and the values stay in
+ * [c0 - width/2, c0 + width/2).  Per-node noise (noise_length = 0) does not have that property. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "fe.h"
+#include "scene.h"
+#include "sim.h"
+#include "unit.h"
+
+static sim *make(double h_int, double ell, int seed)
+{
+  scene sc;
+  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
+  sc.model.eps = 0.08;
+  sc.numerics.h_int = h_int;
+  sc.domain.length = 6;
+  sc.init.noise_length = ell;
+  sc.init.seed = seed;
+  sim *S = NULL;
+  ck_assert_int_eq(sim_create(&sc, &S), PF_OK);
+  return S;
+}
+
+/* Largest |c_A - c_B| over the vertices of A that are also vertices of B (a few thousand
+ * shared at these sizes), and how many were shared. */
+static double shared_diff(const sim *A, const sim *B, int *nshared)
+{
+  double d = 0;
+  *nshared = 0;
+  for (int i = 0; i < A->m->nv; i++)
+    for (int j = 0; j < B->m->nv; j++)
+      if (A->m->x[2 * i] == B->m->x[2 * j] && A->m->x[2 * i + 1] == B->m->x[2 * j + 1]) {
+        d = fmax(d, fabs(A->f[SIM_C][i] - B->f[SIM_C][j]));
+        (*nshared)++;
+        break;
+      }
+  return d;
+}
+
+START_TEST(test_lattice_noise_mesh_independent)
+{
+  sim *A = make(0.04, 0.05, 3), *B = make(0.02, 0.05, 3), *C = make(0.04, 0.05, 4);
+  int n = 0;
+  ck_assert_double_eq_tol(shared_diff(A, B, &n), 0, 1e-14);
+  ck_assert_int_gt(n, 100);
+  int n2 = fe_ndof(B->m, FE_P2);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int i = 0; i < n2; i++) lo = fmin(lo, B->f[SIM_C][i]), hi = fmax(hi, B->f[SIM_C][i]);
+  ck_assert(lo >= 0.95 && hi < 1.05 && hi - lo > 0.05); /* width 0.1 about c0 = 1 */
+  ck_assert(shared_diff(A, C, &n) > 1e-3);           /* another seed, another field */
+  sim_destroy(&A);
+  sim_destroy(&B);
+  sim_destroy(&C);
+}
+END_TEST
+
+START_TEST(test_node_noise_mesh_dependent)
+{
+  sim *A = make(0.04, 0, 3), *B = make(0.02, 0, 3), *A2 = make(0.04, 0, 3);
+  int n = 0;
+  ck_assert(shared_diff(A, B, &n) > 1e-3);
+  ck_assert(shared_diff(A, A2, &n) == 0); /* but deterministic */
+  sim_destroy(&A);
+  sim_destroy(&B);
+  sim_destroy(&A2);
+}
+END_TEST
+
+Suite *suite_sim(void)
+{
+  Suite *s = suite_create("sim");
+  TCase *tc = tcase_create("init");
+  tcase_set_timeout(tc, 120);
+  tcase_add_test(tc, test_lattice_noise_mesh_independent);
+  tcase_add_test(tc, test_node_noise_mesh_dependent);
+  suite_add_tcase(s, tc);
+  return s;
+}
