@@ -17,3 +17,9 @@ add_custom_target(reproduce-fig2
   COMMAND fig2 --resume --out ${FIG_DIR}/fig2
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
+# Fig. 2 speed against accuracy: the resolution ladder and the channel-length check (hours;
+# resumable: every run keeps its checkpoint under reports/fig2/ladder/)
+add_custom_target(reproduce-fig2-ladder
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig2_ladder.sh $<TARGET_FILE:pfcell> ${FIG_DIR}/fig2 ${GNUPLOT}
+  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)

@@ -45,25 +45,36 @@ static double phi_init(const double *x, void *ctx)
 }
 
 /* Initial concentration at the P2 nodes.  Noise: c0 + width (U - 1/2), seeded; U is drawn per
- * node in node order (noise_length = 0), or on a lattice of spacing noise_length covering the
- * domain (z from -length/2 - l, rho from 0, row by row) and interpolated bilinearly, so that
- * the field does not depend on the mesh (its values stay in the same range; the variance is
- * smaller between lattice points). */
+ * node in node order (noise_length = 0), or on the lattice z = k l, rho = j l (l = noise_length)
+ * and interpolated bilinearly, so that the field does not depend on the mesh.  The lattice
+ * columns are drawn in the order k = 0, 1, -1, 2, -2, ... (columns outside the channel drawn and
+ * discarded), so a longer channel of the same radius sees the same field around the cell.  The
+ * values stay in the same range; the variance is smaller between lattice points. */
 static int concentration_init(const scene *sc, const mesh *m, double *c)
 {
   int n = fe_ndof(m, FE_P2), st = PF_OK;
   gsl_rng *r = NULL;
-  double *lat = NULL, ell = sc->init.noise_length, z0 = -0.5 * sc->domain.length - ell;
-  int nz = 0, nr = 0;
+  double *lat = NULL, ell = sc->init.noise_length;
+  int kmin = 0, nz = 0, nr = 0;
   if (sc->init.concentration == SCENE_INIT_NOISE) {
     PF_CHECK((r = gsl_rng_alloc(gsl_rng_mt19937)) != NULL, PF_ERR_MEM, "gsl_rng_alloc failed");
     gsl_rng_set(r, (unsigned long)sc->init.seed);
     if (ell > 0) {
-      double rmax = sc->domain.radius + fabs(tan(sc->domain.slant_deg * PF_PI / 180)) * 0.5 * sc->domain.length;
-      nz = (int)ceil((sc->domain.length + 2 * ell) / ell) + 1;
-      nr = (int)ceil((rmax + ell) / ell) + 1;
+      double half = 0.5 * sc->domain.length;
+      double rmax = sc->domain.radius + fabs(tan(sc->domain.slant_deg * PF_PI / 180)) * half;
+      kmin = (int)floor(-half / ell) - 1;
+      int kmax = (int)ceil(half / ell) + 1;
+      nz = kmax - kmin + 1;
+      nr = (int)ceil(rmax / ell) + 2;
       PF_ALLOC(lat, (size_t)nz * (size_t)nr);
-      for (int i = 0; i < nz * nr; i++) lat[i] = gsl_rng_uniform(r);
+      for (int a = 0; a <= (kmax > -kmin ? kmax : -kmin); a++)
+        for (int sgn = 1; sgn >= (a ? -1 : 1); sgn -= 2) {
+          int k = sgn * a;
+          for (int j = 0; j < nr; j++) {
+            double u = gsl_rng_uniform(r);
+            if (k >= kmin && k <= kmax) lat[(size_t)(k - kmin) * nr + j] = u;
+          }
+        }
     }
   }
   for (int i = 0; i < n; i++) {
@@ -72,7 +83,7 @@ static int concentration_init(const scene *sc, const mesh *m, double *c)
     if (sc->init.concentration == SCENE_INIT_NOISE) {
       double u;
       if (lat) {
-        double fz = (x[0] - z0) / ell, fr = x[1] / ell;
+        double fz = x[0] / ell - kmin, fr = x[1] / ell;
         int iz = (int)floor(fz), ir = (int)floor(fr);
         if (iz < 0) iz = 0;
         if (iz > nz - 2) iz = nz - 2;

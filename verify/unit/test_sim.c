@@ -1,6 +1,6 @@
 /* sim: the initial state.  Lattice noise (init.noise_length > 0) is a function of position and
  * seed only: two meshes give the same c at the points they share, and the values stay in
- * [c0 - width/2, c0 + width/2).  Per-node noise (noise_length = 0) does not have that property. */
+ * [c0 - width/2, c0 + width/2); a longer channel gives the same field.  Per-node noise (noise_length = 0) does not have that property. */
 #include <math.h>
 #include <stdlib.h>
 
@@ -9,19 +9,21 @@
 #include "sim.h"
 #include "unit.h"
 
-static sim *make(double h_int, double ell, int seed)
+static sim *make_l(double h_int, double ell, int seed, double length)
 {
   scene sc;
   ck_assert_int_eq(scene_defaults(&sc), PF_OK);
   sc.model.eps = 0.08;
   sc.numerics.h_int = h_int;
-  sc.domain.length = 6;
+  sc.domain.length = length;
   sc.init.noise_length = ell;
   sc.init.seed = seed;
   sim *S = NULL;
   ck_assert_int_eq(sim_create(&sc, &S), PF_OK);
   return S;
 }
+
+static sim *make(double h_int, double ell, int seed) { return make_l(h_int, ell, seed, 6); }
 
 /* Largest |c_A - c_B| over the vertices of A that are also vertices of B (a few thousand
  * shared at these sizes), and how many were shared. */
@@ -56,6 +58,18 @@ START_TEST(test_lattice_noise_mesh_independent)
 }
 END_TEST
 
+/* a longer channel (same radius) sees the same lattice field */
+START_TEST(test_lattice_noise_channel_length)
+{
+  sim *A = make_l(0.04, 0.05, 3, 6), *B = make_l(0.04, 0.05, 3, 8);
+  int n = 0;
+  ck_assert_double_eq_tol(shared_diff(A, B, &n), 0, 1e-14);
+  ck_assert_int_gt(n, 100);
+  sim_destroy(&A);
+  sim_destroy(&B);
+}
+END_TEST
+
 START_TEST(test_node_noise_mesh_dependent)
 {
   sim *A = make(0.04, 0, 3), *B = make(0.02, 0, 3), *A2 = make(0.04, 0, 3);
@@ -74,6 +88,7 @@ Suite *suite_sim(void)
   TCase *tc = tcase_create("init");
   tcase_set_timeout(tc, 120);
   tcase_add_test(tc, test_lattice_noise_mesh_independent);
+  tcase_add_test(tc, test_lattice_noise_channel_length);
   tcase_add_test(tc, test_node_noise_mesh_dependent);
   suite_add_tcase(s, tc);
   return s;
