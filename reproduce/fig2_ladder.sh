@@ -19,36 +19,61 @@ T=${LADDER_T:-8}
 HERE=$(cd "$(dirname "$0")" && pwd)
 SCENE="$HERE/../data/scenes/fig2.ini"
 mkdir -p "$OUT/ladder"
-# eps h_int dt, coarse to fine; the last is the finest (the paper's h_int with dt halved)
+# eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
+# h_int = 0.01, where a run costs a quarter as much).  Cost on 2 cores: about 6.5 core-hours.
 LADDER=${LADDER:-"0.04 0.02 0.02
 0.04 0.02 0.01
 0.02 0.01 0.02
 0.02 0.01 0.01
 0.02 0.01 0.005
 0.02 0.0069 0.01
-0.02 0.00552 0.01
-0.02 0.00552 0.005"}
+0.02 0.00552 0.01"}
+
+JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
+
+# run (or continue) one rung to T: run_rung DIR pfcell-arguments...
+run_rung() {
+  local dir=$1 dt=$2
+  shift 2
+  local last_t
+  last_t=$(awk '!/^#/ && NF >= 13 {t = $2} END {print t + 0}' "$dir/timeseries.dat" 2>/dev/null || echo 0)
+  if awk -v t="$last_t" -v T="$T" -v dt="$dt" 'BEGIN {exit !(t < T - dt / 2)}'; then
+    if [ -f "$dir/checkpoint.h5" ]; then
+      echo "ladder: $dir: continuing from t = $last_t" >&2
+      "$PFCELL" "$@" --out "$dir" --quiet --restart "$dir/checkpoint.h5"
+    else
+      echo "ladder: $dir: running to t = $T" >&2
+      "$PFCELL" "$@" --out "$dir" --quiet
+    fi
+  fi
+}
+
+common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T")
+read -r ceps ch cdt <<< "${CHANNEL_RES:-0.02 0.01 0.01}"
+cdir="$OUT/ladder/length16_eps${ceps}_h${ch}_dt${cdt}"
+pids=()
+while read -r eps h dt; do
+  [ -z "$eps" ] && continue
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+  run_rung "$OUT/ladder/eps${eps}_h${h}_dt${dt}" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
+    "numerics.dt=$dt" "${common[@]}" &
+  pids+=($!)
+done <<< "$LADDER"
+# channel length: the default resolution in a channel of length 16 against 12
+while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=16" "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" \
+  "${common[@]}" &
+pids+=($!)
+fail=0
+for p in "${pids[@]}"; do wait "$p" || fail=1; done
+[ "$fail" = 0 ] || { echo "ladder: a run failed" >&2; exit 1; }
 
 rows=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
-  tag="eps${eps}_h${h}_dt${dt}"
-  dir="$OUT/ladder/$tag"
-  args=(run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" "numerics.dt=$dt" "numerics.t_end=$T"
-        "output.field_interval=$T" "output.table_interval=0.1" --out "$dir" --quiet)
-  last_t=$(awk '!/^#/ && NF >= 13 {t = $2} END {print t + 0}' "$dir/timeseries.dat" 2>/dev/null || echo 0)
-  if awk -v t="$last_t" -v T="$T" -v dt="$dt" 'BEGIN {exit !(t < T - dt / 2)}'; then
-    if [ -f "$dir/checkpoint.h5" ]; then
-      echo "ladder: $tag: continuing from t = $last_t" >&2
-      "$PFCELL" "${args[@]}" --restart "$dir/checkpoint.h5"
-    else
-      echo "ladder: $tag: running to t = $T" >&2
-      "$PFCELL" "${args[@]}"
-    fi
-  fi
   rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" '!/^#/ && NF >= 13 {
       w += $13 * ($1 - prev); prev = $1; u = $5; n = $12 }
-      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$dir/timeseries.dat")")
+      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$OUT/ladder/eps${eps}_h${h}_dt${dt}/timeseries.dat")")
 done <<< "$LADDER"
 
 fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
@@ -61,15 +86,6 @@ tmp="$OUT/convergence.dat.tmp"
 } > "$tmp"
 mv "$tmp" "$OUT/convergence.dat"
 
-# Channel length: the default resolution (fig2.ini) in a channel of length 16 against 12
-read -r ceps ch cdt <<< "${CHANNEL_RES:-0.02 0.01 0.01}"
-cdir="$OUT/ladder/length16_eps${ceps}_h${ch}_dt${cdt}"
-cargs=(run "$SCENE" "domain.length=16" "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" "numerics.t_end=$T"
-       "output.field_interval=$T" "output.table_interval=0.1" --out "$cdir" --quiet)
-clast=$(awk '!/^#/ && NF >= 13 {t = $2} END {print t + 0}' "$cdir/timeseries.dat" 2>/dev/null || echo 0)
-if awk -v t="$clast" -v T="$T" -v dt="$cdt" 'BEGIN {exit !(t < T - dt / 2)}'; then
-  if [ -f "$cdir/checkpoint.h5" ]; then "$PFCELL" "${cargs[@]}" --restart "$cdir/checkpoint.h5"; else "$PFCELL" "${cargs[@]}"; fi
-fi
 u12=$(awk '!/^#/ && NF >= 13 {u = $5} END {printf "%.8e", u}' "$OUT/ladder/eps${ceps}_h${ch}_dt${cdt}/timeseries.dat")
 u16=$(awk '!/^#/ && NF >= 13 {u = $5} END {printf "%.8e", u}' "$cdir/timeseries.dat")
 {
