@@ -10,7 +10,7 @@ set output dir.'/fig2_ends.png'
 set multiplot layout 2,1 title "Velocity of the cell ends (fluid velocity on the axis where phi = 1/2)"
 do for [k=1:2] {
   c = word(cases, k)
-  set title c
+  set title sprintf("%s (seed %s)", c, system("awk '/^seed/ {print $3}' ".dir."/".c."/scene.ini")) offset 0,-0.5
   set xlabel "t"
   set ylabel "u"
   plot dir.'/'.c.'/timeseries.dat' u 2:8 w l dt 3 lw 2 lc rgb "#1f5fbf" title "left end", \
@@ -35,7 +35,7 @@ set key top right
 do for [k=1:2] {
   c = word(cases, k)
   files = system("ls ".dir."/".c."/surface_t*.dat 2>/dev/null | sort -t t -k2 -g")
-  set title c
+  set title sprintf("%s (seed %s)", c, system("awk '/^seed/ {print $3}' ".dir."/".c."/scene.ini")) offset 0,-0.5
   set xlabel "z"
   set ylabel "c"
   plot for [f in files] f u 3:5 w l lw 2 title "t = ".substr(f, strstrt(f, "surface_t") + 9, strlen(f) - 4)
