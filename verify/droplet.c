@@ -5,13 +5,15 @@
  * the droplet comes to rest: its shape stops changing (|dL/dt| of the length L over the last
  * 0.1 time units below 5% of its peak); the equilibrium length converges as the mesh is refined.
  * u_cell is zero by symmetry and says nothing here.  The largest |u| does not die out: at
- * eps = 0.04, h_int = 0.02 an axial flow of 0.064 (27% of the transient's peak) persists at t = 4
- * in the wall film (rho 0.94, phi 0.04 to 0.09, z = +-0.9, outward), where phi = 0 on the wall
- * squeezes the tanh profile and mu is far from its bulk value; Cahn-Hilliard relaxes that
- * region only at the rate set by M = 1e-3 (a known limitation of the wall condition).
+ * eps = 0.04 an axial flow of 0.064 (27% of the transient's peak; the same at h_int 0.02,
+ * 0.014 and 0.01) persists at t = 4 in the wall film (rho 0.94, phi 0.04 to 0.09, z = +-0.9,
+ * outward), where phi = 0 on the wall squeezes the tanh profile and mu is far from its bulk
+ * value; Cahn-Hilliard relaxes that region only at the rate set by M = 1e-3 (a known
+ * limitation of the wall condition).
  * eps = 0.04, h_int = 0.02, 0.014, 0.01 to t = 4 (tens of minutes: make verify-full).  A first run at
  * eps = 0.08, h_int = 0.04 lost 2.4% of the volume in the initial transient (recovering to 0.998
  * by t = 4) and elongated from 3.24 to 3.89: the wall film scales with eps and squeezes the cell.
+ * --quick (make test): h_int = 0.02 only, to t = 0.5, with and without beta (table droplet_quick.dat).
  * Table reports/verify/droplet.dat:
  *   h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end dLdt_peak dLdt_end */
 #include <math.h>
@@ -94,7 +96,7 @@ int main(int argc, char **argv)
   int nh = (o.flags & 1) ? 1 : 3;
   row r[4];
   vc_table t;
-  if (vc_table_open(&t, o.out, "droplet.dat") != 0) return 2;
+  if (vc_table_open(&t, o.out, (o.flags & 1) ? "droplet_quick.dat" : "droplet.dat") != 0) return 2;
   fprintf(t.f, "# passive droplet relaxing in the channel, eps = 0.04 (verify/droplet.c)\n");
   fprintf(t.f, "# h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end dLdt_peak dLdt_end\n");
   for (int k = 0; k < nh; k++) {
