@@ -32,16 +32,15 @@ static double phi_cigar(const double *x, void *ctx)
 static FILE *open_tmp(const char *dir, const char *name, char *path, char *tmp)
 {
   snprintf(path, 1024, "%s/%s", dir, name);
-  snprintf(tmp, 1040, "%s.tmp", path);
-  FILE *f = fopen(tmp, "w");
+  FILE *f = pf_atomic_open(path, tmp, 1040);
   if (!f) fprintf(stderr, "fig1: cannot write %s\n", tmp);
   return f;
 }
 
 static int commit(FILE *f, const char *path, const char *tmp)
 {
-  if (fclose(f) != 0 || rename(tmp, path) != 0) {
-    fprintf(stderr, "fig1: cannot write %s\n", path);
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) {
+    fprintf(stderr, "fig1: %s\n", pf_error_message());
     return 1;
   }
   return 0;

@@ -46,22 +46,6 @@ typedef struct {
   long every; /* progress line every this many steps */
 } fig2_ctx;
 
-static FILE *tmp_open(const char *path, char *tmp)
-{
-  snprintf(tmp, PATHLEN + 8, "%s.tmp", path);
-  return fopen(tmp, "w");
-}
-
-static int tmp_commit(FILE *f, const char *tmp, const char *path)
-{
-  int bad = ferror(f);
-  if (fclose(f) != 0 || bad || rename(tmp, path) != 0) {
-    fprintf(stderr, "fig2: cannot write %s\n", path);
-    return 1;
-  }
-  return 0;
-}
-
 /* Grid samples of the state at time S->t (lab frame). */
 static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const char *tag)
 {
@@ -74,8 +58,9 @@ static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const
   for (int pass = 0; pass < 2; pass++) {
     double h = pass ? 0.1 : 0.02;
     snprintf(path, sizeof path, "%s/%s_%s.dat", dir, pass ? "arrows" : "snap", tag);
-    FILE *f = tmp_open(path, tmp);
+    FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
     if (!f) {
+      fprintf(stderr, "fig2: cannot write %s\n", tmp);
       locate_destroy(&L);
       return 1;
     }
@@ -94,7 +79,8 @@ static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const
       }
       if (!pass) fprintf(f, "\n");
     }
-    if (tmp_commit(f, tmp, path)) {
+    if (pf_atomic_commit(f, tmp, path) != PF_OK) {
+      fprintf(stderr, "fig2: %s\n", pf_error_message());
       locate_destroy(&L);
       return 1;
     }
@@ -232,15 +218,18 @@ int main(int argc, char **argv)
   }
   char path[PATHLEN], tmp[PATHLEN + 8];
   snprintf(path, sizeof path, "%s/summary.dat", out);
-  FILE *f = tmp_open(path, tmp);
-  if (!f) return 1;
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) {
+    fprintf(stderr, "fig2: cannot write %s\n", tmp);
+    return 1;
+  }
   fprintf(f, "# Fig. 2 runs (%s, t_end = %g, dt = %g, eps = %g, h_int = %g); direction: sign of u_cell at the end\n",
           scene_path, sc.numerics.t_end, sc.numerics.dt, sc.model.eps, sc.numerics.h_int);
   fprintf(f, "# case seed direction u_cell_end z_mid_end max_abs_V_rel_minus_1 max_abs_m_rel_minus_1 wall_s (sum of step times, from the table rows)\n");
   for (int k = 0; k < 2; k++)
     fprintf(f, "%s %lu %s %.6e %.6f %.3e %.3e %.0f\n", names[k], seeds[k], sum[k].u_end > 0 ? "right" : "left",
             sum[k].u_end, sum[k].zmid_end, sum[k].vdrift, sum[k].mdrift, sum[k].wall);
-  if (tmp_commit(f, tmp, path)) return 1;
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) goto fail;
   printf("fig2: case I (seed %lu) moves %s at %.4e, case II (seed %lu) moves %s at %.4e; volume drift %.2e, %.2e; "
          "surface-mass drift %.2e, %.2e\n", seeds[0], sum[0].u_end > 0 ? "right" : "left", sum[0].u_end, seeds[1],
          sum[1].u_end > 0 ? "right" : "left", sum[1].u_end, sum[0].vdrift, sum[1].vdrift, sum[0].mdrift, sum[1].mdrift);

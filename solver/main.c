@@ -62,15 +62,10 @@ static double cigar_phi(const double *x, void *ctx)
 static FILE *open_out(const char *dir, const char *name, char *tmp, char *path)
 {
   snprintf(path, 1024, "%s/%s", dir, name);
-  snprintf(tmp, 1040, "%s.tmp", path);
-  return fopen(tmp, "w");
+  return pf_atomic_open(path, tmp, 1040);
 }
 
-static int close_out(FILE *f, const char *tmp, const char *path)
-{
-  int bad = fclose(f) != 0;
-  return bad || rename(tmp, path) != 0;
-}
+static int close_out(FILE *f, const char *tmp, const char *path) { return pf_atomic_commit(f, tmp, path) != PF_OK; }
 
 static int demo(const char *out)
 {

@@ -1,6 +1,7 @@
 #define _GNU_SOURCE
 #include "pf_util.h"
 
+#include <errno.h>
 #include <fenv.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -68,6 +69,26 @@ void *pf_calloc(size_t n, size_t size)
 {
   if (pf_alloc_should_fail()) return NULL;
   return calloc(n ? n : 1, size ? size : 1);
+}
+
+FILE *pf_atomic_open(const char *path, char *tmp, size_t n)
+{
+  size_t len = strlen(path);
+  if (len + 5 > n) return NULL;
+  memcpy(tmp, path, len);
+  memcpy(tmp + len, ".tmp", 5);
+  return fopen(tmp, "w");
+}
+
+int pf_atomic_commit(FILE *f, const char *tmp, const char *path)
+{
+  int st = PF_OK;
+  int bad = fflush(f) != 0;
+  bad |= ferror(f) != 0;
+  bad |= fclose(f) != 0;
+  PF_CHECK(!bad && rename(tmp, path) == 0, PF_ERR_IO, "cannot write %s: %s", path, strerror(errno));
+done:
+  return st;
 }
 
 double pf_time(void)

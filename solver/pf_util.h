@@ -56,6 +56,14 @@ void pf_alloc_fail_after(long k);
 
 /* Wall-clock seconds (monotonic). */
 double pf_time(void);
+
+/* Small text files written atomically: pf_atomic_open(path, tmp, n) opens path.tmp for writing
+ * (tmp receives that name, n its size; NULL if it does not fit or cannot be opened);
+ * pf_atomic_commit(f, tmp, path) flushes and closes f and renames tmp to path (PF_ERR_IO with
+ * the reason on failure), so a reader sees the old file or the whole new one. */
+#include <stdio.h>
+FILE *pf_atomic_open(const char *path, char *tmp, size_t n);
+int pf_atomic_commit(FILE *f, const char *tmp, const char *path);
 /* Peak resident set size of this process in MiB (Linux), or -1. */
 double pf_peak_rss_mb(void);
 /* In Debug builds: trap FE_DIVBYZERO, FE_INVALID and FE_OVERFLOW.  No-op otherwise. */

@@ -40,26 +40,6 @@ static long every(double interval, double dt)
   return n < 1 ? 1 : n;
 }
 
-/* ---- small atomic text files ---- */
-
-static FILE *tmp_open(const char *path, char *tmp)
-{
-  size_t n = strlen(path);
-  if (n + 5 > PATHLEN) return NULL;
-  memcpy(tmp, path, n);
-  memcpy(tmp + n, ".tmp", 5);
-  return fopen(tmp, "w");
-}
-
-static int tmp_commit(FILE *f, const char *tmp, const char *path)
-{
-  int st = PF_OK;
-  int bad = fflush(f) != 0;
-  bad |= fclose(f) != 0;
-  PF_CHECK(!bad && rename(tmp, path) == 0, PF_ERR_IO, "cannot write %s: %s", path, strerror(errno));
-done:
-  return st;
-}
 
 /* ---- profiles ---- */
 
@@ -87,7 +67,7 @@ int run_write_surface(const sim *S, const char *path)
   PF_ALLOC(pts, c->n + 1);
   double zsplit = 0;
   for (int i = 0; i < c->n; i++) zsplit += 0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]) / c->n; /* mean z */
-  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   fprintf(f, "# surface profile at t = %.6f (phi = 1/2 contour, ordered from the left end)\n", S->t);
   fprintf(f, "# cell s z rho c u_z u_rho u_tangential sigma\n");
   int ncell = S->sc.cell.count;
@@ -125,7 +105,7 @@ int run_write_surface(const sim *S, const char *path)
     }
     fprintf(f, "\n\n");
   }
-  PF_TRY(tmp_commit(f, tmp, path));
+  PF_TRY(pf_atomic_commit(f, tmp, path));
   f = NULL;
 done:
   if (f) fclose(f);
@@ -167,14 +147,14 @@ static int write_centreline(const sim *S, const char *path)
       }
   }
   qsort(nodes, (size_t)n, sizeof *nodes, cmp_anode);
-  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   fprintf(f, "# centreline (rho = 0) at t = %.6f\n# z u_z v_z phi c\n", S->t);
   for (int k = 0; k < n; k++) {
     int i = nodes[k].i;
     fprintf(f, "%.6f %.6e %.6e %.6e %.6e\n", nodes[k].z, S->f[SIM_UZ][i], S->f[SIM_VZ][i], S->f[SIM_PHI][i],
             S->f[SIM_C][i]);
   }
-  PF_TRY(tmp_commit(f, tmp, path));
+  PF_TRY(pf_atomic_commit(f, tmp, path));
   f = NULL;
 done:
   if (f) fclose(f);
@@ -262,7 +242,7 @@ static int ts_open(const char *path, long upto, int fresh, FILE **out)
   char tmp[PATHLEN], line[4096];
   FILE *in = NULL, *f = NULL;
   *out = NULL;
-  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   fputs(TS_HEADER, f);
   if (!fresh && (in = fopen(path, "r"))) {
     while (fgets(line, sizeof line, in)) {
@@ -274,7 +254,7 @@ static int ts_open(const char *path, long upto, int fresh, FILE **out)
     fclose(in);
     in = NULL;
   }
-  PF_TRY(tmp_commit(f, tmp, path));
+  PF_TRY(pf_atomic_commit(f, tmp, path));
   f = NULL;
   PF_CHECK((*out = fopen(path, "a")) != NULL, PF_ERR_IO, "cannot append to %s: %s", path, strerror(errno));
 done:
@@ -326,9 +306,9 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   if (opt->restart) PF_TRY(run_checkpoint_read(S, opt->restart));
 
   snprintf(path, sizeof path, "%s/scene.ini", out);
-  PF_CHECK((f = tmp_open(path, tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   PF_TRY(scene_write(sc, f));
-  PF_TRY(tmp_commit(f, tmp, path));
+  PF_TRY(pf_atomic_commit(f, tmp, path));
   f = NULL;
 
   snprintf(path, sizeof path, "%s/timeseries.dat", out);

@@ -97,26 +97,28 @@ static void check_theory(double a, double nu)
          pe_crit(2, a, nu, 1));
 }
 
-/* Mode-1 amplitudes on the phi = 1/2 contour: c_1 of c - 1 and W of u_theta = W dP_1/dtheta. */
-static int surface_modes(const sim *S, const locator *Lc, const contour *ct, int fz, int fr, double *c1, double *w1)
+/* Mode-1 amplitudes on the phi = 1/2 contour, in one pass: c_1 of c - 1, and W of
+ * u_theta = W dP_1/dtheta for u (wu) and for its extension v (wv). */
+static int surface_modes(const sim *S, const locator *Lc, const contour *ct, double *c1, double *wu, double *wv)
 {
-  double s[4] = {0, 0, 0, 0}, gs[2] = {0.5 - 0.5 / sqrt(3.0), 0.5 + 0.5 / sqrt(3.0)};
+  static const int fld[5] = {SIM_C, SIM_UZ, SIM_UR, SIM_VZ, SIM_VR};
+  double s[5] = {0, 0, 0, 0, 0}, gs[2] = {0.5 - 0.5 / sqrt(3.0), 0.5 + 0.5 / sqrt(3.0)};
   for (int k = 0; k < ct->n; k++) {
     const double *g = ct->seg + 4 * k;
     double len = hypot(g[2] - g[0], g[3] - g[1]);
     for (int j = 0; j < 2; j++) {
-      double x[2] = {g[0] + gs[j] * (g[2] - g[0]), g[1] + gs[j] * (g[3] - g[1])}, c, uz, ur;
-      if (locate_eval(Lc, FE_P2, S->f[SIM_C], x, &c) || locate_eval(Lc, FE_P2, S->f[fz], x, &uz) ||
-          locate_eval(Lc, FE_P2, S->f[fr], x, &ur))
-        return -1;
+      double x[2] = {g[0] + gs[j] * (g[2] - g[0]), g[1] + gs[j] * (g[3] - g[1])}, v[5];
+      for (int q = 0; q < 5; q++)
+        if (locate_eval(Lc, FE_P2, S->f[fld[q]], x, &v[q])) return -1;
       double r = hypot(x[0], x[1]), cth = x[0] / r, sth = x[1] / r, dA = 0.5 * len * x[1];
-      double ut = -uz * sth + ur * cth;
-      s[0] += dA * (c - S->sc.init.c0) * cth, s[1] += dA * cth * cth;
-      s[2] += dA * ut * (-sth), s[3] += dA * sth * sth;
+      s[0] += dA * (v[0] - S->sc.init.c0) * cth, s[1] += dA * cth * cth;
+      s[2] += dA * (-v[1] * sth + v[2] * cth) * (-sth), s[3] += dA * sth * sth;
+      s[4] += dA * (-v[3] * sth + v[4] * cth) * (-sth);
     }
   }
   *c1 = s[0] / s[1];
-  *w1 = s[2] / s[3];
+  *wu = s[2] / s[3];
+  *wv = s[4] / s[3];
   return 0;
 }
 
@@ -147,7 +149,7 @@ static double fit_rate(const double *t, const double *c1, int n0, int n, double 
 
 static void simulate(double a, double nu, double b, run *R)
 {
-  double t0 = pf_time(), tt[64], c1[64], w;
+  double t0 = pf_time(), tt[64], c1[64], wu, wv;
   scene sc;
   scene_defaults(&sc);
   sc.domain.length = 4;
@@ -177,15 +179,13 @@ static void simulate(double a, double nu, double b, run *R)
   vc_die_on(sim_create(&sc, &S), "sim_create");
   vc_die_on(locate_create(S->m, &Lc), "locate_create");
   vc_die_on(contour_create(S->m, S->f[SIM_PHI], 0.5, &ct), "contour_create");
-  vc_die_on(surface_modes(S, Lc, ct, SIM_UZ, SIM_UR, &c1[0], &w), "surface_modes");
+  vc_die_on(surface_modes(S, Lc, ct, &c1[0], &wu, &wv), "surface_modes");
   tt[0] = 0;
   for (int n = 1; n <= R->steps; n++) {
-    double cv;
     vc_die_on(sim_step(S), "sim_step");
-    vc_die_on(surface_modes(S, Lc, ct, SIM_VZ, SIM_VR, &cv, &w), "surface_modes");
-    R->vt[n] = w / c1[n - 1]; /* u^n and v^n are driven by c^{n-1} */
-    vc_die_on(surface_modes(S, Lc, ct, SIM_UZ, SIM_UR, &c1[n], &w), "surface_modes");
-    R->wt[n] = w / c1[n - 1];
+    vc_die_on(surface_modes(S, Lc, ct, &c1[n], &wu, &wv), "surface_modes");
+    R->wt[n] = wu / c1[n - 1]; /* u^n and v^n are driven by c^{n-1} */
+    R->vt[n] = wv / c1[n - 1];
     tt[n] = S->t;
   }
   R->rate = fit_rate(tt, c1, 2, R->steps, &R->resid);
