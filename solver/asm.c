@@ -170,6 +170,33 @@ done:
   return st;
 }
 
+int asm_constrain_rows(asm_system *s, int nd, const int *row, const int *col, const double *val, double *b)
+{
+  int st = PF_OK, n = s->n;
+  sp_mat *A = s->A;
+  int *target = NULL;
+  PF_ALLOC(target, n);
+  for (int i = 0; i < n; i++) target[i] = -1;
+  for (int k = 0; k < nd; k++) {
+    PF_CHECK(row[k] >= 0 && row[k] < n && col[k] >= 0 && col[k] < n, PF_ERR_ARG,
+             "asm_constrain_rows: (%d, %d) outside [0, %d)", row[k], col[k], n);
+    PF_CHECK(target[row[k]] < 0 || target[row[k]] == col[k], PF_ERR_ARG,
+             "asm_constrain_rows: row %d constrained to two unknowns", row[k]);
+    PF_CHECK(sp_find(A, row[k], col[k]) >= 0, PF_ERR_ARG, "asm_constrain_rows: (%d, %d) not in the pattern",
+             row[k], col[k]);
+    target[row[k]] = col[k];
+    b[row[k]] = val[k];
+  }
+  for (int j = 0; j < n; j++)
+    for (int p = A->Ap[j]; p < A->Ap[j + 1]; p++) {
+      int i = A->Ai[p];
+      if (target[i] >= 0) A->Ax[p] = (j == target[i]) ? 1.0 : 0.0;
+    }
+done:
+  free(target);
+  return st;
+}
+
 int asm_lu_create(const mesh *m, int nfield, const fe_order *order, lin_ordering ord, int symmetric, asm_lu **out)
 {
   int st = PF_OK;

@@ -37,6 +37,10 @@ void asm_add(asm_system *s, int t, const double *K);
 /* Impose u[idx[k]] = val[k] by symmetric elimination: b -= A(:, d) val, zero row and column d,
  * A(d, d) = 1, b[d] = val.  Entries stay in the pattern (set to zero). */
 int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b);
+/* Replace equation row[k] by u[col[k]] = val[k]: zero the row, A(row, col) = 1, b[row] = val.
+ * The unknown col[k] keeps its own row (e.g. a Dirichlet value for phi that takes the place of the
+ * mu equation, so the phi equation stays).  (row, col) must be in the pattern; repeats are fine. */
+int asm_constrain_rows(asm_system *s, int nd, const int *row, const int *col, const double *val, double *b);
 
 /* asm_lu: an assembled system with its UMFPACK solver, right-hand side b and solution x: what
  * every linear step owns (symmetric: prefer UMFPACK's symmetric strategy, lin.h). */

@@ -28,7 +28,7 @@ void ch_params_default(ch_params *P)
   P->beta = 0.01;
   P->dt = 0.01;
   P->planar_mu = 1;
-  P->wall_dirichlet = 1;
+  P->wall = CH_WALL_DIRICHLET;
 }
 
 int ch_create(const mesh *m, lin_ordering ord, ch **out)
@@ -92,7 +92,7 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
   int st = PF_OK;
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
-  int n2 = fe_ndof(m, FE_P2), d[6], g[NL], *idx = NULL, nd = 0;
+  int n2 = fe_ndof(m, FE_P2), d[6], g[NL], *idx = NULL, *row = NULL, nd = 0;
   double K[NL * NL], F[NL], po[6], lz[6], lr[6], *val = NULL;
   char *mark = NULL;
   fe_elem E;
@@ -112,15 +112,21 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
     asm_local_dofs(c->L->sys, t, g);
     for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];
   }
-  if (P->wall_dirichlet) {
+  if (P->wall != CH_WALL_NATURAL) {
     PF_CALLOC(mark, n2);
     for (int e = 0; e < m->ne; e++)
       if (m->elabel[e] == MESH_WALL) mark[m->ev[2 * e]] = mark[m->ev[2 * e + 1]] = mark[m->nv + e] = 1;
     PF_ALLOC(idx, n2);
+    PF_ALLOC(row, n2);
     PF_ALLOC(val, n2);
     for (int i = 0; i < n2; i++)
-      if (mark[i]) idx[nd] = i, val[nd++] = P->wall_value;
-    PF_TRY(asm_dirichlet(c->L->sys, nd, idx, val, c->L->b));
+      if (mark[i]) idx[nd] = i, row[nd] = n2 + i, val[nd++] = P->wall_value;
+    /* with M = 0 the phi rows do not see mu, so the wall nodes' mu would be left undetermined:
+     * phi = wall_value then takes the phi rows (as for the overdetermined condition) */
+    if (P->wall == CH_WALL_OVERDETERMINED || P->M == 0)
+      PF_TRY(asm_dirichlet(c->L->sys, nd, idx, val, c->L->b));
+    else
+      PF_TRY(asm_constrain_rows(c->L->sys, nd, row, idx, val, c->L->b));
   }
   c->t_assemble = pf_time() - t0;
   PF_TRY(asm_lu_solve(c->L, "ch_step"));
@@ -129,6 +135,7 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
 done:
   free(mark);
   free(idx);
+  free(row);
   free(val);
   return st;
 }

@@ -17,8 +17,19 @@
  * paper's choice, MODEL.md): the phi equation is then the pointwise equation
  * phi_t + v . grad phi = M (d_zz + d_rr) mu tested in the plane, so the planar operator is
  * symmetric and conserves int phi dA.
- * Boundary conditions: no flux of mu and n . grad phi = 0 (natural) on every boundary; with
- * wall_dirichlet, phi = wall_value on the wall (no adhesion, phi = 0), replacing the phi rows.
+ * Boundary conditions: no flux of mu and n . grad phi = 0 (natural) on every boundary, except on
+ * the wall (wall, below):
+ *  - CH_WALL_DIRICHLET: phi = wall_value on the wall (no adhesion, phi = 0) in the variational
+ *    way: phi is fixed, so its variations vanish there and the mu equation is only tested with
+ *    chi = 0 on the wall; the wall nodes' mu rows give way to phi = wall_value, while their phi
+ *    rows (no flux of mu, mass conservation) stay.  n . grad phi is free; mu on the wall is fixed
+ *    by the mass balance.  With M = 0 (a frozen interface's mu) the mass balance does not see mu,
+ *    and phi = wall_value takes the phi rows instead.
+ *  - CH_WALL_OVERDETERMINED: the paper's printed pair "phi = 0, n . grad phi = 0": the phi rows give
+ *    way to phi = wall_value (no flux of mu is lost there) and the mu rows keep the natural
+ *    n . grad phi = 0, which the cut tanh tail cannot satisfy; the mismatch becomes a layer of mu
+ *    on the wall that pushes the interface away (docs/fig2_status.md).
+ *  - CH_WALL_NATURAL: the natural conditions only (a 90 degree contact angle if the cell touches).
  */
 #ifndef PF_CAHN_HILLIARD_H
 #define PF_CAHN_HILLIARD_H
@@ -26,11 +37,13 @@
 #include "asm.h"
 #include "lin.h"
 
+enum { CH_WALL_NATURAL = 0, CH_WALL_DIRICHLET = 1, CH_WALL_OVERDETERMINED = 2 };
+
 typedef struct {
   double M, eps, beta, dt;
   int planar_mu;       /* 1: planar div(M grad mu) (paper), 0: axisymmetric */
   double V0, V;        /* target and current sharp volume (volume correction) */
-  int wall_dirichlet;  /* impose phi = wall_value on the wall */
+  int wall;            /* CH_WALL_DIRICHLET (default), CH_WALL_OVERDETERMINED, CH_WALL_NATURAL */
   double wall_value;
   /* manufactured sources f_phi, f_mu at (z, rho) (may be NULL) */
   void (*source)(const double *x, double *f, void *ctx);

@@ -45,6 +45,7 @@ static const char *const W_SWITCH[] = {"off", "on", NULL};
 static const char *const W_COUPLING[] = {"split", "monolithic", NULL};
 static const char *const W_LAPLACIAN[] = {"planar", "axisymmetric", NULL};
 static const char *const W_ENDS[] = {"open", "inflow", "pressure", "closed", NULL};
+static const char *const W_WALLPHI[] = {"dirichlet", "overdetermined", "natural", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
@@ -109,6 +110,10 @@ static const key_info KEYS[] = {
   CHOICE("boundary", "ends", boundary.ends, W_ENDS, SCENE_ENDS_OPEN,
          "open: normal stress 0, parallel flow; inflow: Poiseuille inflow of mean speed u_in at the left end; "
          "pressure: p_left and p_right at the ends; closed: no-slip ends (a closed box)"),
+  CHOICE("boundary", "wall_phi", boundary.wall_phi, W_WALLPHI, SCENE_WALLPHI_DIRICHLET,
+         "phase field on the wall: dirichlet: phi = 0 in place of the mu equation (no flux of mu kept); "
+         "overdetermined: phi = 0 in place of the phi equation and n . grad phi = 0 in the mu equation "
+         "(the paper's printed pair, repels the cell); natural: n . grad phi = 0 only"),
   ANY("boundary", "u_in", boundary.u_in, 0, "ends = inflow: mean inflow speed at z = -length/2"),
   ANY("boundary", "p_left", boundary.p_left, 0, "ends = pressure: pressure at z = -length/2"),
   ANY("boundary", "p_right", boundary.p_right, 0, "ends = pressure: pressure at z = +length/2"),

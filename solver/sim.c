@@ -134,7 +134,9 @@ static void ch_params_from(const sim *S, ch_params *P)
   P->dt = sc->numerics.dt;
   P->planar_mu = sc->model.mu_laplacian == SCENE_LAPLACIAN_PLANAR;
   P->V0 = S->V0;
-  P->wall_dirichlet = 1;
+  P->wall = sc->boundary.wall_phi == SCENE_WALLPHI_DIRICHLET        ? CH_WALL_DIRICHLET
+            : sc->boundary.wall_phi == SCENE_WALLPHI_OVERDETERMINED ? CH_WALL_OVERDETERMINED
+                                                                    : CH_WALL_NATURAL;
   P->wall_value = 0;
 }
 

@@ -109,7 +109,7 @@ static void run(chm *c, int level, double dt, double t_end, result *res)
   P.beta = 0;
   P.dt = dt;
   P.planar_mu = c->planar;
-  P.wall_dirichlet = 0;
+  P.wall = CH_WALL_NATURAL;
   P.source = source;
   P.source_ctx = c;
   vc_die_on(ch_create(m, LIN_ORDER_DEFAULT, &S), "ch_create");

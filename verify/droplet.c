@@ -9,7 +9,10 @@
  * 0.014 and 0.01) persists at t = 4 in the wall film (rho 0.94, phi 0.04 to 0.09, z = +-0.9,
  * outward), where phi = 0 on the wall squeezes the tanh profile and mu is far from its bulk
  * value; Cahn-Hilliard relaxes that region only at the rate set by M = 1e-3 (a known
- * limitation of the wall condition).
+ * limitation of the wall condition).  These numbers (and the committed droplet.dat) are from
+ * session 2, with the overdetermined wall condition (boundary.wall_phi = overdetermined); the
+ * default is now the variational Dirichlet condition (solver/cahn_hilliard.h), and the full
+ * study has not been rerun with it yet.
  * eps = 0.04, h_int = 0.02, 0.014, 0.01 to t = 4 (tens of minutes: make verify-full).  A first run at
  * eps = 0.08, h_int = 0.04 lost 2.4% of the volume in the initial transient (recovering to 0.998
  * by t = 4) and elongated from 3.24 to 3.89: the wall film scales with eps and squeezes the cell.

@@ -12,7 +12,7 @@ int main(void)
   Suite *(*const suites[])(void) = {suite_util, suite_quad, suite_fe, suite_mesh, suite_sp,
                                     suite_io,
                                     suite_scene,
-                                    suite_adapt, suite_sim,
+                                    suite_adapt, suite_sim, suite_ch,
                                     suite_asm, suite_lin, suite_stokes, suite_alloc};
   pf_debug_init(); /* Debug: trap FE_DIVBYZERO, FE_INVALID, FE_OVERFLOW (inherited by the forked tests) */
   SRunner *sr = srunner_create(NULL);
