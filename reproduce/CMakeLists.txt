@@ -18,6 +18,13 @@ add_custom_target(reproduce-fig2
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
+# Fig. 2 protocol where this solver's cell migrates (Pe 60, eps 0.04; data/scenes/fig2-migrating.ini):
+# a documented deviation from the paper's Pe 25, about an hour on two cores
+add_custom_target(reproduce-fig2-migrating
+  COMMAND fig2 --scene data/scenes/fig2-migrating.ini --resume --out ${FIG_DIR}/fig2-migrating
+  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-migrating'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
+  DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
 # Fig. 2 speed against accuracy: the resolution ladder and the channel-length check (hours;
 # resumable: every run keeps its checkpoint under reports/fig2/ladder/)
 add_custom_target(reproduce-fig2-ladder
