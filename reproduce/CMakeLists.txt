@@ -18,11 +18,11 @@ add_custom_target(reproduce-fig2
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2 protocol where this solver's cell migrates (Pe 60, eps 0.04; data/scenes/fig2-migrating.ini):
-# a documented deviation from the paper's Pe 25, about an hour on two cores
-add_custom_target(reproduce-fig2-migrating
-  COMMAND fig2 --scene data/scenes/fig2-migrating.ini --resume --out ${FIG_DIR}/fig2-migrating
-  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-migrating'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
+# Fig. 2 protocol above this solver's threshold (Pe 60, eps 0.04; data/scenes/fig2-pe60.ini):
+# a documented deviation from the paper's Pe 25, about 30 minutes on two cores
+add_custom_target(reproduce-fig2-pe60
+  COMMAND fig2 --scene data/scenes/fig2-pe60.ini --resume --out ${FIG_DIR}/fig2-pe60
+  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-pe60'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
 # Fig. 2 speed against accuracy: the resolution ladder and the channel-length check (hours;
