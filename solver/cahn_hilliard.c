@@ -16,6 +16,34 @@ struct ch {
 
 double ch_volume_correction(const ch_params *P) { return P->beta / P->dt * (P->V0 - P->V); }
 
+int ch_wall_impose(const ch_params *P, const mesh *m, asm_system *sys, int off, double *b)
+{
+  int st = PF_OK, n2 = fe_ndof(m, FE_P2), nd = 0, *idx = NULL, *row = NULL;
+  double *val = NULL;
+  char *mark = NULL;
+  if (P->wall == CH_WALL_NATURAL) return PF_OK;
+  PF_CALLOC(mark, n2);
+  for (int e = 0; e < m->ne; e++)
+    if (m->elabel[e] == MESH_WALL) mark[m->ev[2 * e]] = mark[m->ev[2 * e + 1]] = mark[m->nv + e] = 1;
+  PF_ALLOC(idx, n2);
+  PF_ALLOC(row, n2);
+  PF_ALLOC(val, n2);
+  for (int i = 0; i < n2; i++)
+    if (mark[i]) idx[nd] = off + i, row[nd] = off + n2 + i, val[nd++] = P->wall_value;
+  /* with M = 0 the phi rows do not see mu, so the wall nodes' mu would be left undetermined:
+   * phi = wall_value then takes the phi rows (as for the overdetermined condition) */
+  if (P->wall == CH_WALL_OVERDETERMINED || P->M == 0)
+    PF_TRY(asm_dirichlet(sys, nd, idx, val, b));
+  else
+    PF_TRY(asm_constrain_rows(sys, nd, row, idx, val, b));
+done:
+  free(mark);
+  free(idx);
+  free(row);
+  free(val);
+  return st;
+}
+
 double ch_W(double p) { return p * p * (1 - p) * (1 - p); }
 double ch_dW(double p) { return 2 * p * (1 - p) * (1 - 2 * p); }
 double ch_d2W(double p) { return 2 * (1 - 6 * p + 6 * p * p); }
@@ -92,9 +120,8 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
   int st = PF_OK;
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
-  int n2 = fe_ndof(m, FE_P2), d[6], g[NL], *idx = NULL, *row = NULL, nd = 0;
-  double K[NL * NL], F[NL], po[6], lz[6], lr[6], *val = NULL;
-  char *mark = NULL;
+  int n2 = fe_ndof(m, FE_P2), d[6], g[NL];
+  double K[NL * NL], F[NL], po[6], lz[6], lr[6];
   fe_elem E;
   double t0 = pf_time(), corr = ch_volume_correction(P);
   PF_CHECK(P->dt > 0 && P->eps > 0 && P->M >= 0, PF_ERR_ARG, "ch_step: dt = %g, eps = %g, M = %g", P->dt, P->eps, P->M);
@@ -112,31 +139,12 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
     asm_local_dofs(c->L->sys, t, g);
     for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];
   }
-  if (P->wall != CH_WALL_NATURAL) {
-    PF_CALLOC(mark, n2);
-    for (int e = 0; e < m->ne; e++)
-      if (m->elabel[e] == MESH_WALL) mark[m->ev[2 * e]] = mark[m->ev[2 * e + 1]] = mark[m->nv + e] = 1;
-    PF_ALLOC(idx, n2);
-    PF_ALLOC(row, n2);
-    PF_ALLOC(val, n2);
-    for (int i = 0; i < n2; i++)
-      if (mark[i]) idx[nd] = i, row[nd] = n2 + i, val[nd++] = P->wall_value;
-    /* with M = 0 the phi rows do not see mu, so the wall nodes' mu would be left undetermined:
-     * phi = wall_value then takes the phi rows (as for the overdetermined condition) */
-    if (P->wall == CH_WALL_OVERDETERMINED || P->M == 0)
-      PF_TRY(asm_dirichlet(c->L->sys, nd, idx, val, c->L->b));
-    else
-      PF_TRY(asm_constrain_rows(c->L->sys, nd, row, idx, val, c->L->b));
-  }
+  PF_TRY(ch_wall_impose(P, m, c->L->sys, 0, c->L->b));
   c->t_assemble = pf_time() - t0;
   PF_TRY(asm_lu_solve(c->L, "ch_step"));
   memcpy(phi, c->L->x, sizeof(double) * (size_t)n2);
   memcpy(mu, c->L->x + n2, sizeof(double) * (size_t)n2);
 done:
-  free(mark);
-  free(idx);
-  free(row);
-  free(val);
   return st;
 }
 

@@ -66,6 +66,11 @@ double ch_assemble_seconds(const ch *c);
 void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
                 double corr, double *K, double *F);
 double ch_volume_correction(const ch_params *P);
+/* Impose P->wall on an assembled system whose phi unknowns start at off and mu unknowns at
+ * off + n2 (n2 P2 nodes): the wall nodes of m get phi = wall_value, replacing their mu rows
+ * (CH_WALL_DIRICHLET) or their phi rows (CH_WALL_OVERDETERMINED, and CH_WALL_DIRICHLET with M = 0);
+ * CH_WALL_NATURAL does nothing.  Other Dirichlet rows of sys may be imposed before or after. */
+int ch_wall_impose(const ch_params *P, const mesh *m, asm_system *sys, int off, double *b);
 
 /* Double well and its derivatives. */
 double ch_W(double phi);

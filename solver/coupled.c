@@ -13,7 +13,7 @@
 struct coupled {
   const mesh *m;
   asm_lu *L;
-  int *idx, *row;
+  int *idx;
   double *val;
 };
 
@@ -27,7 +27,6 @@ int coupled_create(const mesh *m, lin_ordering ord, coupled **out)
   c->m = m;
   PF_TRY(asm_lu_create(m, 5, order, ord, 1, &c->L));
   PF_ALLOC(c->idx, 3 * fe_ndof(m, FE_P2) + 1);
-  PF_ALLOC(c->row, 3 * fe_ndof(m, FE_P2) + 1);
   PF_ALLOC(c->val, 3 * fe_ndof(m, FE_P2) + 1);
   *out = c;
   c = NULL;
@@ -41,7 +40,6 @@ void coupled_destroy(coupled **c)
   if (!c || !*c) return;
   asm_lu_destroy(&(*c)->L);
   free((*c)->idx);
-  free((*c)->row);
   free((*c)->val);
   free(*c);
   *c = NULL;
@@ -104,24 +102,8 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
   }
   PF_TRY(stokes_boundary(m, SP, c->L->b, c->idx, c->val, &nd));
   int pin = nd > 0 && c->idx[nd - 1] == 2 * n2;
-  if (CP->wall == CH_WALL_OVERDETERMINED)
-    for (int e = 0; e < m->ne; e++) {
-      if (m->elabel[e] != MESH_WALL) continue;
-      int a[3] = {m->ev[2 * e], m->ev[2 * e + 1], m->nv + e};
-      for (int j = 0; j < 3; j++) c->idx[nd] = off_phi + a[j], c->val[nd++] = CP->wall_value;
-    }
-  /* wall nodes appear in up to two wall edges: asm_dirichlet and asm_constrain_rows accept repeats */
   PF_TRY(asm_dirichlet(c->L->sys, nd, c->idx, c->val, c->L->b));
-  if (CP->wall == CH_WALL_DIRICHLET) {
-    int nw = 0;
-    for (int e = 0; e < m->ne; e++) {
-      if (m->elabel[e] != MESH_WALL) continue;
-      int a[3] = {m->ev[2 * e], m->ev[2 * e + 1], m->nv + e};
-      for (int j = 0; j < 3; j++)
-        c->row[nw] = off_phi + n2 + a[j], c->idx[nw] = off_phi + a[j], c->val[nw++] = CP->wall_value;
-    }
-    PF_TRY(asm_constrain_rows(c->L->sys, nw, c->row, c->idx, c->val, c->L->b));
-  }
+  PF_TRY(ch_wall_impose(CP, m, c->L->sys, off_phi, c->L->b));
   PF_TRY(asm_lu_solve(c->L, "coupled_step"));
   if (pin) stokes_pressure_zero_mean(m, c->L->x + 2 * n2);
   memcpy(uz, c->L->x, sizeof(double) * (size_t)n2);
