@@ -18,11 +18,11 @@ add_custom_target(reproduce-fig2
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2 protocol above this solver's threshold (Pe 60, eps 0.04; data/scenes/fig2-pe60.ini):
-# a documented deviation from the paper's Pe 25, about 30 minutes on two cores
-add_custom_target(reproduce-fig2-pe60
-  COMMAND fig2 --scene data/scenes/fig2-pe60.ini --resume --out ${FIG_DIR}/fig2-pe60
-  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-pe60'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
+# Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
+# preview of the figure, about 35 minutes per case
+add_custom_target(reproduce-fig2-coarse
+  COMMAND fig2 --scene data/scenes/fig2-coarse.ini --resume --out ${FIG_DIR}/fig2-coarse
+  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-coarse'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
 # Fig. 2 speed against accuracy: the resolution ladder and the channel-length check (hours;

@@ -19,6 +19,7 @@ void ext_params_default(ext_params *P)
   P->d_floor = 0.1;
   P->delta_m = 1e-4;
   P->delta_d = 1e-4;
+  P->wall = EXT_WALL_FREE;
 }
 
 int ext_create(const mesh *m, ext **out)
@@ -95,14 +96,15 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     asm_add(e->sys, t, K);
     for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
   }
-  /* v_z: v = 0 on the walls; v_rho: also 0 on the axis.  The assembled operator is the same;
+  /* v_z: v = 0 on the walls (noslip); v_rho: also 0 on the axis.  The assembled operator is the same;
    * the Dirichlet rows differ, hence two factorisations with the same (reused) pattern. */
   memcpy(e->Ax, e->sys->A->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
   PF_CALLOC(wall, n);
   for (int k = 0; k < m->ne; k++) {
     int lab = m->elabel[k];
     if (lab == MESH_WALL || lab == MESH_AXIS) {
-      char flag = lab == MESH_WALL ? 3 : 2; /* bit 1: v_z, bit 2: v_rho */
+      /* bit 1: v_z, bit 2: v_rho */
+      char flag = lab == MESH_AXIS ? 2 : P->wall == EXT_WALL_NOSLIP ? 3 : P->wall == EXT_WALL_NORMAL ? 2 : 0;
       int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
       for (int j = 0; j < 3; j++) wall[a[j]] |= flag;
     }

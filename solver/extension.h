@@ -11,7 +11,13 @@
  * delta_m = 1e-4 (mass) and delta_d = 1e-4 (isotropic diffusion), both tiny against
  * |grad phi| ~ 1/(4 eps) on the interface; there v decays to 0 away from the band, where it is
  * never used (phi and c are constant there).  The matrix is symmetric positive definite
- * (CHOLMOD).  Boundary conditions: v = 0 on the walls (no slip) and v_rho = 0 on the axis.
+ * (CHOLMOD).  Boundary conditions: v_rho = 0 on the axis; on the walls P->wall (default
+ * EXT_WALL_FREE in scenes, boundary.wall_v): free = natural (no flux of n . grad v), normal =
+ * v_rho = 0, noslip = v = 0.  noslip is wrong next to a thin film: across a film d the operator
+ * |grad phi| (v - u) = (|grad phi| v')' has the tail solution v = A + B exp(sqrt 2 s/eps), which
+ * drains a flux (2/eps^2) exp(-sqrt 2 d/eps) A out of the interface, so v/u = 1/(1 + F) on it,
+ * F = (2/eps^2) exp(-sqrt 2 d/eps): 0.054 at eps 0.02 and d 0.08 (measured 0.051, the wall study
+ * in verify/extension.c).  The Fig. 2 cell's cylindrical side is such a case.
  * The paper solves one matrix for all Cartesian components; in the meridian plane the axis
  * condition applies to v_rho only, so the two components share the assembled operator but
  * not the Dirichlet rows: two factorisations (each symbolic analysis reused while the mesh is
@@ -24,8 +30,14 @@
 #include "asm.h"
 #include "lin.h"
 
+/* Wall condition of v.  noslip: v = 0 (the paper's "no-slip (v = 0)" read literally); normal:
+ * v_rho = 0 only (no penetration of the wall, v_z free); free: natural (no normal flux of
+ * n . grad v).  See the header of this file. */
+typedef enum { EXT_WALL_NOSLIP, EXT_WALL_NORMAL, EXT_WALL_FREE } ext_wall;
+
 typedef struct {
   double grad_cut, d_floor;  /* paper: 1e-4 and 0.1 */
+  ext_wall wall;             /* default EXT_WALL_FREE */
   double delta_m, delta_d;   /* regularisation, 1e-4 each */
 } ext_params;
 

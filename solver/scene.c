@@ -46,6 +46,7 @@ static const char *const W_COUPLING[] = {"split", "monolithic", NULL};
 static const char *const W_LAPLACIAN[] = {"planar", "axisymmetric", NULL};
 static const char *const W_ENDS[] = {"open", "inflow", "pressure", "closed", NULL};
 static const char *const W_WALLPHI[] = {"dirichlet", "overdetermined", "natural", NULL};
+static const char *const W_WALLV[] = {"noslip", "normal", "free", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
@@ -114,6 +115,9 @@ static const key_info KEYS[] = {
          "phase field on the wall: dirichlet: phi = 0 in place of the mu equation (no flux of mu kept); "
          "overdetermined: phi = 0 in place of the phi equation and n . grad phi = 0 in the mu equation "
          "(the paper's printed pair, repels the cell); natural: n . grad phi = 0 only"),
+  CHOICE("boundary", "wall_v", boundary.wall_v, W_WALLV, SCENE_WALLV_FREE,
+         "extension velocity v on the wall: noslip: v = 0; normal: v_rho = 0 only; free: natural "
+         "(no flux of n . grad v)"),
   ANY("boundary", "u_in", boundary.u_in, 0, "ends = inflow: mean inflow speed at z = -length/2"),
   ANY("boundary", "p_left", boundary.p_left, 0, "ends = pressure: pressure at z = -length/2"),
   ANY("boundary", "p_right", boundary.p_right, 0, "ends = pressure: pressure at z = +length/2"),

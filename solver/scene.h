@@ -47,11 +47,12 @@ typedef enum { SCENE_COUPLING_SPLIT, SCENE_COUPLING_MONOLITHIC } scene_coupling;
 typedef enum { SCENE_LAPLACIAN_PLANAR, SCENE_LAPLACIAN_AXI } scene_laplacian;
 typedef enum { SCENE_ENDS_OPEN, SCENE_ENDS_INFLOW, SCENE_ENDS_PRESSURE, SCENE_ENDS_CLOSED } scene_ends;
 typedef enum { SCENE_WALLPHI_DIRICHLET, SCENE_WALLPHI_OVERDETERMINED, SCENE_WALLPHI_NATURAL } scene_wall_phi;
+typedef enum { SCENE_WALLV_NOSLIP, SCENE_WALLV_NORMAL, SCENE_WALLV_FREE } scene_wall_v;
 typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_init_c;
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 
-#define SCENE_NKEYS 54        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 55        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -80,6 +81,7 @@ typedef struct {
   struct {
     scene_ends ends;
     scene_wall_phi wall_phi;
+    scene_wall_v wall_v;
     double u_in, p_left, p_right;
   } boundary;
   struct {

@@ -396,6 +396,9 @@ int sim_step(sim *S)
     ext_params_default(&P);
     P.grad_cut = sc->model.grad_cut;
     P.d_floor = sc->model.diffusion_floor;
+    P.wall = sc->boundary.wall_v == SCENE_WALLV_NORMAL ? EXT_WALL_NORMAL
+             : sc->boundary.wall_v == SCENE_WALLV_FREE ? EXT_WALL_FREE
+                                                       : EXT_WALL_NOSLIP;
     PF_TRY(ext_solve(S->ex, &P, S->f[SIM_PHI], S->f[SIM_UZ], S->f[SIM_UR], S->f[SIM_VZ], S->f[SIM_VR]));
   } else {
     memcpy(S->f[SIM_VZ], S->f[SIM_UZ], sizeof(double) * (size_t)n2);

@@ -5,6 +5,8 @@
  * 2. Adaptive remeshing, alpha = 0: each remesh changes m a little (nodal transfer); the drift
  *    accumulates.  Restoring correction, alpha = 0.25: the error is removed geometrically,
  *    m^n - m0 = (1 - alpha)(m^{n-1} - m0), so it stays of the order of one remesh's change.
+ *    Asserted on every step without a remesh, to round-off: e_n = e_{n-1} (alpha = 0) and
+ *    e_n = (1 - alpha) e_{n-1} (restoring), e = m/m0 - 1.
  *    The paper's printed correction, alpha = 0.25: m^n - m0 = (1 + alpha A)(m^{n-1} - m0) grows.
  * 3. Stable range of alpha for the restoring form: an imposed 1% mass error on a fixed sphere
  *    (frozen interface, no flow) decays like |1 - alpha|^n for alpha = 0.5, 1, 1.5 and grows for
@@ -37,9 +39,14 @@ static double mrel(const sim *S)
   return o.m_rel - 1;
 }
 
+/* Largest |e_n - factor e_{n-1}| over the steps without a remesh (e = m/m0 - 1) of the last run(). */
+static double recur_res;
+
 /* Run nsteps; rows into the table; returns the largest |m/m0 - 1| and the last value. */
 static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_scale, FILE *f, double *last)
 {
+  double factor = 1 - (sc->model.mass_correction == SCENE_MASSCORR_RESTORING ? sc->model.alpha : 0);
+  recur_res = 0;
   sim *S = NULL;
   vc_die_on(sim_create(sc, &S), name);
   S->fixed_mesh = fixed;
@@ -47,8 +54,11 @@ static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_
   double emax = 0, e = mrel(S);
   fprintf(f, "%s %.3f 0 0 %.6e\n", name, sc->model.alpha, e);
   for (int k = 1; k <= nsteps; k++) {
+    int nr = S->nremesh;
+    double eprev = e;
     vc_die_on(sim_step(S), name);
     e = mrel(S);
+    if (S->nremesh == nr) recur_res = fmax(recur_res, fabs(e - factor * eprev));
     if (m0_scale == 1.0) emax = fmax(emax, fabs(e));
     fprintf(f, "%s %.3f %d %.4f %.6e\n", name, sc->model.alpha, k, S->t, e);
   }
@@ -81,18 +91,26 @@ int main(int argc, char **argv)
             e_fixed, n_fixed);
 
   double d_none, d_rest, d_paper, l_none, l_rest, l_paper;
+  /* Between remeshes the scheme conserves m exactly (alpha = 0) and the restoring form maps
+   * e -> (1 - alpha) e: asserted step by step (a final-value comparison depends on where the
+   * last remesh falls).  The paper's form amplifies. */
+  double r_none, r_rest;
   coarse(&sc);
   sc.model.alpha = 0;
   d_none = run("adaptive_alpha0", &sc, 0, n_adapt, 1.0, t.f, &l_none);
+  r_none = recur_res;
   coarse(&sc);
   sc.model.alpha = 0.25;
   d_rest = run("adaptive_restoring", &sc, 0, n_adapt, 1.0, t.f, &l_rest);
+  r_rest = recur_res;
+  vc_expect(r_none < 1e-12, "alpha = 0: |e_n - e_(n-1)| = %.3e on a step without remesh, expected round-off (< 1e-12)",
+            r_none);
+  vc_expect(r_rest < 1e-12, "restoring, alpha = 0.25: |e_n - 0.75 e_(n-1)| = %.3e on a step without remesh, expected "
+            "round-off (< 1e-12)", r_rest);
   coarse(&sc);
   sc.model.alpha = 0.25;
   sc.model.mass_correction = SCENE_MASSCORR_PAPER;
   d_paper = run("adaptive_paper", &sc, 0, n_adapt, 1.0, t.f, &l_paper);
-  vc_expect(fabs(l_rest) < fabs(l_none), "restoring correction: final error %.3e not below the uncorrected %.3e",
-            fabs(l_rest), fabs(l_none));
   vc_expect(fabs(l_paper) >= fabs(l_none), "paper's correction: final error %.3e below the uncorrected %.3e "
             "(it should amplify)", fabs(l_paper), fabs(l_none));
   (void)d_none;
