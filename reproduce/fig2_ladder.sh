@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Speed against accuracy for Fig. 2 (make reproduce-fig2-ladder): the fig2.ini scene (seed 1)
-# at a ladder of resolutions, each to T (default 8, when the speed is established; LADDER_T
-# overrides), then reports/fig2/convergence.dat and convergence.png.
+# at a ladder of resolutions, each to T (default 15, the figure's end time; LADDER_T overrides),
+# then reports/fig2/convergence.dat and convergence.png.
 #   usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]
 # Every run is a pfcell run with its own checkpoint: an interrupted ladder continues where it
-# stopped (runs that reached T are not repeated).  Columns of convergence.dat:
+# stopped (runs that reached T are not repeated).  The rung at fig2.ini's own resolution and the
+# rung at fig2-coarse.ini's are the figures' case I runs (OUTDIR/caseI and OUTDIR/../fig2-coarse/
+# caseI, seed 1, the same computation), used as they are when they have reached T.
+# Columns of convergence.dat:
 #   h_int dt eps ndof wall_s u_cell_end rel_diff_to_finest
-# and reports/fig2/channel.dat: the default resolution (CHANNEL_RES, "eps h_int dt") in a
-# channel of length 16 against 12, u_cell at T and the relative change.
+# and reports/fig2/channel.dat: the coarse rung (CHANNEL_RES, "eps h_int dt") in a channel of
+# length 24 against 12, u_cell at T and the relative change.
 # ndof: Stokes unknowns at T; wall_s: the sum of the step times (from timeseries.dat, each row's
 # step time for the steps since the previous row); rel_diff_to_finest: |u - u_finest| / |u_finest|
 # with the last ladder entry as the finest.
@@ -15,15 +18,15 @@ set -euo pipefail
 PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
-T=${LADDER_T:-8}
+T=${LADDER_T:-15}
 HERE=$(cd "$(dirname "$0")" && pwd)
 SCENE="$HERE/../data/scenes/fig2.ini"
 mkdir -p "$OUT/ladder"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
-# h_int = 0.01, where a run costs a quarter as much).  Cost on 2 cores: about 6.5 core-hours.
+# h_int = 0.01, where a run costs a quarter as much).  Cost to t = 15: about 25 core-hours.
 LADDER=${LADDER:-"0.04 0.02 0.02
 0.04 0.02 0.01
-0.02 0.01 0.02
+0.04 0.014 0.02
 0.02 0.01 0.01
 0.02 0.01 0.005
 0.02 0.0069 0.01
@@ -48,20 +51,36 @@ run_rung() {
   fi
 }
 
+# reached DIR T: the run in DIR has a table row at t >= T - dt/2
+reached() {
+  awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 {t = $2} END {exit !(t + 0 >= T - dt / 2)}' "$1/timeseries.dat" \
+    2>/dev/null
+}
+# the directory of a rung: the figure's own case I run where it is the same computation
+rung_dir() {
+  local eps=$1 h=$2 dt=$3
+  if [ "$eps $h $dt" = "0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
+  elif [ "$eps $h $dt" = "0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
+    echo "$OUT/../fig2-coarse/caseI"
+  else echo "$OUT/ladder/eps${eps}_h${h}_dt${dt}"; fi
+}
+
 common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T")
-read -r ceps ch cdt <<< "${CHANNEL_RES:-0.02 0.01 0.01}"
-cdir="$OUT/ladder/length16_eps${ceps}_h${ch}_dt${cdt}"
+read -r ceps ch cdt <<< "${CHANNEL_RES:-0.04 0.02 0.02}"
+cdir="$OUT/ladder/length24_eps${ceps}_h${ch}_dt${cdt}"
 pids=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-  run_rung "$OUT/ladder/eps${eps}_h${h}_dt${dt}" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
+  d=$(rung_dir "$eps" "$h" "$dt")
+  reached "$d" "$dt" && continue
+  run_rung "$d" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
     "numerics.dt=$dt" "${common[@]}" &
   pids+=($!)
 done <<< "$LADDER"
-# channel length: the default resolution in a channel of length 16 against 12
+# channel length: the coarse rung in a channel of length 24 against 12
 while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=16" "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" \
+run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" \
   "${common[@]}" &
 pids+=($!)
 fail=0
@@ -71,9 +90,9 @@ for p in "${pids[@]}"; do wait "$p" || fail=1; done
 rows=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
-  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" '!/^#/ && NF >= 13 {
+  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
       w += $13 * ($1 - prev); prev = $1; u = $5; n = $12 }
-      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$OUT/ladder/eps${eps}_h${h}_dt${dt}/timeseries.dat")")
+      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$(rung_dir "$eps" "$h" "$dt")/timeseries.dat")")
 done <<< "$LADDER"
 
 fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
@@ -86,14 +105,16 @@ tmp="$OUT/convergence.dat.tmp"
 } > "$tmp"
 mv "$tmp" "$OUT/convergence.dat"
 
-u12=$(awk '!/^#/ && NF >= 13 {u = $5} END {printf "%.8e", u}' "$OUT/ladder/eps${ceps}_h${ch}_dt${cdt}/timeseries.dat")
-u16=$(awk '!/^#/ && NF >= 13 {u = $5} END {printf "%.8e", u}' "$cdir/timeseries.dat")
+u_at_T() { awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {u = $5} END {printf "%.8e", u}' "$1/timeseries.dat"; }
+u12=$(u_at_T "$(rung_dir "$ceps" "$ch" "$cdt")" "$cdt")
+u24=$(u_at_T "$cdir" "$cdt")
 {
   echo "# Fig. 2 channel length: u_cell at t = $T, eps $ceps, h_int $ch, dt $cdt (reproduce/fig2_ladder.sh)"
   echo "# length u_cell_end rel_diff_to_length_12"
   echo "12 $u12 0"
-  awk -v a="$u12" -v b="$u16" 'BEGIN {d = b - a; if (d < 0) d = -d; printf "16 %s %.3e\n", b, d / (a < 0 ? -a : a)}'
+  awk -v a="$u12" -v b="$u24" 'BEGIN {d = b - a; if (d < 0) d = -d; printf "24 %s %.3e\n", b, d / (a < 0 ? -a : a)}'
 } > "$OUT/channel.dat.tmp"
 mv "$OUT/channel.dat.tmp" "$OUT/channel.dat"
-"$GNUPLOT" -e "dir='$OUT'" "$HERE/fig2_ladder.gp"
+# the chart needs two rungs (the finest has no difference to plot)
+if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'" "$HERE/fig2_ladder.gp"; fi
 echo "ladder: $OUT/convergence.dat, $OUT/convergence.png, $OUT/channel.dat" >&2
