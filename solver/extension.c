@@ -96,8 +96,10 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     asm_add(e->sys, t, K);
     for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
   }
-  /* v_z: v = 0 on the walls (noslip); v_rho: also 0 on the axis.  The assembled operator is the same;
-   * the Dirichlet rows differ, hence two factorisations with the same (reused) pattern. */
+  /* Dirichlet rows: v_rho = 0 on the axis; on the walls v_z and v_rho (noslip), v_rho (normal) or
+   * none (free).  The assembled operator is the same for both components; the Dirichlet rows
+   * differ, hence two factorisations with the same (reused) pattern.  With no Dirichlet row
+   * (v_z, free) delta_m keeps the matrix positive definite. */
   memcpy(e->Ax, e->sys->A->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
   PF_CALLOC(wall, n);
   for (int k = 0; k < m->ne; k++) {
