@@ -34,27 +34,23 @@ LADDER=${LADDER:-"0.04 0.02 0.02
 
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
-# run (or continue) one rung to T: run_rung DIR pfcell-arguments...
-run_rung() {
-  local dir=$1 dt=$2
-  shift 2
-  local last_t
-  last_t=$(awk '!/^#/ && NF >= 13 {t = $2} END {print t + 0}' "$dir/timeseries.dat" 2>/dev/null || echo 0)
-  if awk -v t="$last_t" -v T="$T" -v dt="$dt" 'BEGIN {exit !(t < T - dt / 2)}'; then
-    if [ -f "$dir/checkpoint.h5" ]; then
-      echo "ladder: $dir: continuing from t = $last_t" >&2
-      "$PFCELL" "$@" --out "$dir" --quiet --restart "$dir/checkpoint.h5"
-    else
-      echo "ladder: $dir: running to t = $T" >&2
-      "$PFCELL" "$@" --out "$dir" --quiet
-    fi
-  fi
-}
-
-# reached DIR T: the run in DIR has a table row at t >= T - dt/2
+# reached DIR DT: the run in DIR has a table row at t >= T - DT/2
 reached() {
   awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 {t = $2} END {exit !(t + 0 >= T - dt / 2)}' "$1/timeseries.dat" \
     2>/dev/null
+}
+# run (or continue) one rung to T: run_rung DIR DT pfcell-arguments...
+run_rung() {
+  local dir=$1 dt=$2
+  shift 2
+  reached "$dir" "$dt" && return 0
+  if [ -f "$dir/checkpoint.h5" ]; then
+    echo "ladder: $dir: continuing from its checkpoint" >&2
+    "$PFCELL" "$@" --out "$dir" --quiet --restart "$dir/checkpoint.h5"
+  else
+    echo "ladder: $dir: running to t = $T" >&2
+    "$PFCELL" "$@" --out "$dir" --quiet
+  fi
 }
 # the directory of a rung: the figure's own case I run where it is the same computation
 rung_dir() {
@@ -72,9 +68,7 @@ pids=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-  d=$(rung_dir "$eps" "$h" "$dt")
-  reached "$d" "$dt" && continue
-  run_rung "$d" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
+  run_rung "$(rung_dir "$eps" "$h" "$dt")" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
     "numerics.dt=$dt" "${common[@]}" &
   pids+=($!)
 done <<< "$LADDER"

@@ -61,8 +61,6 @@ static double ur_fn(const double *x, void *ctx) { (void)ctx; return 0.5 * x[1] *
 
 typedef struct { double eps, h; int ndof; double ev, edn; } row;
 
-static const double ext_floor = 0.1; /* ext_params_default's d_floor, the paper's 0.1 */
-
 static double uzw_fn(const double *x, void *ctx) { (void)ctx; return 1 - x[1] * x[1]; }
 static double zero_fn(const double *x, void *ctx) { (void)x; (void)ctx; return 0; }
 
@@ -100,7 +98,6 @@ static void prob_setup(const shape *s, double zh, field_fn fz, field_fn fr, ext_
   ext_params P;
   ext_params_default(&P);
   P.wall = wall;
-  P.d_floor = ext_floor;
   p->e = NULL;
   vc_die_on(ext_create(p->m, &p->e), "ext_create");
   vc_die_on(ext_solve(p->e, &P, p->phi, p->uz, p->ur, p->vz, p->vr), "ext_solve");
@@ -235,7 +232,9 @@ int main(int argc, char **argv)
   int nwe = (o.flags & 1) ? 2 : 3;
   for (int w = 0; w < 3; w++) {
     for (int k = 0; k < nwe; k++) {
-      const double d = 0.08, df = ext_floor;
+      ext_params P0;
+      ext_params_default(&P0);
+      const double d = 0.08, df = P0.d_floor; /* the diffusion floor the solves use */
       double sf = weps[k] / sqrt(2.0) * log(sqrt(2.0) / (df * weps[k]));
       double F = 2 / (weps[k] * weps[k]) * exp(-sqrt(2.0) * d / weps[k]) + (sf < d ? df / (d - sf) : 0);
       double rmin, rmax, pred = 1 / (1 + F);
