@@ -14,6 +14,10 @@
 # ndof: Stokes unknowns at T; wall_s: the sum of the step times (from timeseries.dat, each row's
 # step time for the steps since the previous row); rel_diff_to_finest: |u - u_finest| / |u_finest|
 # with the last ladder entry as the finest.
+# LADDER_RUN=0 starts no run and tabulates what the runs have reached: rows only for the rungs
+# that reached T, the finest of those as the reference (named in the header), and a comment line
+# for each rung still short of T.  With LADDER_T other than 15 the table is convergence_tT.dat
+# (the speed at an earlier common time) and convergence.dat is left alone.
 set -euo pipefail
 PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
@@ -32,6 +36,8 @@ LADDER=${LADDER:-"0.04 0.02 0.02
 0.02 0.0069 0.01
 0.02 0.00552 0.01"}
 
+RUN=${LADDER_RUN:-1}
+if [ "$T" = 15 ]; then TAB=convergence CHT=channel; else TAB=convergence_t$T CHT=channel_t$T; fi
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
 # reached DIR DT: the run in DIR has a table row at t >= T - DT/2
@@ -65,50 +71,72 @@ common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$
 read -r ceps ch cdt <<< "${CHANNEL_RES:-0.04 0.02 0.02}"
 cdir="$OUT/ladder/length24_eps${ceps}_h${ch}_dt${cdt}"
 pids=()
+[ "$RUN" = 0 ] && LADDER_RUNS="" || LADDER_RUNS=$LADDER
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
   run_rung "$(rung_dir "$eps" "$h" "$dt")" "$dt" run "$SCENE" "model.eps=$eps" "numerics.h_int=$h" \
     "numerics.dt=$dt" "${common[@]}" &
   pids+=($!)
-done <<< "$LADDER"
+done <<< "$LADDER_RUNS"
 # channel length: the coarse rung in a channel of length 24 against 12
-while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" \
-  "${common[@]}" &
-pids+=($!)
+if [ "$RUN" != 0 ]; then
+  while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
+  run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" \
+    "numerics.dt=$cdt" "${common[@]}" &
+  pids+=($!)
+fi
 fail=0
 for p in "${pids[@]}"; do wait "$p" || fail=1; done
 [ "$fail" = 0 ] || { echo "ladder: a run failed" >&2; exit 1; }
 
-rows=()
+rows=() short=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
+  d=$(rung_dir "$eps" "$h" "$dt")
+  if ! reached "$d" "$dt"; then
+    short+=("$(awk -v r="eps $eps h_int $h dt $dt" '!/^#/ && NF >= 13 {t = $2; u = $5}
+      END {if (t == "") print "# not started: " r; else printf "# short of T: %s at t = %s, u_cell %s\n", r, t, u}' \
+      "$d/timeseries.dat" 2>/dev/null || echo "# not started: eps $eps h_int $h dt $dt")")
+    continue
+  fi
   rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
       w += $13 * ($1 - prev); prev = $1; u = $5; n = $12 }
-      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$(rung_dir "$eps" "$h" "$dt")/timeseries.dat")")
+      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$d/timeseries.dat")")
 done <<< "$LADDER"
+[ "${#rows[@]}" -ge 1 ] || { echo "ladder: no rung has reached t = $T" >&2; exit 1; }
+[ "$RUN" != 0 ] && [ "${#short[@]}" -gt 0 ] && { echo "ladder: a run stopped short of t = $T" >&2; exit 1; }
 
 fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
-tmp="$OUT/convergence.dat.tmp"
+tmp="$OUT/$TAB.dat.tmp"
 {
   echo "# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
+  if [ "${#short[@]}" -gt 0 ]; then
+    echo "# PARTIAL LADDER: the reference is the finest rung that has reached t = $T, not the ladder's finest"
+    printf '%s\n' "${short[@]}"
+  fi
   echo "# finest: the last row; rel_diff_to_finest = |u_cell_end - u_finest| / |u_finest|"
   echo "# h_int dt eps ndof wall_s u_cell_end rel_diff_to_finest"
   printf '%s\n' "${rows[@]}" | awk -v f="$fin" '{d = $6 - f; if (d < 0) d = -d; printf "%s %.3e\n", $0, d / (f < 0 ? -f : f)}'
 } > "$tmp"
-mv "$tmp" "$OUT/convergence.dat"
+mv "$tmp" "$OUT/$TAB.dat"
 
 u_at_T() { awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {u = $5} END {printf "%.8e", u}' "$1/timeseries.dat"; }
-u12=$(u_at_T "$(rung_dir "$ceps" "$ch" "$cdt")" "$cdt")
-u24=$(u_at_T "$cdir" "$cdt")
-{
-  echo "# Fig. 2 channel length: u_cell at t = $T, eps $ceps, h_int $ch, dt $cdt (reproduce/fig2_ladder.sh)"
-  echo "# length u_cell_end rel_diff_to_length_12"
-  echo "12 $u12 0"
-  awk -v a="$u12" -v b="$u24" 'BEGIN {d = b - a; if (d < 0) d = -d; printf "24 %s %.3e\n", b, d / (a < 0 ? -a : a)}'
-} > "$OUT/channel.dat.tmp"
-mv "$OUT/channel.dat.tmp" "$OUT/channel.dat"
+c12=$(rung_dir "$ceps" "$ch" "$cdt")
+if reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
+  u12=$(u_at_T "$c12" "$cdt")
+  u24=$(u_at_T "$cdir" "$cdt")
+  {
+    echo "# Fig. 2 channel length: u_cell at t = $T, eps $ceps, h_int $ch, dt $cdt (reproduce/fig2_ladder.sh)"
+    echo "# length u_cell_end rel_diff_to_length_12"
+    echo "12 $u12 0"
+    awk -v a="$u12" -v b="$u24" 'BEGIN {d = b - a; if (d < 0) d = -d; printf "24 %s %.3e\n", b, d / (a < 0 ? -a : a)}'
+  } > "$OUT/$CHT.dat.tmp"
+  mv "$OUT/$CHT.dat.tmp" "$OUT/$CHT.dat"
+  echo "ladder: $OUT/$CHT.dat" >&2
+else
+  echo "ladder: channel length check: a run has not reached t = $T, no $CHT.dat" >&2
+fi
 # the chart needs two rungs (the finest has no difference to plot)
-if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'" "$HERE/fig2_ladder.gp"; fi
-echo "ladder: $OUT/convergence.dat, $OUT/convergence.png, $OUT/channel.dat" >&2
+if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; T='$T'" "$HERE/fig2_ladder.gp"; fi
+echo "ladder: $OUT/$TAB.dat, $OUT/$TAB.png" >&2
