@@ -239,6 +239,83 @@ done:
   return st;
 }
 
+/* ---- where the time goes: timing.dat ----
+ * One row per process segment of a run (a fresh start, then one per restart): the steps it took
+ * and the sums of the phase times over them, rewritten atomically at every checkpoint and at the
+ * end.  A restart keeps the rows of the segments that ended at or before its checkpoint, so the
+ * column sums over the rows are the run's whole cost. */
+
+static const char *TM_HEADER =
+    "# where the time goes (s, sums over the steps of each process segment of the run)\n"
+    "# step_from step_to steps mean_ndof ch stokes_assemble stokes_factor stokes_solve extension concentration "
+    "adapt output total\n";
+
+typedef struct {
+  long from, to;
+  double ndof_sum, ch, assemble, factor, solve, extension, concentration, adapt, output, total;
+  char *kept; /* earlier segments' rows, as read */
+} run_prof;
+
+static void prof_add(run_prof *P, const sim *S, int ndof, double secs)
+{
+  P->to = S->step;
+  P->ndof_sum += ndof;
+  P->ch += S->tm.ch;
+  P->assemble += S->tm.stokes_assemble;
+  P->factor += S->tm.stokes_factor;
+  P->solve += S->tm.stokes_solve;
+  P->extension += S->tm.extension;
+  P->concentration += S->tm.concentration;
+  P->adapt += S->tm.adapt;
+  P->total += secs;
+}
+
+/* Rows of earlier segments that ended at or before step `upto` (a restart); none when fresh. */
+static int prof_open(run_prof *P, const char *path, long upto, int fresh)
+{
+  int st = PF_OK;
+  char line[1024];
+  size_t len = 0, cap = 1;
+  FILE *in = NULL;
+  PF_ALLOC(P->kept, cap);
+  P->kept[0] = '\0';
+  if (fresh || !(in = fopen(path, "r"))) goto done;
+  while (fgets(line, sizeof line, in)) {
+    long from, to;
+    if (line[0] == '#' || sscanf(line, "%ld %ld", &from, &to) != 2 || to > upto || !strchr(line, '\n')) continue;
+    size_t n = strlen(line);
+    if (len + n + 1 > cap) {
+      cap = 2 * (len + n + 1);
+      char *k = realloc(P->kept, cap);
+      PF_CHECK(k != NULL, PF_ERR_MEM, "out of memory reading %s", path);
+      P->kept = k;
+    }
+    memcpy(P->kept + len, line, n + 1);
+    len += n;
+  }
+done:
+  if (in) fclose(in);
+  return st;
+}
+
+static int prof_write(const run_prof *P, const char *path)
+{
+  int st = PF_OK;
+  char tmp[PATHLEN];
+  FILE *f = NULL;
+  long n = P->to - P->from;
+  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
+  fputs(TM_HEADER, f);
+  fputs(P->kept, f);
+  if (n > 0)
+    fprintf(f, "%ld %ld %ld %.0f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", P->from, P->to, n,
+            P->ndof_sum / (double)n, P->ch, P->assemble, P->factor, P->solve, P->extension, P->concentration,
+            P->adapt, P->output, P->total);
+  PF_TRY(pf_atomic_commit(f, tmp, path));
+done:
+  return st;
+}
+
 /* ---- the run ---- */
 
 static int write_fields(io_h5 *w, const sim *S)
@@ -274,6 +351,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   FILE *ts = NULL, *f = NULL;
   char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN];
   const char *out = opt->out;
+  run_prof prof = {0};
   *stopped = 0;
   PF_TRY(make_dir(out));
   snprintf(path, sizeof path, "%s/profiles", out);
@@ -289,6 +367,10 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
 
   snprintf(path, sizeof path, "%s/timeseries.dat", out);
   PF_TRY(ts_open(path, S->step, opt->restart == NULL, &ts));
+  char tpath[PATHLEN];
+  snprintf(tpath, sizeof tpath, "%s/timing.dat", out);
+  prof.from = prof.to = S->step;
+  PF_TRY(prof_open(&prof, tpath, S->step, opt->restart == NULL));
   snprintf(path, sizeof path, "%s/fields.h5", out);
   snprintf(xpath, sizeof xpath, "%s/fields.xdmf", out);
   if (opt->restart) PF_TRY(io_h5_open_append(path, xpath, S->t + 0.5 * sc->numerics.dt, &fw));
@@ -313,19 +395,25 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     double t0 = pf_time();
     PF_TRY(sim_step(S));
     steps_here++;
-    double secs = pf_time() - t0;
+    double t1 = pf_time(), secs = t1 - t0;
     int table = S->step % n_table == 0 || S->step == n_end;
     if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
     if (table) PF_TRY(write_tables(S, &o, out, ts, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(write_fields(fw, S));
     if (S->step % n_ckpt == 0) PF_TRY(run_checkpoint_write(S, out));
+    double t2 = pf_time();
+    prof_add(&prof, S, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->m, FE_P2) + S->m->nv, t2 - t0);
+    prof.output += t2 - t1;
+    if (S->step % n_ckpt == 0) PF_TRY(prof_write(&prof, tpath));
     if (opt->progress) {
       double per = (pf_time() - wall0) / (double)steps_here;
       opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
     }
   }
   PF_TRY(run_checkpoint_write(S, out));
+  PF_TRY(prof_write(&prof, tpath));
 done:
+  free(prof.kept);
   if (f) fclose(f);
   if (ts) fclose(ts);
   if (fw) {

@@ -1,7 +1,9 @@
 /* Restart determinism: a passive droplet run for 2N steps in one go, and the same scene run
  * for N steps, stopped (checkpoint), and continued with --restart for N more, must give the
  * same time series (every column but the wall-clock step_seconds) and the same final fields
- * bit for bit.  The remesh interval is 2 so the runs remesh across the restart. */
+ * bit for bit.  The remesh interval is 2 so the runs remesh across the restart.  The split run's
+ * timing.dat must hold one row per process segment (steps 0..4 and 4..8) whose phase times fit
+ * within the segment's total. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -104,6 +106,32 @@ int main(int argc, char **argv)
   snprintf(fb, sizeof fb, "%s/fields.h5", b);
   vc_die_on(io_h5_nsteps(fb, &ns), "fields");
   vc_expect(ns == 5, "restarted fields.h5 holds %d steps, expected 5 (t = 0, 0.02, .., 0.08)", ns);
+  /* timing.dat: one row per process segment, steps 0..4 and 4..8, the phases within the total */
+  char tm[1100], line[1024];
+  snprintf(tm, sizeof tm, "%s/timing.dat", b);
+  FILE *f = fopen(tm, "r");
+  vc_expect(f != NULL, "no %s", tm);
+  long seg[2][3] = {{0}};
+  int nseg = 0;
+  while (f && fgets(line, sizeof line, f)) {
+    if (line[0] == '#') continue;
+    double v[10];
+    long from, to, n;
+    int k = sscanf(line, "%ld %ld %ld %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &from, &to, &n, &v[0], &v[1], &v[2],
+                   &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9]);
+    vc_expect(k == 13, "timing.dat row '%s' has %d of 13 columns", line, k);
+    if (nseg < 2) seg[nseg][0] = from, seg[nseg][1] = to, seg[nseg][2] = n;
+    double parts = 0;
+    for (int j = 1; j < 9; j++) parts += v[j];
+    vc_expect(v[0] > 0 && parts > 0 && parts <= v[9] * (1 + 1e-9) + 2e-3,
+              "timing.dat segment %ld..%ld: phases %.4f s exceed the total %.4f s", from, to, parts, v[9]);
+    nseg++;
+  }
+  if (f) fclose(f);
+  vc_expect(nseg == 2 && seg[0][0] == 0 && seg[0][1] == 4 && seg[0][2] == 4 && seg[1][0] == 4 && seg[1][1] == 8 &&
+                seg[1][2] == 4,
+            "timing.dat: %d segments (%ld..%ld, %ld..%ld), expected 0..4 and 4..8", nseg, seg[0][0], seg[0][1],
+            seg[1][0], seg[1][1]);
   mesh_destroy(&ma);
   mesh_destroy(&mb);
   free(ra);
