@@ -54,6 +54,10 @@ set_tests_properties(stokes_mms stokes_surface_mms stokes_poiseuille_report mesh
 # the long runs: make verify-full
 add_test(NAME droplet COMMAND droplet --out ${REPORT_DIR})
 set_tests_properties(droplet PROPERTIES LABELS "full")
+# the side's Marangoni mobility against the wall film at eps 0.04, 0.02, 0.01 (30 one-step runs)
+add_test(NAME film_mobility COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh $<TARGET_FILE:pfcell>
+  ${CMAKE_SOURCE_DIR} ${REPORT_DIR} ${CMAKE_BINARY_DIR}/film_mobility_runs)
+set_tests_properties(film_mobility PROPERTIES LABELS "full")
 
 if(CHECK_FOUND)
   file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.c)

@@ -1,0 +1,95 @@
+#!/usr/bin/env bash
+# Marangoni mobility of the cell's side against the wall film (make verify-full; docs/fig2_status.md).
+#   usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR [WORK_DIR]
+# (the pfcell runs go to WORK_DIR, default OUT_DIR/film_mobility_runs; runs already there are reused)
+# The Fig. 2 cigar (length 3.24) with its height set so that the wall film is d, c = 1 + A P_1(cos theta)
+# (A = 0.02) and c = 1 (A = 0), one step of fig2.ini (Pe 25, dt 0.01) at eps 0.04, 0.02, 0.01 with
+# h_int = eps/2.  On the cylindrical side (|z| < 0.3) the Marangoni stress Pe sigma'(1) dc/dz drives
+# the cortex along the wall; the mobility is
+#   M = (u_z(A) - u_z(0)) / (Pe sigma'(1) dc/dz),   sigma'(1) = 1,
+# side means of the phi = 1/2 contour (the A = 0 run removes the capillary rounding flow).  The film
+# shear alone would give M = d (Couette); the interior adds resistance, so M < d.  The growth rate of
+# the 1-mode in Fig. 2 is about Pe M - D (D the surface diffusion of the mode), so M sets how the
+# film, and through it eps, changes the growth.
+# Asserted: the A = 0 side flow is below 1e-3 of the Marangoni response; M grows with d at every eps;
+# 0 < M < d; at every d >= 0.08 the change from eps 0.02 to 0.01 is smaller than from 0.04 to 0.02;
+# at eps 0.02, d 0.08 the finer meshes h_int 0.0069 and 0.005 change M by less than 1e-3.
+# Writes OUT_DIR/film_mobility.dat (eps d h_int rho_side dcdz u_A u_0 M) and film_mobility.png.
+set -euo pipefail
+PFCELL=${1:?usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR}
+SRC=${2:?usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR}
+OUT=${3:?usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR}
+GNUPLOT=${GNUPLOT:-gnuplot}
+EPS=${MOBILITY_EPS:-"0.04 0.02 0.01"}
+FILMS=${MOBILITY_FILMS:-"0.04 0.06 0.08 0.12 0.16"}
+A=0.02
+work=${4:-$OUT/film_mobility_runs}
+mkdir -p "$work"
+
+# side means on |z| < 0.3 of a surface profile: rho, dc/dz (least squares), u_z
+side() {
+  awk '!/^#/ && NF >= 9 && $3 > -0.3 && $3 < 0.3 {n++; sz += $3; sc += $5; szz += $3 * $3; szc += $3 * $5; su += $6; r += $4}
+    END {if (n < 5) exit 1; printf "%.6f %.8e %.8e\n", r / n, (n * szc - sz * sc) / (n * szz - sz * sz), su / n}' "$1"
+}
+
+rows=()
+# one row: mobility at eps, film d, mesh h
+mobility() {
+  local eps=$1 d=$2 h=$3 height amp dir tag
+  height=$(awk -v d="$d" 'BEGIN {print 2 * (1 - d)}')
+  tag="eps${eps}_d${d}"
+  [ "$h" = "$(awk -v e="$eps" 'BEGIN {print e / 2}')" ] || tag="${tag}_h$h"
+  for amp in $A 0; do
+    dir="$work/${tag}_A$amp"
+    [ -f "$dir/profiles/surface_00000001.dat" ] && continue
+    "$PFCELL" run "$SRC/data/scenes/fig2.ini" "model.eps=$eps" "numerics.h_int=$h" "cell.height=$height" \
+      init.concentration=mode "init.amplitude=$amp" numerics.dt=0.01 numerics.t_end=0.01 output.table_interval=0.01 \
+      output.field_interval=1 output.checkpoint_interval=1 --out "$dir" --quiet
+  done
+  read -r rho g ua <<< "$(side "$work/${tag}_A$A/profiles/surface_00000001.dat")"
+  read -r _ _ u0 <<< "$(side "$work/${tag}_A0/profiles/surface_00000001.dat")"
+  rows+=("$(awk -v e="$eps" -v d="$d" -v h="$h" -v r="$rho" -v g="$g" -v ua="$ua" -v u0="$u0" \
+    'BEGIN {printf "%s %s %s %.5f %.6e %.6e %.6e %.6e\n", e, d, h, r, g, ua, u0, (ua - u0) / (25 * g)}')")
+}
+for eps in $EPS; do
+  for d in $FILMS; do mobility "$eps" "$d" "$(awk -v e="$eps" 'BEGIN {print e / 2}')"; done
+done
+# the mesh: eps 0.02, d 0.08 at h_int 0.0069 and 0.005 besides eps/2
+for h in ${MOBILITY_MESH:-0.0069 0.005}; do mobility 0.02 0.08 "$h"; done
+
+tmp="$OUT/film_mobility.dat.tmp"
+{
+  echo "# Marangoni mobility of the side against the wall film d (verify/film_mobility.sh): one step of fig2.ini"
+  echo "# with c = 1 + $A P_1 and c = 1, cigar height 2 (1 - d); M = (u_A - u_0) / (Pe dc/dz) on |z| < 0.3"
+  echo "# eps d h_int rho_side dcdz u_A u_0 M"
+  printf '%s\n' "${rows[@]}"
+} > "$tmp"
+mv "$tmp" "$OUT/film_mobility.dat"
+
+fail=0
+check() { if ! awk "$1" "$OUT/film_mobility.dat"; then fail=1; fi; }
+# the uniform run has no side flow to speak of; 0 < M < d
+check '!/^#/ { if (!($7 < 1e-3 * ($6 - $7) && $7 > -1e-3 * ($6 - $7))) {printf "FAIL eps %s d %s: side flow %.3e at c = 1 against the response %.3e\n", $1, $2, $7, $6 - $7; bad = 1}
+  else if (!($8 > 0 && $8 < $2)) {printf "FAIL eps %s d %s: M = %.4f not in (0, d)\n", $1, $2, $8; bad = 1}
+  else printf "ok   eps %s d %s h_int %s: M = %.4f in (0, d), side flow at c = 1 %.1e of the response\n", $1, $2, $3, $8, $7 / ($6 - $7)}
+  END {exit bad}'
+# M grows with the film at every eps (rows at h_int = eps/2, ordered by d within an eps)
+check '!/^#/ && $3 == $1 / 2 { if ($1 == pe && !($8 > pm)) {printf "FAIL eps %s: M %.4f at d %s is not above %.4f at d %s\n", $1, $8, $2, pm, pd; bad = 1}
+  pe = $1; pm = $8; pd = $2 } END {if (!bad) print "ok   M grows with d at every eps"; exit bad}'
+# at every d >= 0.08 (two eps of the coarsest): |M(0.01) - M(0.02)| < |M(0.02) - M(0.04)| (the
+# diffuse-interface error shrinks with eps).  At d = 0.04 the eps 0.04 profile is cut at one eps
+# from its centre and M is not monotone in eps; that row is reported, not asserted.
+check '!/^#/ && $3 == $1 / 2 {m[$1 " " $2] = $8; if ($2 >= 0.08) ds[$2] = 1}
+  END {for (d in ds) { a = m["0.04 " d]; b = m["0.02 " d]; c = m["0.01 " d]; if (a == "" || b == "" || c == "") continue;
+      d1 = b - a; d2 = c - b; if (d1 < 0) d1 = -d1; if (d2 < 0) d2 = -d2;
+      if (!(d2 < d1)) {printf "FAIL d %s: |M(0.01) - M(0.02)| = %.4f not below |M(0.02) - M(0.04)| = %.4f\n", d, d2, d1; bad = 1}
+      else printf "ok   d %s: M 0.04 -> 0.02 -> 0.01: %.4f %.4f %.4f (changes %.4f, %.4f; ratio %.2f)\n", d, a, b, c, d1, d2, d1 / d2 }
+    exit bad}'
+# the mesh: M at eps 0.02, d 0.08 within 1e-3 of its value at h_int = eps/2 for the finer meshes
+check '!/^#/ && $1 == 0.02 && $2 == 0.08 {if ($3 == 0.01) m0 = $8; else {h[$3] = $8}}
+  END {for (k in h) {r = h[k] / m0 - 1; if (r < 0) r = -r;
+      if (!(r < 1e-3)) {printf "FAIL eps 0.02 d 0.08: M %.6f at h_int %s differs by %.2e from %.6f at 0.01\n", h[k], k, r, m0; bad = 1}
+      else printf "ok   eps 0.02 d 0.08: M %.6f at h_int %s, %.6f at 0.01 (relative change %.1e)\n", h[k], k, m0, r}
+    exit bad}'
+if command -v "$GNUPLOT" > /dev/null; then "$GNUPLOT" -e "dir='$OUT'" "$SRC/verify/film_mobility.gp"; fi
+[ "$fail" = 0 ] && echo "film_mobility: all checks passed" || { echo "film_mobility: FAILED"; exit 1; }
