@@ -24,7 +24,8 @@ OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
 T=${LADDER_T:-15}
 HERE=$(cd "$(dirname "$0")" && pwd)
-SCENE="$HERE/../data/scenes/fig2.ini"
+# relative to the working directory, so the runs' scene.ini (committed) names no machine path
+SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
 mkdir -p "$OUT/ladder"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
 # h_int = 0.01, where a run costs a quarter as much).  Cost to t = 15: about 25 core-hours.
