@@ -1,10 +1,10 @@
-# Speed against accuracy for Fig. 2: gnuplot -e "dir='reports/fig2'" reproduce/fig2_ladder.gp
+# Speed against accuracy for Fig. 2: gnuplot -e "dir='reports/fig2'; tab='convergence'" reproduce/fig2_ladder.gp
 if (!exists("dir")) dir = 'reports/fig2'
 if (!exists("tab")) tab = 'convergence'
-if (!exists("T")) T = '15'
+if (!exists("what")) what = 'cell speed'
 set terminal pngcairo size 900,600 font ",11"
 set output dir.'/'.tab.'.png'
-set title "Fig. 2 resolution ladder: cell speed at t = ".T." against wall time"
+set title "Fig. 2 resolution ladder (".what.") against wall time"
 set logscale xy
 set xlabel "wall time: sum of the step times (s, one process)"
 set ylabel "|u_{cell} - u_{finest}| / |u_{finest}|"

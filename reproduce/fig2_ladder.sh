@@ -1,44 +1,74 @@
 #!/usr/bin/env bash
-# Speed against accuracy for Fig. 2 (make reproduce-fig2-ladder): the fig2.ini scene (seed 1)
-# at a ladder of resolutions, each to T (default 15, the figure's end time; LADDER_T overrides),
-# then reports/fig2/convergence.dat and convergence.png.
+# Speed against accuracy for Fig. 2 (make reproduce-fig2-ladder): the fig2.ini scene at a ladder
+# of resolutions, then a table of the speed at each rung against the finest, and its chart.
 #   usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]
+# Two protocols (LADDER_START):
+#   polar (default): the paper's own eps study (its appendix): every rung starts from the same
+#     polarised 1-mode concentration c = 1 + A cos(theta) (A = LADDER_AMP, default 0.9; the
+#     myosin-rich end is the right one, so the cell moves left) and runs to T = LADDER_T
+#     (default 2).  The speed is established within about one time unit, and u_cell_end is the
+#     mean of u_cell over the last time unit, [T - 1, T] (trapezoid rule over the table rows,
+#     every 0.1), which averages its slow oscillation (about 3%).  Runs: OUTDIR/ladder_polar/,
+#     table OUTDIR/convergence.dat and convergence.png.
+#   noise: the figure's own start (seed 1 noise) to T = LADDER_T (default 15).  From noise the
+#     speed at T is still growing exponentially, so it magnifies small changes of the growth
+#     rate; the eps 0.02 rungs finer than the default need 3.5 to 6 hours to t = 15.  Runs:
+#     OUTDIR/ladder/, table OUTDIR/convergence_noise.dat (T = 15) or convergence_noise_tT.dat,
+#     u_cell_end = u_cell at T; and OUTDIR/channel.dat: the coarse rung (CHANNEL_RES, "eps h_int
+#     dt") in a channel of length 24 against 12, u_cell at T and the relative change.  The rung
+#     at fig2.ini's resolution and the one at fig2-coarse.ini's are the figures' case I runs
+#     (OUTDIR/caseI and OUTDIR/../fig2-coarse/caseI), used as they are when they have reached T.
 # Every run is a pfcell run with its own checkpoint: an interrupted ladder continues where it
-# stopped (runs that reached T are not repeated).  The rung at fig2.ini's own resolution and the
-# rung at fig2-coarse.ini's are the figures' case I runs (OUTDIR/caseI and OUTDIR/../fig2-coarse/
-# caseI, seed 1, the same computation), used as they are when they have reached T.
-# Columns of convergence.dat:
+# stopped (runs that reached T are not repeated).
+# Columns of the table:
 #   h_int dt eps ndof wall_s u_cell_end rel_diff_to_finest
-# and reports/fig2/channel.dat: the coarse rung (CHANNEL_RES, "eps h_int dt") in a channel of
-# length 24 against 12, u_cell at T and the relative change.
 # ndof: Stokes unknowns at T; wall_s: the sum of the step times (from timeseries.dat, each row's
 # step time for the steps since the previous row); rel_diff_to_finest: |u - u_finest| / |u_finest|
 # with the last ladder entry as the finest.
 # LADDER_RUN=0 starts no run and tabulates what the runs have reached: rows only for the rungs
 # that reached T, the finest of those as the reference (named in the header), and a comment line
-# for each rung still short of T.  With LADDER_T other than 15 the table is convergence_tT.dat
-# (the speed at an earlier common time) and convergence.dat is left alone.
+# for each rung still short of T.
 set -euo pipefail
 PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
-T=${LADDER_T:-15}
+START=${LADDER_START:-polar}
+case "$START" in
+  polar) T=${LADDER_T:-2} AMP=${LADDER_AMP:-0.9} RUNS=ladder_polar ;;
+  noise) T=${LADDER_T:-15} RUNS=ladder ;;
+  *) echo "fig2_ladder.sh: LADDER_START is '$START'; expected polar or noise" >&2; exit 2 ;;
+esac
 HERE=$(cd "$(dirname "$0")" && pwd)
 # relative to the working directory, so the runs' scene.ini (committed) names no machine path
 SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
-mkdir -p "$OUT/ladder"
+mkdir -p "$OUT/$RUNS"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
-# h_int = 0.01, where a run costs a quarter as much).  Cost to t = 15: about 25 core-hours.
-LADDER=${LADDER:-"0.04 0.02 0.02
+# h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
+# polar: about 3.5 core-hours to t = 2.
+if [ "$START" = polar ]; then
+  LADDER=${LADDER:-"0.04 0.02 0.02
+0.03 0.015 0.01
+0.02 0.02 0.01
+0.02 0.014 0.01
+0.02 0.01 0.02
+0.02 0.01 0.01
+0.02 0.01 0.005
+0.02 0.0069 0.01
+0.02 0.00552 0.01"}
+else
+  LADDER=${LADDER:-"0.04 0.02 0.02
 0.04 0.02 0.01
 0.04 0.014 0.02
 0.02 0.01 0.01
 0.02 0.01 0.005
 0.02 0.0069 0.01
 0.02 0.00552 0.01"}
+fi
 
 RUN=${LADDER_RUN:-1}
-if [ "$T" = 15 ]; then TAB=convergence CHT=channel; else TAB=convergence_t$T CHT=channel_t$T; fi
+if [ "$START" = polar ]; then TAB=convergence
+elif [ "$T" = 15 ]; then TAB=convergence_noise CHT=channel
+else TAB=convergence_noise_t$T CHT=channel_t$T; fi
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
 # reached DIR DT: the run in DIR has a table row at t >= T - DT/2
@@ -62,13 +92,15 @@ run_rung() {
 # the directory of a rung: the figure's own case I run where it is the same computation
 rung_dir() {
   local eps=$1 h=$2 dt=$3
-  if [ "$eps $h $dt" = "0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
+  if [ "$START" = polar ]; then echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"
+  elif [ "$eps $h $dt" = "0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
   elif [ "$eps $h $dt" = "0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
     echo "$OUT/../fig2-coarse/caseI"
   else echo "$OUT/ladder/eps${eps}_h${h}_dt${dt}"; fi
 }
 
 common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T")
+[ "$START" = polar ] && common+=("init.concentration=mode" "init.amplitude=$AMP")
 read -r ceps ch cdt <<< "${CHANNEL_RES:-0.04 0.02 0.02}"
 cdir="$OUT/ladder/length24_eps${ceps}_h${ch}_dt${cdt}"
 pids=()
@@ -80,8 +112,8 @@ while read -r eps h dt; do
     "numerics.dt=$dt" "${common[@]}" &
   pids+=($!)
 done <<< "$LADDER_RUNS"
-# channel length: the coarse rung in a channel of length 24 against 12
-if [ "$RUN" != 0 ]; then
+# channel length (noise protocol): the coarse rung in a channel of length 24 against 12
+if [ "$RUN" != 0 ] && [ "$START" = noise ]; then
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
   run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" \
     "numerics.dt=$cdt" "${common[@]}" &
@@ -101,9 +133,13 @@ while read -r eps h dt; do
       "$d/timeseries.dat" 2>/dev/null || echo "# not started: eps $eps h_int $h dt $dt")")
     continue
   fi
-  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
-      w += $13 * ($1 - prev); prev = $1; u = $5; n = $12 }
-      END {printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$d/timeseries.dat")")
+  # u: u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule over the rows)
+  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" -v mean="$([ "$START" = polar ] && echo 1 || echo 0)" \
+      '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
+      w += $13 * ($1 - prev); prev = $1; u = $5; n = $12
+      if ($2 >= T - 1 - dt / 2) { if (have) { I += 0.5 * (u + pu) * ($2 - pt); L += $2 - pt }; have = 1 }
+      pu = u; pt = $2 }
+      END {if (mean) u = I / L; printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$d/timeseries.dat")")
 done <<< "$LADDER"
 [ "${#rows[@]}" -ge 1 ] || { echo "ladder: no rung has reached t = $T" >&2; exit 1; }
 [ "$RUN" != 0 ] && [ "${#short[@]}" -gt 0 ] && { echo "ladder: a run stopped short of t = $T" >&2; exit 1; }
@@ -111,7 +147,13 @@ done <<< "$LADDER"
 fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
 tmp="$OUT/$TAB.dat.tmp"
 {
-  echo "# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
+  if [ "$START" = polar ]; then
+    echo "# Fig. 2 speed against accuracy: fig2.ini from the polarised start c = 1 + $AMP cos(theta) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
+    echo "# u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T] (the established speed)"
+  else
+    echo "# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
+    echo "# u_cell_end: u_cell at t = $T"
+  fi
   if [ "${#short[@]}" -gt 0 ]; then
     echo "# PARTIAL LADDER: the reference is the finest rung that has reached t = $T, not the ladder's finest"
     printf '%s\n' "${short[@]}"
@@ -124,7 +166,8 @@ mv "$tmp" "$OUT/$TAB.dat"
 
 u_at_T() { awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {u = $5} END {printf "%.8e", u}' "$1/timeseries.dat"; }
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
-if reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
+if [ "$START" = polar ]; then :
+elif reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
   u12=$(u_at_T "$c12" "$cdt")
   u24=$(u_at_T "$cdir" "$cdt")
   {
@@ -138,6 +181,8 @@ if reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
 else
   echo "ladder: channel length check: a run has not reached t = $T, no $CHT.dat" >&2
 fi
+if [ "$START" = polar ]; then what="polarised start: mean speed over the last time unit to t = $T"
+else what="from noise: cell speed at t = $T"; fi
 # the chart needs two rungs (the finest has no difference to plot)
-if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; T='$T'" "$HERE/fig2_ladder.gp"; fi
+if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; what='$what'" "$HERE/fig2_ladder.gp"; fi
 echo "ladder: $OUT/$TAB.dat, $OUT/$TAB.png" >&2
