@@ -44,16 +44,18 @@ SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
 mkdir -p "$OUT/$RUNS"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
 # h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
-# polar: about 3.5 core-hours to t = 2.
+# polar: about 3.5 core-hours to t = 2.  A scene needs h_int <= eps/2, so the eps 0.02 rungs
+# start at h_int 0.01 (h_int 0.02 and 0.015 are the eps 0.04 and 0.03 rungs).  The polar ladder
+# also has eps 0.01 (h_int 0.005), the paper's smallest eps (its Fig. 7); it is placed before
+# the paper's resolution, which stays the reference, so its row gives the eps error of eps 0.02.
 if [ "$START" = polar ]; then
   LADDER=${LADDER:-"0.04 0.02 0.02
 0.03 0.015 0.01
-0.02 0.02 0.01
-0.02 0.014 0.01
 0.02 0.01 0.02
 0.02 0.01 0.01
 0.02 0.01 0.005
 0.02 0.0069 0.01
+0.01 0.005 0.01
 0.02 0.00552 0.01"}
 else
   LADDER=${LADDER:-"0.04 0.02 0.02
@@ -128,8 +130,10 @@ while read -r eps h dt; do
   [ -z "$eps" ] && continue
   d=$(rung_dir "$eps" "$h" "$dt")
   if ! reached "$d" "$dt"; then
-    short+=("$(awk -v r="eps $eps h_int $h dt $dt" '!/^#/ && NF >= 13 {t = $2; u = $5}
-      END {if (t == "") print "# not started: " r; else printf "# short of T: %s at t = %s, u_cell %s\n", r, t, u}' \
+    short+=("$(awk -v r="eps $eps h_int $h dt $dt" '!/^#/ && NF >= 13 {t = $2; u = $5
+        d = $3 - 1; if (d < 0) d = -d; if (d > dv) dv = d}
+      END {if (t == "") print "# not started: " r
+        else printf "# short of T: %s at t = %s, u_cell %s, volume drift up to %.2g\n", r, t, u, dv}' \
       "$d/timeseries.dat" 2>/dev/null || echo "# not started: eps $eps h_int $h dt $dt")")
     continue
   fi
