@@ -6,6 +6,7 @@ set terminal pngcairo size 900,600 font ",11"
 set output dir.'/'.tab.'.png'
 set title "Fig. 2 resolution ladder (".what.") against wall time"
 set logscale xy
+set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
 set xlabel "wall time: sum of the step times (s, one process)"
 set ylabel "|u_{cell} - u_{finest}| / |u_{finest}|"
 set grid lc rgb "#dddddd"
