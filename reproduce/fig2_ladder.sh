@@ -46,9 +46,9 @@ mkdir -p "$OUT/$RUNS"
 # h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
 # polar: about 4.5 core-hours to t = 2 (dt is refined to 0.0025 for an observed order in time).
 # A scene needs h_int <= eps/2, so the eps 0.02 rungs start at h_int 0.01 (h_int 0.02 and 0.015
-# are the eps 0.04 and 0.03 rungs).  The polar ladder also has eps 0.01 (h_int 0.005), the
-# paper's smallest eps (its Fig. 7); it is placed before the paper's resolution, which stays
-# the reference, so its row gives the eps error of eps 0.02.
+# are the eps 0.04 and 0.03 rungs).  eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7)
+# is not on the ladder: at dt 0.01 the polarised start blows up within 10 steps (docs/
+# fig2_status.md, session 8) and a smaller dt costs more than a working session.
 if [ "$START" = polar ]; then
   LADDER=${LADDER:-"0.04 0.02 0.02
 0.03 0.015 0.01
@@ -57,7 +57,6 @@ if [ "$START" = polar ]; then
 0.02 0.01 0.005
 0.02 0.01 0.0025
 0.02 0.0069 0.01
-0.01 0.005 0.01
 0.02 0.00552 0.01"}
 else
   LADDER=${LADDER:-"0.04 0.02 0.02
