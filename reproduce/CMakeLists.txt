@@ -25,7 +25,7 @@ add_custom_target(reproduce-fig2-coarse
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-coarse'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2 (about 4.5
+# Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2 (about 4
 # core-hours; LADDER_START=noise in the environment: from noise to t = 15 with the channel-length
 # check, about 25 core-hours); resumable: every run keeps its checkpoint under
 # reports/fig2/ladder_polar/ (or ladder/)

@@ -6,9 +6,10 @@
 #   polar (default): the paper's own eps study (its appendix): every rung starts from the same
 #     polarised 1-mode concentration c = 1 + A cos(theta) (A = LADDER_AMP, default 0.9; the
 #     myosin-rich end is the right one, so the cell moves left) and runs to T = LADDER_T
-#     (default 2).  The speed is established within about one time unit, and u_cell_end is the
-#     mean of u_cell over the last time unit, [T - 1, T] (trapezoid rule over the table rows,
-#     every 0.1), which averages its slow oscillation (about 3%).  Runs: OUTDIR/ladder_polar/,
+#     (default 2).  The speed is about 0.68 from t = 0.2 on (not steady: it creeps up, 0.76 at
+#     t = 4), and u_cell_end is the mean of u_cell over the last time unit, [T - 1, T]
+#     (trapezoid rule over the table rows, every 0.1), which averages its slow oscillation
+#     (about 3%).  Runs: OUTDIR/ladder_polar/,
 #     table OUTDIR/convergence.dat and convergence.png.
 #   noise: the figure's own start (seed 1 noise) to T = LADDER_T (default 15).  From noise the
 #     speed at T is still growing exponentially, so it magnifies small changes of the growth
@@ -44,15 +45,15 @@ SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
 mkdir -p "$OUT/$RUNS"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
 # h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
-# polar: about 4.5 core-hours to t = 2 (dt is refined to 0.0025 for an observed order in time).
+# polar: about 4 core-hours to t = 2 (dt is refined to 0.0025 for an observed order in time).
 # A scene needs h_int <= eps/2, so the eps 0.02 rungs start at h_int 0.01 (h_int 0.02 and 0.015
-# are the eps 0.04 and 0.03 rungs).  eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7)
-# is not on the ladder: at dt 0.01 the polarised start blows up within 10 steps (docs/
-# fig2_status.md, session 8) and a smaller dt costs more than a working session.
+# are the eps 0.04 and 0.03 rungs).  Two settings are not on the polar ladder because the strong
+# start is unstable with them (dt > h_int; docs/fig2_status.md, session 8): dt 0.02 at eps 0.02
+# (h_int 0.01), and eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7) at dt 0.01,
+# which blows up within 10 steps; eps 0.01 at a smaller dt costs more than a working session.
 if [ "$START" = polar ]; then
   LADDER=${LADDER:-"0.04 0.02 0.02
 0.03 0.015 0.01
-0.02 0.01 0.02
 0.02 0.01 0.01
 0.02 0.01 0.005
 0.02 0.01 0.0025
@@ -154,7 +155,7 @@ tmp="$OUT/$TAB.dat.tmp"
 {
   if [ "$START" = polar ]; then
     echo "# Fig. 2 speed against accuracy: fig2.ini from the polarised start c = 1 + $AMP cos(theta) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
-    echo "# u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T] (the established speed)"
+    echo "# u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T]"
   else
     echo "# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
     echo "# u_cell_end: u_cell at t = $T"
