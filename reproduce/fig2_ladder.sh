@@ -34,9 +34,23 @@ PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
 START=${LADDER_START:-polar}
+# everything that depends on the protocol: T, the run directory, the table (TAB) and channel
+# table (CHT, none for polar), MEAN (1: u_cell_end is the mean over [T - 1, T]), the extra run
+# arguments (INIT), the table's header lines (DESC) and the chart's title (WHAT)
 case "$START" in
-  polar) T=${LADDER_T:-2} AMP=${LADDER_AMP:-0.9} RUNS=ladder_polar ;;
-  noise) T=${LADDER_T:-15} RUNS=ladder ;;
+  polar)
+    T=${LADDER_T:-2} AMP=${LADDER_AMP:-0.9} RUNS=ladder_polar TAB=convergence CHT="" MEAN=1
+    INIT=("init.concentration=mode" "init.amplitude=$AMP")
+    DESC="# Fig. 2 speed against accuracy: fig2.ini from the polarised start c = 1 + $AMP cos(theta) to t = $T at each resolution (reproduce/fig2_ladder.sh)
+# u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T]"
+    WHAT="polarised start: mean speed over the last time unit to t = $T" ;;
+  noise)
+    T=${LADDER_T:-15} RUNS=ladder MEAN=0 INIT=()
+    if [ "$T" = 15 ]; then TAB=convergence_noise CHT=channel
+    else TAB=convergence_noise_t$T CHT=channel_t$T; fi
+    DESC="# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)
+# u_cell_end: u_cell at t = $T"
+    WHAT="from noise: cell speed at t = $T" ;;
   *) echo "fig2_ladder.sh: LADDER_START is '$START'; expected polar or noise" >&2; exit 2 ;;
 esac
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -70,9 +84,6 @@ else
 fi
 
 RUN=${LADDER_RUN:-1}
-if [ "$START" = polar ]; then TAB=convergence
-elif [ "$T" = 15 ]; then TAB=convergence_noise CHT=channel
-else TAB=convergence_noise_t$T CHT=channel_t$T; fi
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
 # reached DIR DT: the run in DIR has a table row at t >= T - DT/2
@@ -93,18 +104,16 @@ run_rung() {
     "$PFCELL" "$@" --out "$dir" --quiet
   fi
 }
-# the directory of a rung: the figure's own case I run where it is the same computation
+# the directory of a rung: from noise, the figure's own case I run where it is the same computation
 rung_dir() {
-  local eps=$1 h=$2 dt=$3
-  if [ "$START" = polar ]; then echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"
-  elif [ "$eps $h $dt" = "0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
-  elif [ "$eps $h $dt" = "0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
+  local eps=$1 h=$2 dt=$3 r="$START $1 $2 $3"
+  if [ "$r" = "noise 0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
+  elif [ "$r" = "noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
     echo "$OUT/../fig2-coarse/caseI"
-  else echo "$OUT/ladder/eps${eps}_h${h}_dt${dt}"; fi
+  else echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"; fi
 }
 
-common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T")
-[ "$START" = polar ] && common+=("init.concentration=mode" "init.amplitude=$AMP")
+common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" ${INIT[@]+"${INIT[@]}"})
 read -r ceps ch cdt <<< "${CHANNEL_RES:-0.04 0.02 0.02}"
 cdir="$OUT/ladder/length24_eps${ceps}_h${ch}_dt${cdt}"
 pids=()
@@ -117,7 +126,7 @@ while read -r eps h dt; do
   pids+=($!)
 done <<< "$LADDER_RUNS"
 # channel length (noise protocol): the coarse rung in a channel of length 24 against 12
-if [ "$RUN" != 0 ] && [ "$START" = noise ]; then
+if [ "$RUN" != 0 ] && [ -n "$CHT" ]; then
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
   run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" \
     "numerics.dt=$cdt" "${common[@]}" &
@@ -140,7 +149,7 @@ while read -r eps h dt; do
     continue
   fi
   # u: u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule over the rows)
-  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" -v mean="$([ "$START" = polar ] && echo 1 || echo 0)" \
+  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" -v mean="$MEAN" \
       '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
       w += $13 * ($1 - prev); prev = $1; u = $5; n = $12
       if ($2 >= T - 1 - dt / 2) { if (have) { I += 0.5 * (u + pu) * ($2 - pt); L += $2 - pt }; have = 1 }
@@ -153,13 +162,7 @@ done <<< "$LADDER"
 fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
 tmp="$OUT/$TAB.dat.tmp"
 {
-  if [ "$START" = polar ]; then
-    echo "# Fig. 2 speed against accuracy: fig2.ini from the polarised start c = 1 + $AMP cos(theta) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
-    echo "# u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T]"
-  else
-    echo "# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)"
-    echo "# u_cell_end: u_cell at t = $T"
-  fi
+  echo "$DESC"
   if [ "${#short[@]}" -gt 0 ]; then
     echo "# PARTIAL LADDER: the reference is the finest rung that has reached t = $T, not the ladder's finest"
     printf '%s\n' "${short[@]}"
@@ -172,7 +175,7 @@ mv "$tmp" "$OUT/$TAB.dat"
 
 u_at_T() { awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {u = $5} END {printf "%.8e", u}' "$1/timeseries.dat"; }
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
-if [ "$START" = polar ]; then :
+if [ -z "$CHT" ]; then : # the polar protocol has no channel-length check
 elif reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
   u12=$(u_at_T "$c12" "$cdt")
   u24=$(u_at_T "$cdir" "$cdt")
@@ -187,8 +190,6 @@ elif reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
 else
   echo "ladder: channel length check: a run has not reached t = $T, no $CHT.dat" >&2
 fi
-if [ "$START" = polar ]; then what="polarised start: mean speed over the last time unit to t = $T"
-else what="from noise: cell speed at t = $T"; fi
 # the chart needs two rungs (the finest has no difference to plot)
-if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; what='$what'" "$HERE/fig2_ladder.gp"; fi
+if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; what='$WHAT'" "$HERE/fig2_ladder.gp"; fi
 echo "ladder: $OUT/$TAB.dat, $OUT/$TAB.png" >&2
