@@ -15,10 +15,14 @@
 #     speed at T is still growing exponentially, so it magnifies small changes of the growth
 #     rate; the eps 0.02 rungs finer than the default need 3.5 to 6 hours to t = 15.  Runs:
 #     OUTDIR/ladder/, table OUTDIR/convergence_noise.dat (T = 15) or convergence_noise_tT.dat,
-#     u_cell_end = u_cell at T; and OUTDIR/channel.dat: the coarse rung (CHANNEL_RES, "eps h_int
-#     dt") in a channel of length 24 against 12, u_cell at T and the relative change.  The rung
-#     at fig2.ini's resolution and the one at fig2-coarse.ini's are the figures' case I runs
-#     (OUTDIR/caseI and OUTDIR/../fig2-coarse/caseI), used as they are when they have reached T.
+#     u_cell_end = u_cell at T.  The rung at fig2.ini's resolution and the one at
+#     fig2-coarse.ini's are the figures' case I runs (OUTDIR/caseI and
+#     OUTDIR/../fig2-coarse/caseI), used as they are when they have reached T.
+# The channel-length check: one rung (CHANNEL_RES, "eps h_int dt") rerun with other channel
+# ends and lengths (CHANNEL_CASES, lines "ends length"), against the rung itself (open ends,
+# length 12): table OUTDIR/channel_polar.dat (polar; default rung 0.02 0.01 0.01, cases open 24,
+# closed 12, closed 24) or OUTDIR/channel.dat (noise, T = 15; rung 0.04 0.02 0.02, case open 24),
+# columns ends length u_cell_end rel_diff_to_open_12, u_cell_end as in the ladder's table.
 # Every run is a pfcell run with its own checkpoint: an interrupted ladder continues where it
 # stopped (runs that reached T are not repeated).
 # Columns of the table:
@@ -39,7 +43,10 @@ START=${LADDER_START:-polar}
 # arguments (INIT), the table's header lines (DESC) and the chart's title (WHAT)
 case "$START" in
   polar)
-    T=${LADDER_T:-2} AMP=${LADDER_AMP:-0.9} RUNS=ladder_polar TAB=convergence CHT="" MEAN=1
+    T=${LADDER_T:-2} AMP=${LADDER_AMP:-0.9} RUNS=ladder_polar TAB=convergence CHT=channel_polar MEAN=1
+    CRES="0.02 0.01 0.01" CCASES="open 24
+closed 12
+closed 24"
     INIT=("init.concentration=mode" "init.amplitude=$AMP")
     DESC="# Fig. 2 speed against accuracy: fig2.ini from the polarised start c = 1 + $AMP cos(theta) to t = $T at each resolution (reproduce/fig2_ladder.sh)
 # u_cell_end: the mean of u_cell over t in [$(awk -v T="$T" 'BEGIN {print T - 1}'), $T]"
@@ -48,6 +55,7 @@ case "$START" in
     T=${LADDER_T:-15} RUNS=ladder MEAN=0 INIT=()
     if [ "$T" = 15 ]; then TAB=convergence_noise CHT=channel
     else TAB=convergence_noise_t$T CHT=channel_t$T; fi
+    CRES="0.04 0.02 0.02" CCASES="open 24"
     DESC="# Fig. 2 speed against accuracy: fig2.ini (seed 1) to t = $T at each resolution (reproduce/fig2_ladder.sh)
 # u_cell_end: u_cell at t = $T"
     WHAT="from noise: cell speed at t = $T" ;;
@@ -83,6 +91,16 @@ else
 0.02 0.00552 0.01"}
 fi
 
+# run_stats DIR DT: "ndof wall_s u_cell_end" of a run that reached T: ndof at T, the sum of the
+# step times, and u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule)
+run_stats() {
+  awk -v dt="$2" -v T="$T" -v mean="$MEAN" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
+      w += $13 * ($1 - prev); prev = $1; u = $5; n = $12
+      if ($2 >= T - 1 - dt / 2) { if (have) { I += 0.5 * (u + pu) * ($2 - pt); L += $2 - pt }; have = 1 }
+      pu = u; pt = $2 }
+      END {if (mean) u = I / L; printf "%d %.1f %.8e\n", n, w, u}' "$1/timeseries.dat"
+}
+
 RUN=${LADDER_RUN:-1}
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
@@ -114,8 +132,14 @@ rung_dir() {
 }
 
 common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" ${INIT[@]+"${INIT[@]}"})
-read -r ceps ch cdt <<< "${CHANNEL_RES:-0.04 0.02 0.02}"
-cdir="$OUT/ladder/length24_eps${ceps}_h${ch}_dt${cdt}"
+read -r ceps ch cdt <<< "${CHANNEL_RES:-$CRES}"
+CCASES=${CHANNEL_CASES:-$CCASES}
+# the run directory of a channel case: chan_dir ENDS LENGTH (open ends: lengthL_..., as before)
+chan_dir() {
+  local tag="length$2"
+  [ "$1" = open ] || tag="$1_length$2"
+  echo "$OUT/$RUNS/${tag}_eps${ceps}_h${ch}_dt${cdt}"
+}
 pids=()
 [ "$RUN" = 0 ] && LADDER_RUNS="" || LADDER_RUNS=$LADDER
 while read -r eps h dt; do
@@ -125,13 +149,15 @@ while read -r eps h dt; do
     "numerics.dt=$dt" "${common[@]}" &
   pids+=($!)
 done <<< "$LADDER_RUNS"
-# channel length (noise protocol): the coarse rung in a channel of length 24 against 12
-if [ "$RUN" != 0 ] && [ -n "$CHT" ]; then
+# channel length: the channel rung with other ends and lengths
+[ "$RUN" = 0 ] && CRUNS="" || CRUNS=$CCASES
+while read -r ends len; do
+  [ -z "$ends" ] && continue
   while [ "$(jobs -rp | wc -l)" -ge "$JOBS" ]; do wait -n || true; done
-  run_rung "$cdir" "$cdt" run "$SCENE" "domain.length=24" "model.eps=$ceps" "numerics.h_int=$ch" \
-    "numerics.dt=$cdt" "${common[@]}" &
+  run_rung "$(chan_dir "$ends" "$len")" "$cdt" run "$SCENE" "boundary.ends=$ends" "domain.length=$len" \
+    "model.eps=$ceps" "numerics.h_int=$ch" "numerics.dt=$cdt" "${common[@]}" &
   pids+=($!)
-fi
+done <<< "$CRUNS"
 fail=0
 for p in "${pids[@]}"; do wait "$p" || fail=1; done
 [ "$fail" = 0 ] || { echo "ladder: a run failed" >&2; exit 1; }
@@ -148,13 +174,7 @@ while read -r eps h dt; do
       "$d/timeseries.dat" 2>/dev/null || echo "# not started: eps $eps h_int $h dt $dt")")
     continue
   fi
-  # u: u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule over the rows)
-  rows+=("$(awk -v h="$h" -v dt="$dt" -v eps="$eps" -v T="$T" -v mean="$MEAN" \
-      '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
-      w += $13 * ($1 - prev); prev = $1; u = $5; n = $12
-      if ($2 >= T - 1 - dt / 2) { if (have) { I += 0.5 * (u + pu) * ($2 - pt); L += $2 - pt }; have = 1 }
-      pu = u; pt = $2 }
-      END {if (mean) u = I / L; printf "%s %s %s %d %.1f %.8e\n", h, dt, eps, n, w, u}' "$d/timeseries.dat")")
+  rows+=("$h $dt $eps $(run_stats "$d" "$dt")")
 done <<< "$LADDER"
 [ "${#rows[@]}" -ge 1 ] || { echo "ladder: no rung has reached t = $T" >&2; exit 1; }
 [ "$RUN" != 0 ] && [ "${#short[@]}" -gt 0 ] && { echo "ladder: a run stopped short of t = $T" >&2; exit 1; }
@@ -173,22 +193,28 @@ tmp="$OUT/$TAB.dat.tmp"
 } > "$tmp"
 mv "$tmp" "$OUT/$TAB.dat"
 
-u_at_T() { awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {u = $5} END {printf "%.8e", u}' "$1/timeseries.dat"; }
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
-if [ -z "$CHT" ]; then : # the polar protocol has no channel-length check
-elif reached "$c12" "$cdt" && reached "$cdir" "$cdt"; then
-  u12=$(u_at_T "$c12" "$cdt")
-  u24=$(u_at_T "$cdir" "$cdt")
+if reached "$c12" "$cdt"; then
+  u12=$(run_stats "$c12" "$cdt" | awk '{print $3}')
+  crow=("open 12 $u12 0") cshort=0
+  while read -r ends len; do
+    [ -z "$ends" ] && continue
+    cd_=$(chan_dir "$ends" "$len")
+    if reached "$cd_" "$cdt"; then
+      crow+=("$(run_stats "$cd_" "$cdt" | awk -v e="$ends" -v l="$len" -v a="$u12" \
+        '{d = $3 - a; if (d < 0) d = -d; printf "%s %s %s %.3e", e, l, $3, d / (a < 0 ? -a : a)}')")
+    else cshort=1; fi
+  done <<< "$CCASES"
   {
-    echo "# Fig. 2 channel length: u_cell at t = $T, eps $ceps, h_int $ch, dt $cdt (reproduce/fig2_ladder.sh)"
-    echo "# length u_cell_end rel_diff_to_length_12"
-    echo "12 $u12 0"
-    awk -v a="$u12" -v b="$u24" 'BEGIN {d = b - a; if (d < 0) d = -d; printf "24 %s %.3e\n", b, d / (a < 0 ? -a : a)}'
+    echo "# Fig. 2 channel ends and length: the rung eps $ceps, h_int $ch, dt $cdt; u_cell_end as in $TAB.dat (reproduce/fig2_ladder.sh)"
+    [ "$cshort" = 0 ] || echo "# PARTIAL: a channel case has not reached t = $T"
+    echo "# ends length u_cell_end rel_diff_to_open_12"
+    printf '%s\n' "${crow[@]}"
   } > "$OUT/$CHT.dat.tmp"
   mv "$OUT/$CHT.dat.tmp" "$OUT/$CHT.dat"
   echo "ladder: $OUT/$CHT.dat" >&2
 else
-  echo "ladder: channel length check: a run has not reached t = $T, no $CHT.dat" >&2
+  echo "ladder: channel check: the rung eps $ceps h_int $ch dt $cdt has not reached t = $T, no $CHT.dat" >&2
 fi
 # the chart needs two rungs (the finest has no difference to plot)
 if [ "${#rows[@]}" -ge 2 ]; then "$GNUPLOT" -e "dir='$OUT'; tab='$TAB'; what='$WHAT'" "$HERE/fig2_ladder.gp"; fi
