@@ -67,7 +67,8 @@ SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
 mkdir -p "$OUT/$RUNS"
 # eps h_int dt, coarse to fine; the last is the finest: the paper's resolution (dt is refined at
 # h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
-# polar: about 4 core-hours to t = 2 (dt is refined to 0.0025 for an observed order in time).
+# polar: about 4 core-hours to t = 2, and 1 more for the channel cases (dt is refined to 0.0025
+# for an observed order in time).
 # A scene needs h_int <= eps/2, so the eps 0.02 rungs start at h_int 0.01 (h_int 0.02 and 0.015
 # are the eps 0.04 and 0.03 rungs).  Two settings are not on the polar ladder because the strong
 # start is unstable with them (dt > h_int; docs/fig2_status.md, session 8): dt 0.02 at eps 0.02
