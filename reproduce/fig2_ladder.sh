@@ -7,7 +7,7 @@
 #     polarised 1-mode concentration c = 1 + A cos(theta) (A = LADDER_AMP, default 0.9; the
 #     myosin-rich end is the right one, so the cell moves left) and runs to T = LADDER_T
 #     (default 2).  The speed is about 0.68 from t = 0.2 on (not steady: it creeps up, 0.76 at
-#     t = 4), and u_cell_end is the mean of u_cell over the last time unit, [T - 1, T]
+#     t = 4, as the front nears the channel opening), and u_cell_end is the mean of u_cell over the last time unit, [T - 1, T]
 #     (trapezoid rule over the table rows, every 0.1), which averages its slow oscillation
 #     (about 3%).  Runs: OUTDIR/ladder_polar/,
 #     table OUTDIR/convergence.dat and convergence.png.
@@ -38,8 +38,8 @@ PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
 START=${LADDER_START:-polar}
-# everything that depends on the protocol: T, the run directory, the table (TAB) and channel
-# table (CHT, none for polar), MEAN (1: u_cell_end is the mean over [T - 1, T]), the extra run
+# everything that depends on the protocol: T, the run directory, the table (TAB), the channel
+# table (CHT) with its rung (CRES) and cases (CCASES), MEAN (1: u_cell_end is the mean over [T - 1, T]), the extra run
 # arguments (INIT), the table's header lines (DESC) and the chart's title (WHAT)
 case "$START" in
   polar)
@@ -92,6 +92,10 @@ else
 0.02 0.00552 0.01"}
 fi
 
+# with_rel COL REF: append |$COL - REF| / |REF| to every line of standard input
+with_rel() {
+  awk -v c="$1" -v f="$2" '{d = $c - f; if (d < 0) d = -d; printf "%s %.3e\n", $0, d / (f < 0 ? -f : f)}'
+}
 # run_stats DIR DT: "ndof wall_s u_cell_end" of a run that reached T: ndof at T, the sum of the
 # step times, and u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule)
 run_stats() {
@@ -190,27 +194,27 @@ tmp="$OUT/$TAB.dat.tmp"
   fi
   echo "# finest: the last row; rel_diff_to_finest = |u_cell_end - u_finest| / |u_finest|"
   echo "# h_int dt eps ndof wall_s u_cell_end rel_diff_to_finest"
-  printf '%s\n' "${rows[@]}" | awk -v f="$fin" '{d = $6 - f; if (d < 0) d = -d; printf "%s %.3e\n", $0, d / (f < 0 ? -f : f)}'
+  printf '%s\n' "${rows[@]}" | with_rel 6 "$fin"
 } > "$tmp"
 mv "$tmp" "$OUT/$TAB.dat"
 
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
 if reached "$c12" "$cdt"; then
   u12=$(run_stats "$c12" "$cdt" | awk '{print $3}')
-  crow=("open 12 $u12 0") cshort=0
+  crow=() cshort=0
   while read -r ends len; do
     [ -z "$ends" ] && continue
     cd_=$(chan_dir "$ends" "$len")
     if reached "$cd_" "$cdt"; then
-      crow+=("$(run_stats "$cd_" "$cdt" | awk -v e="$ends" -v l="$len" -v a="$u12" \
-        '{d = $3 - a; if (d < 0) d = -d; printf "%s %s %s %.3e", e, l, $3, d / (a < 0 ? -a : a)}')")
+      crow+=("$ends $len $(run_stats "$cd_" "$cdt" | awk '{print $3}')")
     else cshort=1; fi
   done <<< "$CCASES"
   {
     echo "# Fig. 2 channel ends and length: the rung eps $ceps, h_int $ch, dt $cdt; u_cell_end as in $TAB.dat (reproduce/fig2_ladder.sh)"
     [ "$cshort" = 0 ] || echo "# PARTIAL: a channel case has not reached t = $T"
     echo "# ends length u_cell_end rel_diff_to_open_12"
-    printf '%s\n' "${crow[@]}"
+    echo "open 12 $u12 0"
+    [ "${#crow[@]}" = 0 ] || printf '%s\n' "${crow[@]}" | with_rel 3 "$u12"
   } > "$OUT/$CHT.dat.tmp"
   mv "$OUT/$CHT.dat.tmp" "$OUT/$CHT.dat"
   echo "ladder: $OUT/$CHT.dat" >&2
