@@ -25,6 +25,10 @@ add_custom_target(reproduce-fig2-coarse
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-coarse'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
   DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
+# The fluid column of the Fig. 2 channel runs (reproduce/fig2_column.c; used by fig2_ladder.sh)
+add_executable(fig2_column fig2_column.c)
+target_link_libraries(fig2_column PRIVATE pfcell_core)
+
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
 # default rung with other channel ends and lengths (about 5 core-hours; LADDER_START=noise in the
 # environment: from noise to t = 15 with the channel-length check on the coarse rung, about 25
@@ -32,4 +36,5 @@ add_custom_target(reproduce-fig2-coarse
 # reports/fig2/ladder_polar/ (or ladder/)
 add_custom_target(reproduce-fig2-ladder
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig2_ladder.sh $<TARGET_FILE:pfcell> ${FIG_DIR}/fig2 ${GNUPLOT}
-  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+          $<TARGET_FILE:fig2_column>
+  DEPENDS pfcell fig2_column WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Speed against accuracy for Fig. 2 (make reproduce-fig2-ladder): the fig2.ini scene at a ladder
 # of resolutions, then a table of the speed at each rung against the finest, and its chart.
-#   usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]
+#   usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT [FIG2_COLUMN]]
 # Two protocols (LADDER_START):
 #   polar (default): the paper's own eps study (its appendix): every rung starts from the same
 #     polarised 1-mode concentration c = 1 + A cos(theta) (A = LADDER_AMP, default 0.9; the
@@ -23,6 +23,9 @@
 # length 12): table OUTDIR/channel_polar.dat (polar; default rung 0.02 0.01 0.01, cases open 24,
 # closed 12, closed 24) or OUTDIR/channel.dat (noise, T = 15; rung 0.04 0.02 0.02, case open 24),
 # columns ends length u_cell_end rel_diff_to_open_12, u_cell_end as in the ladder's table.
+# With FIG2_COLUMN (reproduce/fig2_column.c) it also tabulates the fluid column of every channel
+# case at T (OUTDIR/CHT_column.dat: axis velocity and pressure gradient of the column on either
+# side of the cell, their Poiseuille ratio, the pressure difference across the cell).
 # Every run is a pfcell run with its own checkpoint: an interrupted ladder continues where it
 # stopped (runs that reached T are not repeated).
 # Columns of the table:
@@ -37,6 +40,7 @@ set -euo pipefail
 PFCELL=${1:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 OUT=${2:?usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT]}
 GNUPLOT=${3:-gnuplot}
+COLUMN=${4:-}
 START=${LADDER_START:-polar}
 # everything that depends on the protocol: T, the run directory, the table (TAB), the channel
 # table (CHT) with its rung (CRES) and cases (CCASES), MEAN (1: u_cell_end is the mean over [T - 1, T]), the extra run
@@ -201,12 +205,13 @@ mv "$tmp" "$OUT/$TAB.dat"
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
 if reached "$c12" "$cdt"; then
   u12=$(run_stats "$c12" "$cdt" | awk '{print $3}')
-  crow=() cshort=0
+  crow=() cshort=0 cdirs=("$c12")
   while read -r ends len; do
     [ -z "$ends" ] && continue
     cd_=$(chan_dir "$ends" "$len")
     if reached "$cd_" "$cdt"; then
       crow+=("$ends $len $(run_stats "$cd_" "$cdt" | awk '{print $3}')")
+      cdirs+=("$cd_")
     else cshort=1; fi
   done <<< "$CCASES"
   {
@@ -218,6 +223,10 @@ if reached "$c12" "$cdt"; then
   } > "$OUT/$CHT.dat.tmp"
   mv "$OUT/$CHT.dat.tmp" "$OUT/$CHT.dat"
   echo "ladder: $OUT/$CHT.dat" >&2
+  if [ -n "$COLUMN" ]; then
+    "$COLUMN" "$OUT/${CHT}_column.dat" "${cdirs[@]}"
+    echo "ladder: $OUT/${CHT}_column.dat" >&2
+  fi
 else
   echo "ladder: channel check: the rung eps $ceps h_int $ch dt $cdt has not reached t = $T, no $CHT.dat" >&2
 fi
