@@ -343,6 +343,34 @@ done:
   return st;
 }
 
+/* A restart continues the run that wrote the checkpoint: that run's scene.ini (beside the
+ * checkpoint) must equal sc but for the keys a continuation may change. */
+static int check_restart_scene(const scene *sc, const char *ckpt)
+{
+  static const char *const may_change[] = {"numerics.t_end", "output.table_interval", "output.field_interval",
+                                           "output.checkpoint_interval", NULL};
+  int st = PF_OK;
+  char path[PATHLEN], what[256];
+  const char *slash = strrchr(ckpt, '/');
+  int dlen = slash ? (int)(slash - ckpt) : 1;
+  snprintf(path, sizeof path, "%.*s/scene.ini", dlen, slash ? ckpt : ".");
+  FILE *f = fopen(path, "r");
+  if (!f) {
+    fprintf(stderr, "pfcell: warning: no %s beside the checkpoint %s, so the restart cannot check that it continues "
+                    "the same scene\n", path, ckpt);
+    return PF_OK;
+  }
+  fclose(f);
+  scene old;
+  PF_TRY(scene_load(path, &old));
+  PF_CHECK(scene_first_difference(&old, sc, may_change, what, sizeof what) < 0, PF_ERR_INPUT,
+           "restart from %s: the run that wrote it (%s) had another scene: %s in this run. A restart "
+           "continues the same scene; only numerics.t_end and the output.* intervals may change",
+           ckpt, path, what);
+done:
+  return st;
+}
+
 int run_scene(const scene *sc, const run_options *opt, int *stopped)
 {
   int st = PF_OK;
@@ -353,6 +381,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   const char *out = opt->out;
   run_prof prof = {0};
   *stopped = 0;
+  if (opt->restart) PF_TRY(check_restart_scene(sc, opt->restart)); /* before anything is written */
   PF_TRY(make_dir(out));
   snprintf(path, sizeof path, "%s/profiles", out);
   PF_TRY(make_dir(path));

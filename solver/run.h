@@ -18,7 +18,8 @@
 
 typedef struct {
   const char *out;           /* output directory (created) */
-  const char *restart;       /* checkpoint to continue from, or NULL */
+  const char *restart;       /* checkpoint to continue from, or NULL; the scene.ini beside it must
+                                equal the scene but for numerics.t_end and output.* (PF_ERR_INPUT) */
   volatile sig_atomic_t *stop; /* set asynchronously (SIGINT/SIGTERM): checkpoint and return */
   long max_steps;            /* stop after this many steps in this call (0: no limit; tests) */
   /* progress after each step (may be NULL) */

@@ -722,6 +722,37 @@ static void format_real(double x, char *buf, size_t n)
   }
 }
 
+/* The value of key k as scene_write writes it (exact; value_text above is for messages). */
+static void written_value(const scene *s, int k, char *v, size_t n)
+{
+  const key_info *K = &KEYS[k];
+  if (K->type == T_CHOICE) snprintf(v, n, "%s", choice_word(K, int_of(s, k)));
+  else if (K->type == T_INT) snprintf(v, n, "%d", int_of(s, k));
+  else if (K->type == T_ETA && !flag_of(s, k)) snprintf(v, n, "eta_out");
+  else format_real(real_of(s, k), v, n);
+}
+
+int scene_first_difference(const scene *a, const scene *b, const char *const *skip, char *buf, size_t n)
+{
+  for (int k = 0; k < NKEYS; k++) {
+    const key_info *K = &KEYS[k];
+    char name[128], va[64], vb[64];
+    snprintf(name, sizeof name, "%s.%s", K->section, K->name);
+    int skipped = 0;
+    for (int i = 0; skip && skip[i] && !skipped; i++) skipped = strcmp(skip[i], name) == 0;
+    if (skipped) continue;
+    /* eta values compare resolved: "eta_out" and the number it stands for are the same scene */
+    int same = K->type == T_INT || K->type == T_CHOICE ? int_of(a, k) == int_of(b, k) : real_of(a, k) == real_of(b, k);
+    if (same) continue;
+    written_value(a, k, va, sizeof va);
+    written_value(b, k, vb, sizeof vb);
+    if (buf && n) snprintf(buf, n, "%s = %s against %s", name, va, vb);
+    return k;
+  }
+  if (buf && n) *buf = 0;
+  return -1;
+}
+
 /* text as comment lines "; ..." of at most 96 characters, broken at blanks where possible
  * (the reader rejects lines longer than inih's buffer).  Returns nonzero on a write error. */
 static int write_comment(FILE *f, const char *text)
@@ -757,10 +788,7 @@ int scene_write(const scene *s, FILE *f)
     const key_info *K = &KEYS[k];
     if (k == 0 || strcmp(K->section, KEYS[k - 1].section)) bad |= fprintf(f, "\n[%s]\n", K->section) < 0;
     allowed_text(K, need, sizeof need);
-    if (K->type == T_CHOICE) snprintf(v, sizeof v, "%s", choice_word(K, int_of(s, k)));
-    else if (K->type == T_INT) snprintf(v, sizeof v, "%d", int_of(s, k));
-    else if (K->type == T_ETA && !flag_of(s, k)) snprintf(v, sizeof v, "eta_out");
-    else format_real(real_of(s, k), v, sizeof v);
+    written_value(s, k, v, sizeof v);
     if (K->type == T_CHOICE) snprintf(def, sizeof def, "%s", K->choices[(int)K->def]);
     else if (K->type == T_ETA) snprintf(def, sizeof def, "eta_out");
     else snprintf(def, sizeof def, "%g", K->def);

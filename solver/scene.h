@@ -118,5 +118,10 @@ int scene_validate(const scene *s);
 /* The fully resolved scene as INI: every key, each with a comment giving its meaning and
  * range.  scene_load of the output gives back s (all values; provenance aside). */
 int scene_write(const scene *s, FILE *f);
+/* The first key (in docs order) whose value differs between a and b, skipping the keys named
+ * "section.key" in skip (NULL-terminated list, or NULL): its index, and in buf (n bytes)
+ * "section.key = <a's value> against <b's value>"; -1 (and an empty buf) when none differs.
+ * Values compare as resolved numbers (an eta given as eta_out equals the number it stands for). */
+int scene_first_difference(const scene *a, const scene *b, const char *const *skip, char *buf, size_t n);
 
 #endif

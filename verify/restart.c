@@ -3,7 +3,8 @@
  * same time series (every column but the wall-clock step_seconds) and the same final fields
  * bit for bit.  The remesh interval is 2 so the runs remesh across the restart.  The split run's
  * timing.dat must hold one row per process segment (steps 0..4 and 4..8) whose phase times fit
- * within the segment's total. */
+ * within the segment's total.  Then a restart with a changed scene key must be refused before it
+ * writes anything, and one that changes only t_end and an output interval must go on. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -132,6 +133,29 @@ int main(int argc, char **argv)
                 seg[1][2] == 4,
             "timing.dat: %d segments (%ld..%ld, %ld..%ld), expected 0..4 and 4..8", nseg, seg[0][0], seg[0][1],
             seg[1][0], seg[1][1]);
+  /* a restart continues the same scene: another eps is refused, naming the key and both values */
+  scene other = sc;
+  vc_die_on(scene_override(&other, "model.eps=0.07"), "override");
+  char sb[1100];
+  snprintf(sb, sizeof sb, "%s/scene.ini", b);
+  scene before;
+  vc_die_on(scene_load(sb, &before), "scene.ini of the split run");
+  int rc = run_scene(&other, &second, &stopped);
+  const char *msg = pf_error_message();
+  vc_expect(rc == PF_ERR_INPUT && strstr(msg, "model.eps = 0.08 against 0.07") != NULL,
+            "a restart with model.eps changed gave status %d, message '%s'; expected refusal naming model.eps", rc, msg);
+  pf_error_clear();
+  scene after;
+  vc_die_on(scene_load(sb, &after), "scene.ini of the split run");
+  vc_expect(scene_first_difference(&before, &after, NULL, NULL, 0) < 0,
+            "the refused restart rewrote %s", sb);
+  /* t_end and the output intervals may change: one more step with a later t_end */
+  scene later = sc;
+  vc_die_on(scene_override(&later, "numerics.t_end=0.1"), "override");
+  vc_die_on(scene_override(&later, "output.field_interval=0.05"), "override");
+  run_options more = {b, ck, NULL, 1, NULL, NULL};
+  vc_die_on(run_scene(&later, &more, &stopped), "restart with a later t_end");
+  vc_expect(stopped == 1, "the continued run stops after its one step");
   mesh_destroy(&ma);
   mesh_destroy(&mb);
   free(ra);

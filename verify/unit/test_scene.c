@@ -393,6 +393,38 @@ START_TEST(test_long_line)
 }
 END_TEST
 
+/* scene_first_difference: the first differing key in docs order, the skip list, eta resolved */
+START_TEST(test_first_difference)
+{
+  scene a, b;
+  char what[256];
+  scene_defaults(&a);
+  b = a;
+  ck_assert_int_eq(scene_first_difference(&a, &b, NULL, what, sizeof what), -1);
+  ck_assert_str_eq(what, "");
+  ck_assert_int_eq(scene_override(&b, "init.noise_length=0.5"), PF_OK);
+  ck_assert_int_eq(scene_override(&b, "numerics.t_end=3"), PF_OK);
+  ck_assert_int_ge(scene_first_difference(&a, &b, NULL, what, sizeof what), 0);
+  ck_assert_msg(strcmp(what, "init.noise_length = 0 against 0.5") == 0, "%s", what);
+  static const char *const skip_t[] = {"numerics.t_end", NULL};
+  static const char *const skip_both[] = {"init.noise_length", "numerics.t_end", NULL};
+  ck_assert_int_ge(scene_first_difference(&a, &b, skip_t, what, sizeof what), 0);
+  ck_assert_msg(strcmp(what, "init.noise_length = 0 against 0.5") == 0, "%s", what);
+  ck_assert_int_eq(scene_first_difference(&a, &b, skip_both, what, sizeof what), -1);
+  /* t_end alone, when noise_length is the same again */
+  ck_assert_int_eq(scene_override(&b, "init.noise_length=0"), PF_OK);
+  ck_assert_int_ge(scene_first_difference(&a, &b, NULL, what, sizeof what), 0);
+  ck_assert_msg(strncmp(what, "numerics.t_end = ", 17) == 0, "%s", what);
+  /* an exterior viscosity given as eta_out and as the same number is the same scene */
+  scene c = a;
+  ck_assert_int_eq(scene_override(&c, "model.eta_out_left=1"), PF_OK);
+  ck_assert_int_eq(scene_first_difference(&a, &c, NULL, what, sizeof what), -1);
+  ck_assert_int_eq(scene_override(&c, "model.eta_out_left=0.25"), PF_OK);
+  ck_assert_int_ge(scene_first_difference(&a, &c, NULL, what, sizeof what), 0);
+  ck_assert_msg(strcmp(what, "model.eta_out_left = eta_out against 0.25") == 0, "%s", what);
+}
+END_TEST
+
 Suite *suite_scene(void)
 {
   Suite *s = suite_create("scene");
@@ -406,6 +438,7 @@ Suite *suite_scene(void)
   tcase_add_test(tc, test_validate_program);
   tcase_add_loop_test(tc, test_malformed, 0, (int)(sizeof BAD / sizeof BAD[0]));
   tcase_add_test(tc, test_long_line);
+  tcase_add_test(tc, test_first_difference);
   suite_add_tcase(s, tc);
   return s;
 }
