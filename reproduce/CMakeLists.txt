@@ -29,6 +29,13 @@ add_custom_target(reproduce-fig2-coarse
 add_executable(fig2_column fig2_column.c)
 target_link_libraries(fig2_column PRIVATE pfcell_core)
 
+# Fig. 2 with noise of correlation length 0.5 (fig2.ini otherwise; the paper does not give the
+# noise's correlation length): more 1-mode content, an earlier onset; about 2 hours per case
+add_custom_target(reproduce-fig2-noise0.5
+  COMMAND fig2 --resume --out ${FIG_DIR}/fig2-noise0.5 init.noise_length=0.5
+  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-noise0.5'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
+  DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
 # default rung with other channel ends and lengths (about 5 core-hours; LADDER_START=noise in the
 # environment: from noise to t = 15 with the channel-length check on the coarse rung, about 25
