@@ -77,17 +77,6 @@ static column fit_column(const axis_pt *P, int n, double z0, double z1)
   return c;
 }
 
-static const char *ends_name(scene_ends e)
-{
-  switch (e) {
-  case SCENE_ENDS_OPEN: return "open";
-  case SCENE_ENDS_INFLOW: return "inflow";
-  case SCENE_ENDS_PRESSURE: return "pressure";
-  case SCENE_ENDS_CLOSED: return "closed";
-  }
-  return "?";
-}
-
 /* u_cell (column 5) of the timeseries.dat row at time t. */
 static int read_u_cell(const char *dir, double t, double *u_cell)
 {
@@ -153,7 +142,7 @@ static int one_run(const char *dir, FILE *out, run_row *row)
   double pr = fabs(Rc.u_axis) > 1e-3 ? -Rc.G * R * R / (4 * eta * Rc.u_axis) : NAN;
   double dp = (L.a + L.G * zl) - (Rc.a + Rc.G * zr), u_cell = NAN;
   PF_TRY(read_u_cell(dir, t, &u_cell));
-  fprintf(out, "%s %g %g %.8e %.8e %.8e %.8e %.6f %.6f %.6e %.6f %.6f %.8e\n", ends_name(sc.boundary.ends),
+  fprintf(out, "%s %g %g %.8e %.8e %.8e %.8e %.6f %.6f %.6e %.6f %.6f %.8e\n", scene_ends_name(sc.boundary.ends),
           z1 - z0, t, L.u_axis, Rc.u_axis, L.G, Rc.G, pl, pr, dp, zl, zr, u_cell);
   *row = (run_row){sc.boundary.ends, z1 - z0, 0.5 * (L.u_axis + Rc.u_axis), dp, zr - zl, u_cell, R, eta};
 done:

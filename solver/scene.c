@@ -722,6 +722,11 @@ static void format_real(double x, char *buf, size_t n)
   }
 }
 
+const char *scene_ends_name(scene_ends e)
+{
+  return e >= SCENE_ENDS_OPEN && e <= SCENE_ENDS_CLOSED ? W_ENDS[e] : "?";
+}
+
 /* The value of key k as scene_write writes it (exact; value_text above is for messages). */
 static void written_value(const scene *s, int k, char *v, size_t n)
 {

@@ -118,6 +118,8 @@ int scene_validate(const scene *s);
 /* The fully resolved scene as INI: every key, each with a comment giving its meaning and
  * range.  scene_load of the output gives back s (all values; provenance aside). */
 int scene_write(const scene *s, FILE *f);
+/* The scene-file word of an end condition ("open", "inflow", "pressure", "closed"). */
+const char *scene_ends_name(scene_ends e);
 /* The first key (in docs order) whose value differs between a and b, skipping the keys named
  * "section.key" in skip (NULL-terminated list, or NULL): its index, and in buf (n bytes)
  * "section.key = <a's value> against <b's value>"; -1 (and an empty buf) when none differs.
