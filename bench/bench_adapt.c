@@ -1,9 +1,9 @@
 /* Cost of adapting the mesh to a moved interface and transferring the fields, against the
  * number of triangles.  Cigar cell of the paper (eps = 0.02) in the channel z in [-6, 6];
  * h_int = 0.25 2^{-k/2}.  For each size: build the mesh around the cell, move the phase field
- * by 0.05 (a few time steps of migration), then time adapt_remesh's two phases: the rebuild
- * from the macro mesh around the new contour (adapt_s) and the transfer of six P2 fields
- * (phi, mu, u_z, u_rho, v, c) and one P1 field (p) (transfer_s).
+ * by 0.05 (a few time steps of migration), then time fields_transfer's two phases: the rebuild
+ * from the macro mesh around the new contour (adapt_s) and the transfer of the seven P2 fields
+ * (phi, mu, u_z, u_rho, v_z, v_rho, c) and the P1 pressure (transfer_s).
  * Columns: ntri adapt_s transfer_s ndof_p2 nt_old. */
 #include <math.h>
 #include <stdio.h>
@@ -12,6 +12,7 @@
 
 #include "adapt.h"
 #include "fe.h"
+#include "fields.h"
 #include "pf_util.h"
 
 typedef struct { double a, b, eps, shift; } cigar;
@@ -50,31 +51,25 @@ int main(int argc, char **argv)
   snprintf(tmp, sizeof tmp, "%s.tmp", out);
   FILE *f = fopen(tmp, "w");
   if (!f) { fprintf(stderr, "bench_adapt: cannot write %s\n", tmp); return 1; }
-  fprintf(f, "# adapt and transfer cost (bench/bench_adapt.c); 6 P2 + 1 P1 fields transferred\n");
+  fprintf(f, "# adapt and transfer cost (bench/bench_adapt.c); 7 P2 + 1 P1 fields transferred\n");
   fprintf(f, "# ntri adapt_s transfer_s ndof_p2 nt_old\n");
   for (int k = 6; k <= kmax; k++) {
-    mesh *m = NULL, *mn = NULL;
+    mesh *m = NULL;
     cell.shift = 0;
     p.h_int = 0.25 * pow(2.0, -0.5 * k);
     adapt_interface itf = {NULL, phi_cigar, &cell};
     if ((st = adapt_build(macro, &itf, &p, &m))) return die(st);
-    int n2 = fe_ndof(m, FE_P2);
-    double *f2[6], *f1[1] = {malloc(sizeof(double) * m->nv)};
+    fields *F = NULL;
+    if ((st = fields_create(m, &F))) return die(st);
     cell.shift = 0.05;
-    for (int i = 0; i < 6; i++) {
-      f2[i] = malloc(sizeof(double) * n2);
-      fe_interpolate(m, FE_P2, phi_cigar, &cell, f2[i]);
-    }
-    for (int i = 0; i < m->nv; i++) f1[0][i] = m->x[2 * i];
-    adapt_report rep;
-    if ((st = adapt_remesh(macro, m, &p, 1e-4, 6, f2, 1, f1, 5, &mn, &rep))) return die(st);
-    fprintf(f, "%d %.5f %.5f %d %d\n", rep.nt_new, rep.t_build, rep.t_transfer, fe_ndof(mn, FE_P2), rep.nt_old);
+    for (int i = 0; i < FIELD_NP2; i++) fe_interpolate(m, FE_P2, phi_cigar, &cell, F->f[i]);
+    for (int i = 0; i < m->nv; i++) F->p[i] = m->x[2 * i];
+    fields_report rep;
+    if ((st = fields_transfer(F, macro, &p, 1e-4, &rep))) return die(st);
+    fprintf(f, "%d %.5f %.5f %d %d\n", rep.nt_new, rep.t_build, rep.t_transfer, fe_ndof(F->m, FE_P2), rep.nt_old);
     fprintf(stderr, "bench_adapt: ntri %7d  adapt %.3f s  transfer %.3f s  (V change %.2e, mass change %.2e)\n",
             rep.nt_new, rep.t_build, rep.t_transfer, rep.V_new / rep.V_old - 1, rep.m_new / rep.m_old - 1);
-    for (int i = 0; i < 6; i++) free(f2[i]);
-    free(f1[0]);
-    mesh_destroy(&m);
-    mesh_destroy(&mn);
+    fields_destroy(&F);
   }
   if (fclose(f) != 0 || rename(tmp, out) != 0) { fprintf(stderr, "bench_adapt: cannot write %s\n", out); return 1; }
   mesh_destroy(&macro);

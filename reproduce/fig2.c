@@ -50,11 +50,11 @@ typedef struct {
 static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const char *tag)
 {
   locator *L = NULL;
-  if (locate_create(S->m, &L) != PF_OK) return 1;
+  if (locate_create(S->F->m, &L) != PF_OK) return 1;
   double zc = 0.5 * (o->z_left + o->z_right), half = 0.5 * S->sc.domain.length;
   double z0 = fmax(-half, zc - 3), z1 = fmin(half, zc + 3);
   char path[PATHLEN], tmp[PATHLEN + 8];
-  const int fld[4] = {SIM_PHI, SIM_C, SIM_UZ, SIM_UR};
+  const int fld[4] = {FIELD_PHI, FIELD_C, FIELD_UZ, FIELD_UR};
   for (int pass = 0; pass < 2; pass++) {
     double h = pass ? 0.1 : 0.02;
     snprintf(path, sizeof path, "%s/%s_%s.dat", dir, pass ? "arrows" : "snap", tag);
@@ -72,7 +72,7 @@ static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const
         double x[2] = {z0 + h * i, h * j}, v[4] = {0, 0, 0, 0};
         if (x[1] > 0.999) x[1] = 0.999; /* inside the wall */
         int miss = 0;
-        for (int k = 0; k < 4; k++) miss |= locate_eval(L, FE_P2, S->f[fld[k]], x, &v[k]) != PF_OK;
+        for (int k = 0; k < 4; k++) miss |= locate_eval(L, FE_P2, S->F->f[fld[k]], x, &v[k]) != PF_OK;
         if (miss) continue;
         if (pass) fprintf(f, "%.4f %.4f %.5e %.5e\n", x[0], x[1], v[2], v[3]);
         else fprintf(f, "%.4f %.4f %.5f %.5f %.5e %.5e\n", x[0], x[1], v[0], v[1], v[2], v[3]);

@@ -50,14 +50,10 @@ typedef struct {
   int nt, capt;
 } builder;
 
+/* The output never outgrows capt (see adapt_bisect), so a full builder is a broken invariant. */
 static int push_tri(builder *b, int v0, int v1, int v2)
 {
-  if (b->nt == b->capt) {
-    int *n = realloc(b->tv, sizeof(int) * 6 * (size_t)b->capt);
-    if (!n) return PF_ERR_MEM;
-    b->tv = n;
-    b->capt *= 2;
-  }
+  if (b->nt == b->capt) return PF_ERR_ARG;
   int *p = b->tv + 3 * b->nt++;
   p[0] = v0; p[1] = v1; p[2] = v2;
   return PF_OK;
@@ -93,7 +89,9 @@ int adapt_bisect(const mesh *m, const char *mark, mesh **out)
   }
   for (int e = 0; e < m->ne; e++) nmark += emark[e];
   b.capv = m->nv + nmark;
-  b.capt = m->nt + 2 * nmark + 16;
+  /* each bisected edge splits each of its (at most two) triangles once more: nt + 2 nmark bounds
+   * the output */
+  b.capt = m->nt + 2 * nmark;
   PF_ALLOC(b.x, 2 * b.capv);
   PF_ALLOC(b.tv, 3 * b.capt);
   memcpy(b.x, m->x, sizeof(double) * 2 * (size_t)m->nv);
@@ -107,8 +105,8 @@ int adapt_bisect(const mesh *m, const char *mark, mesh **out)
   }
   for (int t = 0; t < m->nt; t++) {
     const int *v = m->tv + 3 * t, *e = m->te + 3 * t;
-    PF_CHECK(emit(&b, emark, mid, v[0], v[1], v[2], e[0], e[1], e[2]) == PF_OK, PF_ERR_MEM,
-             "adapt_bisect: out of memory");
+    PF_CHECK(emit(&b, emark, mid, v[0], v[1], v[2], e[0], e[1], e[2]) == PF_OK, PF_ERR_ARG,
+             "adapt_bisect: more than %d triangles (nt + 2 x marked edges)", b.capt);
   }
   PF_TRY(mesh_create(b.nv, b.x, b.nt, b.tv, &m->geo, out));
 done:
@@ -201,54 +199,15 @@ int adapt_needed(const mesh *m, const double *phi, const adapt_params *p)
   return 0;
 }
 
-int adapt_remesh(const mesh *macro, const mesh *m, const adapt_params *p, double grad_cut, int n2, double **f2,
-                 int n1, double **f1, int ic, mesh **mnew, adapt_report *rep)
+int adapt_rebuild(const mesh *macro, const mesh *m, const double *phi, const adapt_params *p, mesh **out)
 {
   int st = PF_OK;
   contour *c = NULL;
-  locator *L = NULL;
-  locate_map *map = NULL;
-  mesh *mn = NULL;
-  double **new2 = NULL, **new1 = NULL;
-  *mnew = NULL;
-  PF_CHECK(n2 >= 1, PF_ERR_ARG, "adapt_remesh: the first P2 field must be phi");
-  double t0 = pf_time();
-  rep->nt_old = m->nt;
-  rep->V_old = contour_volume(m, f2[0], 0.5);
-  rep->m_old = ic >= 0 ? fe_surface_mass(m, f2[0], f2[ic], grad_cut) : 0;
-  PF_TRY(contour_create(m, f2[0], 0.5, &c));
+  *out = NULL;
+  PF_TRY(contour_create(m, phi, 0.5, &c));
   adapt_interface itf = {c, NULL, NULL};
-  PF_TRY(adapt_build(macro, &itf, p, &mn));
-  double t1 = pf_time();
-  PF_TRY(locate_create(m, &L));
-  PF_TRY(locate_map_create(L, mn, &map));
-  PF_CALLOC(new2, n2);
-  PF_CALLOC(new1, n1);
-  for (int i = 0; i < n2; i++) {
-    PF_ALLOC(new2[i], fe_ndof(mn, FE_P2));
-    locate_map_apply(map, m, FE_P2, f2[i], new2[i]);
-  }
-  for (int i = 0; i < n1; i++) {
-    PF_ALLOC(new1[i], mn->nv);
-    locate_map_apply(map, m, FE_P1, f1[i], new1[i]);
-  }
-  for (int i = 0; i < n2; i++) { free(f2[i]); f2[i] = new2[i]; new2[i] = NULL; }
-  for (int i = 0; i < n1; i++) { free(f1[i]); f1[i] = new1[i]; new1[i] = NULL; }
-  rep->t_build = t1 - t0;
-  rep->t_transfer = pf_time() - t1;
-  rep->nt_new = mn->nt;
-  rep->V_new = contour_volume(mn, f2[0], 0.5);
-  rep->m_new = ic >= 0 ? fe_surface_mass(mn, f2[0], f2[ic], grad_cut) : 0;
-  *mnew = mn;
-  mn = NULL;
+  PF_TRY(adapt_build(macro, &itf, p, out));
 done:
-  for (int i = 0; new2 && i < n2; i++) free(new2[i]);
-  for (int i = 0; new1 && i < n1; i++) free(new1[i]);
-  free(new2);
-  free(new1);
   contour_destroy(&c);
-  locate_destroy(&L);
-  locate_map_destroy(&map);
-  mesh_destroy(&mn);
   return st;
 }

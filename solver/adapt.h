@@ -56,20 +56,8 @@ int adapt_build(const mesh *macro, const adapt_interface *itf, const adapt_param
  * 0.05 < phi < 0.95, i.e. the band has reached the edge of the fine region. */
 int adapt_needed(const mesh *m, const double *phi, const adapt_params *p);
 
-/* What a remesh did: sizes, the sharp cell volume V = vol(phi > 1/2) and the surface mass
- * 2 pi int |grad phi| c rho before and after the transfer (for the time step to correct), and
- * its cost. */
-typedef struct {
-  int nt_old, nt_new;
-  double V_old, V_new, m_old, m_new;
-  double t_build, t_transfer;
-} adapt_report;
-
-/* Rebuild the mesh around the phi = 1/2 contour of f2[0] on m and transfer the P2 fields f2[0..n2-1]
- * and the P1 fields f1[0..n1-1] to it by nodal interpolation; the arrays are replaced by newly
- * allocated ones (the old ones are freed).  f2[ic] is the concentration used for the surface
- * mass report (ic < 0: none).  grad_cut as in |grad phi|*. */
-int adapt_remesh(const mesh *macro, const mesh *m, const adapt_params *p, double grad_cut, int n2, double **f2,
-                 int n1, double **f1, int ic, mesh **mnew, adapt_report *rep);
+/* A new mesh refined from the macro mesh around the phi = 1/2 contour of the P2 field phi on m
+ * (the fields move to it with fields_transfer, fields.h). */
+int adapt_rebuild(const mesh *macro, const mesh *m, const double *phi, const adapt_params *p, mesh **out);
 
 #endif

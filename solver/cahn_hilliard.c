@@ -24,7 +24,11 @@ int ch_wall_impose(const ch_params *P, const mesh *m, asm_system *sys, int off, 
   if (P->wall == CH_WALL_NATURAL) return PF_OK;
   PF_CALLOC(mark, n2);
   for (int e = 0; e < m->ne; e++)
-    if (m->elabel[e] == MESH_WALL) mark[m->ev[2 * e]] = mark[m->ev[2 * e + 1]] = mark[m->nv + e] = 1;
+    if (m->elabel[e] == MESH_WALL) {
+      int d[3];
+      fe_edge_dofs(m, e, d);
+      mark[d[0]] = mark[d[1]] = mark[d[2]] = 1;
+    }
   PF_ALLOC(idx, n2);
   PF_ALLOC(row, n2);
   PF_ALLOC(val, n2);

@@ -82,7 +82,7 @@ int contour_create(const mesh *m, const double *phi, double level, contour **out
       }
       if (!tri_segment(xs, fs, level, s)) continue;
       if (c->n == cap) {
-        double *ns = realloc(c->seg, sizeof(double) * 8 * (size_t)cap);
+        double *ns = pf_realloc(c->seg, sizeof(double) * 8 * (size_t)cap);
         PF_CHECK(ns, PF_ERR_MEM, "contour_create: out of memory (%d segments)", c->n);
         c->seg = ns;
         cap *= 2;

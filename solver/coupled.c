@@ -1,10 +1,10 @@
 #include "coupled.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "pf_util.h"
+#include "surface_force.h"
 
 #define NS 15 /* Stokes block: u_z 0..5, u_rho 6..11, p 12..14 */
 #define NC 12 /* Cahn-Hilliard block: phi 15..20, mu 21..26 */
@@ -64,9 +64,8 @@ static void coupling(const ch_params *CP, const fe_elem *E, int q, const double 
   }
 }
 
-int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, const double *conc,
-                 double (*sigma)(double), const double *phi_old, double *uz, double *ur, double *p, double *phi,
-                 double *mu)
+int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, int active,
+                 const double *phi_old, fields *fl)
 {
   int st = PF_OK;
   const mesh *m = c->m;
@@ -80,7 +79,7 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
-    for (int i = 0; i < 6; i++) po[i] = phi_old[d[i]], cl[i] = conc ? conc[d[i]] : 1.0;
+    for (int i = 0; i < 6; i++) po[i] = phi_old[d[i]], cl[i] = fl->f[FIELD_C][d[i]];
     stokes_element(SP, m, &E, po, Ks, Fs);
     ch_element(CP, &E, po, NULL, NULL, corr, Kc, Fc);
     memset(K, 0, sizeof K);
@@ -93,8 +92,8 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
       F[NS + i] = Fc[i];
     }
     for (int k = 0; k < E.nq; k++) {
-      double s = sigma ? sigma(fe_eval(&E, FE_P2, cl, k)) : 1.0;
-      coupling(CP, &E, k, po, Pe * 3 * sqrt(2.0) * s, K);
+      double s = active ? sforce_sigma(fe_eval(&E, FE_P2, cl, k)) : 1.0;
+      coupling(CP, &E, k, po, sforce_capillary(Pe, s), K);
     }
     asm_add(c->L->sys, t, K);
     asm_local_dofs(c->L->sys, t, g);
@@ -106,11 +105,11 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
   PF_TRY(ch_wall_impose(CP, m, c->L->sys, off_phi, c->L->b));
   PF_TRY(asm_lu_solve(c->L, "coupled_step"));
   if (pin) stokes_pressure_zero_mean(m, c->L->x + 2 * n2);
-  memcpy(uz, c->L->x, sizeof(double) * (size_t)n2);
-  memcpy(ur, c->L->x + n2, sizeof(double) * (size_t)n2);
-  memcpy(p, c->L->x + 2 * n2, sizeof(double) * (size_t)n1);
-  memcpy(phi, c->L->x + off_phi, sizeof(double) * (size_t)n2);
-  memcpy(mu, c->L->x + off_phi + n2, sizeof(double) * (size_t)n2);
+  memcpy(fl->f[FIELD_UZ], c->L->x, sizeof(double) * (size_t)n2);
+  memcpy(fl->f[FIELD_UR], c->L->x + n2, sizeof(double) * (size_t)n2);
+  memcpy(fl->p, c->L->x + 2 * n2, sizeof(double) * (size_t)n1);
+  memcpy(fl->f[FIELD_PHI], c->L->x + off_phi, sizeof(double) * (size_t)n2);
+  memcpy(fl->f[FIELD_MU], c->L->x + off_phi + n2, sizeof(double) * (size_t)n2);
 done:
   return st;
 }

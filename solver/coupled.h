@@ -1,10 +1,11 @@
-/* coupled: the Cahn-Hilliard and Stokes steps of sim.h solved as one linear system
+/* coupled: the Cahn-Hilliard and Stokes steps (1 and 2 of step.h) solved as one linear system
  * (scene model.coupling = monolithic), in the spirit of the paper's "monolithic" wording:
  *   phi is advected by the new velocity, linearised as u^n . grad phi^{n-1}, and
  *   the capillary force Pe 3 sqrt 2 sigma(c^{n-1}) mu^n grad phi^{n-1} acts with the new mu^n,
  * so the two equations couple through the off-diagonal blocks
  *   phi rows:  + int (u . grad phi^{n-1}) psi dm          (dm as in cahn_hilliard.h)
- *   u rows:    - int Pe 3 sqrt 2 sigma mu grad phi^{n-1} . w rho.
+ *   u rows:    - int Pe 3 sqrt 2 sigma mu grad phi^{n-1} . w rho
+ * (the coefficient is sforce_capillary, surface_force.h).
  * Everything else (viscous, surface-viscous, Marangoni and boundary terms; the Cahn-Hilliard
  * operator, volume correction and wall condition) is the same as in the split step: the
  * element blocks come from stokes_element and ch_element.
@@ -13,18 +14,19 @@
 #define PF_COUPLED_H
 
 #include "cahn_hilliard.h"
+#include "fields.h"
 #include "stokes.h"
 
 typedef struct coupled coupled;
 
 int coupled_create(const mesh *m, lin_ordering ord, coupled **out);
 void coupled_destroy(coupled **c);
-/* One step.  SP->force must not contain the capillary force (it is in the matrix); sigma(c)
- * gives the tension from the P2 concentration c (sigma NULL: sigma = 1).  Pe scales the
+/* One step on the fields fl of c's mesh: reads c^{n-1} from fl, writes phi^n, mu^n, u^n, p^n
+ * into fl.  SP->force must not contain the capillary force (it is in the matrix); the tension
+ * is sigma(c^{n-1}) for an active surface, 1 otherwise (surface_force.h); Pe scales the
  * capillary coupling. */
-int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, const double *conc,
-                 double (*sigma)(double), const double *phi_old, double *uz, double *ur, double *p, double *phi,
-                 double *mu);
+int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, int active,
+                 const double *phi_old, fields *fl);
 const lin_stats *coupled_lin_stats(const coupled *c);
 
 #endif

@@ -107,7 +107,8 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     if (lab == MESH_WALL || lab == MESH_AXIS) {
       /* bit 1: v_z, bit 2: v_rho */
       char flag = lab == MESH_AXIS ? 2 : P->wall == EXT_WALL_NOSLIP ? 3 : P->wall == EXT_WALL_NORMAL ? 2 : 0;
-      int a[3] = {m->ev[2 * k], m->ev[2 * k + 1], m->nv + k};
+      int a[3];
+      fe_edge_dofs(m, k, a);
       for (int j = 0; j < 3; j++) wall[a[j]] |= flag;
     }
   }

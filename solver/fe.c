@@ -52,6 +52,13 @@ const fe_quad *fe_quad_degree(int degree)
 int fe_ndof_local(fe_order k) { return k == FE_P1 ? 3 : 6; }
 int fe_ndof(const mesh *m, fe_order k) { return k == FE_P1 ? m->nv : m->nv + m->ne; }
 
+void fe_edge_dofs(const mesh *m, int e, int dofs[3])
+{
+  dofs[0] = m->ev[2 * e];
+  dofs[1] = m->ev[2 * e + 1];
+  dofs[2] = m->nv + e;
+}
+
 void fe_dofs(const mesh *m, fe_order k, int t, int *dofs)
 {
   for (int i = 0; i < 3; i++) dofs[i] = m->tv[3 * t + i];

@@ -39,6 +39,9 @@ int fe_ndof_local(fe_order k);           /* 3 or 6 */
 int fe_ndof(const mesh *m, fe_order k);  /* nv or nv + ne */
 /* Global dofs of triangle t. */
 void fe_dofs(const mesh *m, fe_order k, int t, int *dofs);
+/* P2 dofs of edge e: its end vertices ev[2e], ev[2e+1] and its midpoint node nv + e, in the
+ * order of the edge's P2 basis N = ((1-s)(1-2s), s(2s-1), 4s(1-s)), s from the first end. */
+void fe_edge_dofs(const mesh *m, int e, int dofs[3]);
 /* Coordinates of global dof i. */
 void fe_dof_coord(const mesh *m, fe_order k, int i, double *x);
 

@@ -71,6 +71,12 @@ void *pf_calloc(size_t n, size_t size)
   return calloc(n ? n : 1, size ? size : 1);
 }
 
+void *pf_realloc(void *p, size_t bytes)
+{
+  if (pf_alloc_should_fail()) return NULL;
+  return realloc(p, bytes ? bytes : 1);
+}
+
 FILE *pf_atomic_open(const char *path, char *tmp, size_t n)
 {
   size_t len = strlen(path);

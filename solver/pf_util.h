@@ -51,6 +51,8 @@ void pf_error_clear(void);
 /* malloc that, in Debug builds (PF_DEBUG), fills the block with NaN bytes so unset values show. */
 void *pf_malloc(size_t bytes);
 void *pf_calloc(size_t n, size_t size);
+/* realloc through the same failure hook (on failure p is left as it was). */
+void *pf_realloc(void *p, size_t bytes);
 /* Test hook: make the k-th allocation from now fail (k >= 1); k = 0 disables. */
 void pf_alloc_fail_after(long k);
 

@@ -12,6 +12,9 @@
 #include "io_h5.h"
 #include "locate.h"
 #include "pf_util.h"
+#include "step.h"
+#include "surface_force.h"
+#include "timing.h"
 
 #define PATHLEN 1200
 
@@ -55,8 +58,8 @@ int run_write_surface(const sim *S, const char *path)
   double *pts = NULL;
   char tmp[PATHLEN];
   FILE *f = NULL;
-  PF_TRY(contour_create(S->m, S->f[SIM_PHI], 0.5, &c));
-  PF_TRY(locate_create(S->m, &L));
+  PF_TRY(contour_create(S->F->m, S->F->f[FIELD_PHI], 0.5, &c));
+  PF_TRY(locate_create(S->F->m, &L));
   PF_TRY(contour_polylines(c, 1e-9, &nch, &first, &pts));
   PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   fprintf(f, "# surface profile at t = %.6f (phi = 1/2 contour as polylines, each from its left end)\n", S->t);
@@ -68,14 +71,14 @@ int run_write_surface(const sim *S, const char *path)
     for (int i = 0; i < n; i++) {
       if (i) s += hypot(P[2 * i] - P[2 * i - 2], P[2 * i + 1] - P[2 * i - 1]);
       double x[2] = {P[2 * i], P[2 * i + 1]}, cv = 0, uz = 0, ur = 0;
-      locate_eval(L, FE_P2, S->f[SIM_C], x, &cv);
-      locate_eval(L, FE_P2, S->f[SIM_UZ], x, &uz);
-      locate_eval(L, FE_P2, S->f[SIM_UR], x, &ur);
+      locate_eval(L, FE_P2, S->F->f[FIELD_C], x, &cv);
+      locate_eval(L, FE_P2, S->F->f[FIELD_UZ], x, &uz);
+      locate_eval(L, FE_P2, S->F->f[FIELD_UR], x, &ur);
       /* tangent from the neighbouring points, oriented with increasing s */
       int a = i > 0 ? i - 1 : i, b = i + 1 < n ? i + 1 : i;
       double tz = P[2 * b] - P[2 * a], tr = P[2 * b + 1] - P[2 * a + 1], tl = hypot(tz, tr);
       double ut = tl > 0 ? (uz * tz + ur * tr) / tl : 0;
-      double sig = S->sc.model.surface == SCENE_SURFACE_ACTIVE ? sim_sigma(cv) : 1.0;
+      double sig = S->sc.model.surface == SCENE_SURFACE_ACTIVE ? sforce_sigma(cv) : 1.0;
       fprintf(f, "%d %.6f %.6f %.6f %.6e %.6e %.6e %.6e %.6e\n", k, s, x[0], x[1], cv, uz, ur, ut, sig);
     }
     fprintf(f, "\n\n");
@@ -103,7 +106,7 @@ static int cmp_anode(const void *a, const void *b)
 static int write_centreline(const sim *S, const char *path)
 {
   int st = PF_OK, n = 0;
-  const mesh *m = S->m;
+  const mesh *m = S->F->m;
   anode *nodes = NULL;
   char *seen = NULL, tmp[PATHLEN];
   FILE *f = NULL;
@@ -112,7 +115,8 @@ static int write_centreline(const sim *S, const char *path)
   PF_CALLOC(seen, n2);
   for (int e = 0; e < m->ne; e++) {
     if (m->elabel[e] != MESH_AXIS) continue;
-    int d[3] = {m->ev[2 * e], m->ev[2 * e + 1], m->nv + e};
+    int d[3];
+    fe_edge_dofs(m, e, d);
     for (int k = 0; k < 3; k++)
       if (!seen[d[k]]) {
         double x[2];
@@ -127,8 +131,8 @@ static int write_centreline(const sim *S, const char *path)
   fprintf(f, "# centreline (rho = 0) at t = %.6f\n# z u_z v_z phi c\n", S->t);
   for (int k = 0; k < n; k++) {
     int i = nodes[k].i;
-    fprintf(f, "%.6f %.6e %.6e %.6e %.6e\n", nodes[k].z, S->f[SIM_UZ][i], S->f[SIM_VZ][i], S->f[SIM_PHI][i],
-            S->f[SIM_C][i]);
+    fprintf(f, "%.6f %.6e %.6e %.6e %.6e\n", nodes[k].z, S->F->f[FIELD_UZ][i], S->F->f[FIELD_VZ][i], S->F->f[FIELD_PHI][i],
+            S->F->f[FIELD_C][i]);
   }
   PF_TRY(pf_atomic_commit(f, tmp, path));
   f = NULL;
@@ -147,54 +151,33 @@ int run_checkpoint_write(const sim *S, const char *dir)
 {
   int st = PF_OK;
   char h5[PATHLEN], xd[PATHLEN], fin[PATHLEN];
-  io_h5 *w = NULL;
-  const char *names[SIM_NP2 + 1];
-  fe_order orders[SIM_NP2 + 1];
-  const double *data[SIM_NP2 + 1];
   snprintf(h5, sizeof h5, "%s/checkpoint.tmp.h5", dir);
   snprintf(xd, sizeof xd, "%s/checkpoint.tmp.xdmf", dir);
   snprintf(fin, sizeof fin, "%s/checkpoint.h5", dir);
-  for (int k = 0; k < SIM_NP2; k++) names[k] = sim_field_name(k), orders[k] = FE_P2, data[k] = S->f[k];
-  names[SIM_NP2] = "p";
-  orders[SIM_NP2] = FE_P1;
-  data[SIM_NP2] = S->p;
-  PF_TRY(io_h5_create(h5, xd, &w));
-  PF_TRY(io_h5_write_step(w, S->t, S->m, SIM_NP2 + 1, names, orders, data));
-  PF_TRY(io_h5_close(&w));
-  double state[ST_N] = {S->t, (double)S->step, S->V0, S->m0, (double)S->last_adapt, (double)S->nremesh};
+  PF_TRY(fields_write(S->F, S->t, h5, xd));
+  sim_history h = sim_get_history(S);
+  double state[ST_N] = {h.t, (double)h.step, h.V0, h.m0, (double)h.last_adapt, (double)h.nremesh};
   PF_TRY(io_h5_write_array(h5, "state", 1, ST_N, state));
   PF_CHECK(rename(h5, fin) == 0, PF_ERR_IO, "cannot rename %s to %s: %s", h5, fin, strerror(errno));
   remove(xd);
 done:
-  io_h5_close(&w);
   return st;
 }
 
 int run_checkpoint_read(sim *S, const char *path)
 {
   int st = PF_OK, rows = 0, cols = 0;
-  mesh *m = NULL;
-  double *state = NULL, *f[SIM_NP2] = {NULL}, *p = NULL, t;
+  fields *F = NULL;
+  double *state = NULL, t;
   PF_TRY(io_h5_read_array(path, "state", &rows, &cols, &state));
   PF_CHECK(rows * (cols ? cols : 1) >= ST_N, PF_ERR_IO, "%s: state has %d entries, expected %d", path, rows * cols, ST_N);
-  PF_TRY(io_h5_read_mesh(path, 0, &t, &m));
-  int n2 = fe_ndof(m, FE_P2);
-  for (int k = 0; k < SIM_NP2; k++) {
-    PF_ALLOC(f[k], n2);
-    PF_TRY(io_h5_read_field(path, 0, sim_field_name(k), m, FE_P2, f[k]));
-  }
-  PF_ALLOC(p, m->nv);
-  PF_TRY(io_h5_read_field(path, 0, "p", m, FE_P1, p));
-  PF_TRY(sim_set_state(S, m, f, p, state[ST_T], lround(state[ST_STEP]), state[ST_V0], state[ST_M0],
-                       lround(state[ST_LAST_ADAPT])));
-  S->nremesh = (int)lround(state[ST_NREMESH]);
-  m = NULL;
-  p = NULL;
-  for (int k = 0; k < SIM_NP2; k++) f[k] = NULL;
+  PF_TRY(fields_read(path, &t, &F));
+  sim_history h = {state[ST_T], lround(state[ST_STEP]), state[ST_V0], state[ST_M0], lround(state[ST_LAST_ADAPT]),
+                   (int)lround(state[ST_NREMESH])};
+  PF_TRY(sim_set_state(S, F, &h));
+  F = NULL;
 done:
-  mesh_destroy(&m);
-  for (int k = 0; k < SIM_NP2; k++) free(f[k]);
-  free(p);
+  fields_destroy(&F);
   free(state);
   return st;
 }
@@ -239,96 +222,8 @@ done:
   return st;
 }
 
-/* ---- where the time goes: timing.dat ----
- * One row per process segment of a run (a fresh start, then one per restart): the steps it took
- * and the sums of the phase times over them, rewritten atomically at every checkpoint and at the
- * end.  A restart keeps the rows of the segments that ended at or before its checkpoint, so the
- * column sums over the rows are the run's whole cost. */
-
-static const char *TM_HEADER =
-    "# where the time goes (s, sums over the steps of each process segment of the run)\n"
-    "# step_from step_to steps mean_ndof ch stokes_assemble stokes_factor stokes_solve extension concentration "
-    "adapt output total\n";
-
-typedef struct {
-  long from, to;
-  double ndof_sum, ch, assemble, factor, solve, extension, concentration, adapt, output, total;
-  char *kept; /* earlier segments' rows, as read */
-} run_prof;
-
-static void prof_add(run_prof *P, const sim *S, int ndof, double secs)
-{
-  P->to = S->step;
-  P->ndof_sum += ndof;
-  P->ch += S->tm.ch;
-  P->assemble += S->tm.stokes_assemble;
-  P->factor += S->tm.stokes_factor;
-  P->solve += S->tm.stokes_solve;
-  P->extension += S->tm.extension;
-  P->concentration += S->tm.concentration;
-  P->adapt += S->tm.adapt;
-  P->total += secs;
-}
-
-/* Rows of earlier segments that ended at or before step `upto` (a restart); none when fresh. */
-static int prof_open(run_prof *P, const char *path, long upto, int fresh)
-{
-  int st = PF_OK;
-  char line[1024];
-  size_t len = 0, cap = 1;
-  FILE *in = NULL;
-  PF_ALLOC(P->kept, cap);
-  P->kept[0] = '\0';
-  if (fresh || !(in = fopen(path, "r"))) goto done;
-  while (fgets(line, sizeof line, in)) {
-    long from, to;
-    if (line[0] == '#' || sscanf(line, "%ld %ld", &from, &to) != 2 || to > upto || !strchr(line, '\n')) continue;
-    size_t n = strlen(line);
-    if (len + n + 1 > cap) {
-      cap = 2 * (len + n + 1);
-      char *k = realloc(P->kept, cap);
-      PF_CHECK(k != NULL, PF_ERR_MEM, "out of memory reading %s", path);
-      P->kept = k;
-    }
-    memcpy(P->kept + len, line, n + 1);
-    len += n;
-  }
-done:
-  if (in) fclose(in);
-  return st;
-}
-
-static int prof_write(const run_prof *P, const char *path)
-{
-  int st = PF_OK;
-  char tmp[PATHLEN];
-  FILE *f = NULL;
-  long n = P->to - P->from;
-  PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
-  fputs(TM_HEADER, f);
-  fputs(P->kept, f);
-  if (n > 0)
-    fprintf(f, "%ld %ld %ld %.0f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", P->from, P->to, n,
-            P->ndof_sum / (double)n, P->ch, P->assemble, P->factor, P->solve, P->extension, P->concentration,
-            P->adapt, P->output, P->total);
-  PF_TRY(pf_atomic_commit(f, tmp, path));
-done:
-  return st;
-}
 
 /* ---- the run ---- */
-
-static int write_fields(io_h5 *w, const sim *S)
-{
-  const char *names[SIM_NP2 + 1];
-  fe_order orders[SIM_NP2 + 1];
-  const double *data[SIM_NP2 + 1];
-  for (int k = 0; k < SIM_NP2; k++) names[k] = sim_field_name(k), orders[k] = FE_P2, data[k] = S->f[k];
-  names[SIM_NP2] = "p";
-  orders[SIM_NP2] = FE_P1;
-  data[SIM_NP2] = S->p;
-  return io_h5_write_step(w, S->t, S->m, SIM_NP2 + 1, names, orders, data);
-}
 
 static int write_tables(const sim *S, const sim_obs *o, const char *out, FILE *ts, double secs)
 {
@@ -379,7 +274,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   FILE *ts = NULL, *f = NULL;
   char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN];
   const char *out = opt->out;
-  run_prof prof = {0};
+  timing_table prof = {0};
   *stopped = 0;
   if (opt->restart) PF_TRY(check_restart_scene(sc, opt->restart)); /* before anything is written */
   PF_TRY(make_dir(out));
@@ -398,8 +293,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   PF_TRY(ts_open(path, S->step, opt->restart == NULL, &ts));
   char tpath[PATHLEN];
   snprintf(tpath, sizeof tpath, "%s/timing.dat", out);
-  prof.from = prof.to = S->step;
-  PF_TRY(prof_open(&prof, tpath, S->step, opt->restart == NULL));
+  PF_TRY(timing_open(&prof, tpath, S->step, opt->restart == NULL));
   snprintf(path, sizeof path, "%s/fields.h5", out);
   snprintf(xpath, sizeof xpath, "%s/fields.xdmf", out);
   if (opt->restart) PF_TRY(io_h5_open_append(path, xpath, S->t + 0.5 * sc->numerics.dt, &fw));
@@ -414,7 +308,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   if (!opt->restart) {
     PF_TRY(sim_observe(S, &o));
     PF_TRY(write_tables(S, &o, out, ts, 0));
-    PF_TRY(write_fields(fw, S));
+    PF_TRY(fields_append(S->F, S->t, fw));
   }
   while (S->step < n_end) {
     if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && steps_here >= opt->max_steps)) {
@@ -422,27 +316,27 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
       break;
     }
     double t0 = pf_time();
-    PF_TRY(sim_step(S));
+    PF_TRY(step_advance(S));
     steps_here++;
     double t1 = pf_time(), secs = t1 - t0;
     int table = S->step % n_table == 0 || S->step == n_end;
     if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
     if (table) PF_TRY(write_tables(S, &o, out, ts, secs));
-    if (S->step % n_field == 0 || S->step == n_end) PF_TRY(write_fields(fw, S));
+    if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
     if (S->step % n_ckpt == 0) PF_TRY(run_checkpoint_write(S, out));
     double t2 = pf_time();
-    prof_add(&prof, S, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->m, FE_P2) + S->m->nv, t2 - t0);
-    prof.output += t2 - t1;
-    if (S->step % n_ckpt == 0) PF_TRY(prof_write(&prof, tpath));
+    timing_add(&prof, S->step, &S->tm, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->F->m, FE_P2) + S->F->m->nv, t2 - t1,
+               t2 - t0);
+    if (S->step % n_ckpt == 0) PF_TRY(timing_write(&prof, tpath));
     if (opt->progress) {
       double per = (pf_time() - wall0) / (double)steps_here;
       opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
     }
   }
   PF_TRY(run_checkpoint_write(S, out));
-  PF_TRY(prof_write(&prof, tpath));
+  PF_TRY(timing_write(&prof, tpath));
 done:
-  free(prof.kept);
+  timing_close(&prof);
   if (f) fclose(f);
   if (ts) fclose(ts);
   if (fw) {

@@ -178,7 +178,8 @@ static void boundary_traction(const mesh *m, const stokes_bc *bc, int lab, doubl
     int va = m->ev[2 * e], vb = m->ev[2 * e + 1];
     const double *xa = m->x + 2 * va, *xb = m->x + 2 * vb;
     double len = hypot(xb[0] - xa[0], xb[1] - xa[1]);
-    int dof[3] = {va, vb, nv + e};
+    int dof[3];
+    fe_edge_dofs(m, e, dof);
     for (int q = 0; q < 4; q++) {
       double t = s[q], x[2] = {xa[0] + t * (xb[0] - xa[0]), xa[1] + t * (xb[1] - xa[1])};
       double N[3] = {(1 - t) * (1 - 2 * t), t * (2 * t - 1), 4 * t * (1 - t)};
@@ -209,7 +210,8 @@ static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char
   if (!fix_r) return;
   for (int e = 0; e < m->ne; e++) {
     if (m->elabel[e] != lab) continue;
-    int dof[3] = {m->ev[2 * e], m->ev[2 * e + 1], nv + e};
+    int dof[3];
+    fe_edge_dofs(m, e, dof);
     for (int k = 0; k < 3; k++) {
       double x[2], u[2] = {0, 0};
       fe_dof_coord(m, FE_P2, dof[k], x);

@@ -13,6 +13,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 typedef struct { double z, u, umax, V; int ok; } res;
@@ -35,7 +36,7 @@ static void run(scene_coupling cpl, double dt, double t_end, res *r)
   r->umax = 0;
   r->ok = 1;
   for (long k = 0; k < n; k++) {
-    int st = sim_step(S);
+    int st = step_advance(S);
     if (st != PF_OK) { r->ok = 0; break; }
     sim_obs o;
     sim_observe(S, &o);

@@ -31,6 +31,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 typedef struct { double h, beta; int ndof; double vmin, vend, upeak, uend, len, lrate_peak, lrate_end; } row;
@@ -38,8 +39,8 @@ typedef struct { double h, beta; int ndof; double vmin, vend, upeak, uend, len, 
 static double umax(const sim *S)
 {
   double u = 0;
-  int n2 = fe_ndof(S->m, FE_P2);
-  for (int i = 0; i < n2; i++) u = fmax(u, hypot(S->f[SIM_UZ][i], S->f[SIM_UR][i]));
+  int n2 = fe_ndof(S->F->m, FE_P2);
+  for (int i = 0; i < n2; i++) u = fmax(u, hypot(S->F->f[FIELD_UZ][i], S->F->f[FIELD_UR][i]));
   return u;
 }
 
@@ -69,7 +70,7 @@ static void run(double h_int, double beta, double t_end, row *r)
   sim_observe(S, &o0);
   len[0] = o0.z_right - o0.z_left;
   for (long k = 0; k < n; k++) {
-    vc_die_on(sim_step(S), "sim_step");
+    vc_die_on(step_advance(S), "step_advance");
     sim_obs o;
     sim_observe(S, &o);
     r->vmin = fmin(r->vmin, o.V_rel);

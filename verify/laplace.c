@@ -15,6 +15,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 typedef struct { double eps, h, dp, err, umax; int ndof; } row;
@@ -37,8 +38,8 @@ static void solve(double eps, double h_int, double Pe, row *r)
   sc.numerics.t_end = sc.numerics.dt;
   sim *S = NULL;
   vc_die_on(sim_create(&sc, &S), "sim_create");
-  vc_die_on(sim_step(S), "sim_step");
-  const mesh *m = S->m;
+  vc_die_on(step_advance(S), "step_advance");
+  const mesh *m = S->F->m;
   int ic = -1, io = -1;
   for (int v = 0; v < m->nv; v++) {
     const double *x = m->x + 2 * v;
@@ -48,10 +49,10 @@ static void solve(double eps, double h_int, double Pe, row *r)
   if (ic < 0 || io < 0) { fprintf(stderr, "laplace: no vertex at the centre or the corner\n"); exit(2); }
   int n2 = fe_ndof(m, FE_P2);
   double umax = 0;
-  for (int i = 0; i < n2; i++) umax = fmax(umax, hypot(S->f[SIM_UZ][i], S->f[SIM_UR][i]));
+  for (int i = 0; i < n2; i++) umax = fmax(umax, hypot(S->F->f[FIELD_UZ][i], S->F->f[FIELD_UR][i]));
   r->eps = eps;
   r->h = h_int;
-  r->dp = S->p[ic] - S->p[io];
+  r->dp = S->F->p[ic] - S->F->p[io];
   r->err = fabs(r->dp / (2 * Pe / 0.5) - 1);
   r->umax = umax;
   r->ndof = 2 * n2 + m->nv;

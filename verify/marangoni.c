@@ -42,7 +42,9 @@
 #include "fe.h"
 #include "pf_util.h"
 #include "scene.h"
+#include "params.h"
 #include "sim.h"
+#include "surface_force.h"
 #include "vcommon.h"
 
 #define LMAX 20
@@ -56,7 +58,7 @@ typedef struct {
 
 static double sigma_on_surface(const exact *ex, double ct)
 {
-  return sim_sigma(ex->c0 + ex->b * gsl_sf_legendre_Pl(ex->mode, ct));
+  return sforce_sigma(ex->c0 + ex->b * gsl_sf_legendre_Pl(ex->mode, ct));
 }
 
 /* P_l(x) and P_l'(x), l = 0..LMAX, by the three-term recurrences (no division by 1 - x^2). */
@@ -304,7 +306,7 @@ static void errors(const mesh *m, const double *uz, const double *ur, const exac
   *e_out = sqrt(s[2] / s[3]);
 }
 
-/* One Stokes solve of the diffuse problem (step 2 of sim_step) with the exact velocity on the box. */
+/* One Stokes solve of the diffuse problem (step 2 of step_split) with the exact velocity on the box. */
 static void solve(const exact *ex, const exact *ref, double eps, double h_int, row *r)
 {
   double t0 = pf_time();
@@ -330,22 +332,22 @@ static void solve(const exact *ex, const exact *ref, double eps, double h_int, r
   sim *S = NULL;
   vc_die_on(sim_create(&sc, &S), "sim_create");
   stokes_params P;
-  sim_stokes_params(&sc, &P);
+  params_stokes(&sc, &P);
   stokes_bc vel = {STOKES_BC_VELOCITY, 0, exact_velocity, (void *)ex};
   P.bc[MESH_WALL] = P.bc[MESH_LEFT] = P.bc[MESH_RIGHT] = vel;
-  sim_force_ctx fc = {.m = S->m, .phi = S->f[SIM_PHI], .mu = S->f[SIM_MU], .c = S->f[SIM_C], .Pe = sc.model.Pe,
-                      .grad_cut = sc.model.grad_cut, .surface = sc.model.surface, .capillary = 1, .t = -1};
-  P.force = sim_surface_force;
+  sforce_ctx fc = sforce_context(S->F->m, S->F->f[FIELD_PHI], S->F->f[FIELD_MU], S->F->f[FIELD_C], sc.model.Pe,
+                                 sc.model.grad_cut, sc.model.surface == SCENE_SURFACE_ACTIVE, 1);
+  P.force = sforce_eval;
   P.force_ctx = &fc;
   if (ex->ks == 0) P.grad_cut = INFINITY; /* no surface viscosity; the force keeps its own cut-off */
-  vc_die_on(stokes_assemble(S->st, &P, S->f[SIM_PHI]), "stokes_assemble");
-  vc_die_on(stokes_solve(S->st, S->f[SIM_UZ], S->f[SIM_UR], S->p), "stokes_solve");
+  vc_die_on(stokes_assemble(S->st, &P, S->F->f[FIELD_PHI]), "stokes_assemble");
+  vc_die_on(stokes_solve(S->st, S->F->f[FIELD_UZ], S->F->f[FIELD_UR], S->F->p), "stokes_solve");
   sim_obs o;
   sim_observe(S, &o);
-  int n2 = fe_ndof(S->m, FE_P2);
+  int n2 = fe_ndof(S->F->m, FE_P2);
   r->umax = 0;
-  for (int i = 0; i < n2; i++) r->umax = fmax(r->umax, hypot(S->f[SIM_UZ][i], S->f[SIM_UR][i]));
-  errors(S->m, S->f[SIM_UZ], S->f[SIM_UR], ex, ref, 3 * eps, &r->err_out, &r->err_all);
+  for (int i = 0; i < n2; i++) r->umax = fmax(r->umax, hypot(S->F->f[FIELD_UZ][i], S->F->f[FIELD_UR][i]));
+  errors(S->F->m, S->F->f[FIELD_UZ], S->F->f[FIELD_UR], ex, ref, 3 * eps, &r->err_out, &r->err_all);
   r->eps = eps;
   r->h = h_int;
   r->ucell = o.u_cell;

@@ -21,6 +21,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 static void coarse(scene *sc)
@@ -55,7 +56,7 @@ static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_
   for (int k = 1; k <= nsteps; k++) {
     int nr = S->nremesh;
     double eprev = e;
-    vc_die_on(sim_step(S), name);
+    vc_die_on(step_advance(S), name);
     e = mrel(S);
     if (S->nremesh == nr) res = fmax(res, fabs(e - factor * eprev));
     if (m0_scale == 1.0) emax = fmax(emax, fabs(e));

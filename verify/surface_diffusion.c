@@ -21,6 +21,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 static double run(int l, double eps, double floor_d, int *ndof)
@@ -43,20 +44,20 @@ static double run(int l, double eps, double floor_d, int *ndof)
   int nsteps = 25;
   sim *S = NULL;
   vc_die_on(sim_create(&sc, &S), "sim_create");
-  for (int k = 0; k < nsteps; k++) vc_die_on(sim_step(S), "sim_step");
+  for (int k = 0; k < nsteps; k++) vc_die_on(step_advance(S), "step_advance");
   double lambda = l * (l + 1) / (0.6 * 0.6), g = pow(1 + lambda * sc.numerics.dt, -nsteps);
   contour *c = NULL;
   locator *L = NULL;
-  vc_die_on(contour_create(S->m, S->f[SIM_PHI], 0.5, &c), "contour");
-  vc_die_on(locate_create(S->m, &L), "locate");
+  vc_die_on(contour_create(S->F->m, S->F->f[FIELD_PHI], 0.5, &c), "contour");
+  vc_die_on(locate_create(S->F->m, &L), "locate");
   double err = 0;
   for (int i = 0; i < c->n; i++) {
     double x[2] = {0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]), 0.5 * (c->seg[4 * i + 1] + c->seg[4 * i + 3])}, v;
-    locate_eval(L, FE_P2, S->f[SIM_C], x, &v);
+    locate_eval(L, FE_P2, S->F->f[FIELD_C], x, &v);
     double ct = x[0] / hypot(x[0], x[1]);
     err = fmax(err, fabs(v - (1 + 0.1 * gsl_sf_legendre_Pl(l, ct) * g)) / 0.1);
   }
-  *ndof = fe_ndof(S->m, FE_P2);
+  *ndof = fe_ndof(S->F->m, FE_P2);
   contour_destroy(&c);
   locate_destroy(&L);
   sim_destroy(&S);

@@ -15,7 +15,7 @@
  * The scheme (implicit Euler for c, flow from c^{n-1}) has the per-step factor
  * (1 + dt m) / (1 + dt k), k = L/a^2, m = Pe L w_l / a: the comparison uses
  * lambda_dt = ln((1 + dt m) / (1 + dt k)) / dt (within 2% of lambda for dt k = 0.04).
- * Runs: sim_step with the box z in [-2, 2], rho in [0, 2] (closed: no-slip on all sides; open ends
+ * Runs: step_advance with the box z in [-2, 2], rho in [0, 2] (closed: no-slip on all sides; open ends
  * let the held drop pump fluid through the box; the mode-1 far field is a dipole ~ r^-3), extension
  * on (the paper's model), alpha = 0, dt = 0.005.  Measured: c_1(t) = int (c - 1) cos theta dA /
  * int cos^2 theta dA on the phi = 1/2 contour (2-point Gauss per segment), its log-linear
@@ -55,6 +55,7 @@
 #include "pf_util.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "vcommon.h"
 
 /* Surface values (Q, W) of mode l for the force amplitude S = Pe s_l (docs/marangoni_exact.md). */
@@ -109,7 +110,7 @@ static void check_theory(double a, double nu)
 static int surface_modes(const sim *S, const locator *Lc, const contour *ct, double z0, double *c1, double *wu,
                          double *wv)
 {
-  static const int fld[5] = {SIM_C, SIM_UZ, SIM_UR, SIM_VZ, SIM_VR};
+  static const int fld[5] = {FIELD_C, FIELD_UZ, FIELD_UR, FIELD_VZ, FIELD_VR};
   double s[5] = {0, 0, 0, 0, 0}, gs[2] = {0.5 - 0.5 / sqrt(3.0), 0.5 + 0.5 / sqrt(3.0)};
   for (int k = 0; k < ct->n; k++) {
     const double *g = ct->seg + 4 * k;
@@ -117,7 +118,7 @@ static int surface_modes(const sim *S, const locator *Lc, const contour *ct, dou
     for (int j = 0; j < 2; j++) {
       double x[2] = {g[0] + gs[j] * (g[2] - g[0]), g[1] + gs[j] * (g[3] - g[1])}, v[5];
       for (int q = 0; q < 5; q++)
-        if (locate_eval(Lc, FE_P2, S->f[fld[q]], x, &v[q])) return -1;
+        if (locate_eval(Lc, FE_P2, S->F->f[fld[q]], x, &v[q])) return -1;
       double r = hypot(x[0] - z0, x[1]), cth = (x[0] - z0) / r, sth = x[1] / r, dA = 0.5 * len * x[1];
       s[0] += dA * (v[0] - S->sc.init.c0) * cth, s[1] += dA * cth * cth;
       s[2] += dA * (-v[1] * sth + v[2] * cth) * (-sth), s[3] += dA * sth * sth;
@@ -167,8 +168,8 @@ static void sample(const sim *S, double *c1, double *wu, double *wv)
   sim_obs o;
   vc_die_on(sim_observe(S, &o), "sim_observe");
   double z0 = S->sc.model.interface == SCENE_INTERFACE_FROZEN ? 0 : 0.5 * (o.z_left + o.z_right);
-  vc_die_on(locate_create(S->m, &Lc), "locate_create");
-  vc_die_on(contour_create(S->m, S->f[SIM_PHI], 0.5, &ct), "contour_create");
+  vc_die_on(locate_create(S->F->m, &Lc), "locate_create");
+  vc_die_on(contour_create(S->F->m, S->F->f[FIELD_PHI], 0.5, &ct), "contour_create");
   vc_die_on(surface_modes(S, Lc, ct, z0, c1, wu, wv), "surface_modes");
   contour_destroy(&ct);
   locate_destroy(&Lc);
@@ -214,7 +215,7 @@ static void simulate(double a, double nu, double b, run *R)
   sample(S, &c1[0], &wu, &wv);
   tt[0] = 0;
   for (int n = 1; n <= R->steps; n++) {
-    vc_die_on(sim_step(S), "sim_step");
+    vc_die_on(step_advance(S), "step_advance");
     sample(S, &c1[n], &wu, &wv);
     R->wt[n] = wu / c1[n - 1]; /* u^n and v^n are driven by c^{n-1} */
     R->vt[n] = wv / c1[n - 1];

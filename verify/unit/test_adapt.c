@@ -6,6 +6,7 @@
 #include "adapt.h"
 #include "contour.h"
 #include "fe.h"
+#include "fields.h"
 #include "locate.h"
 #include "pf_util.h"
 #include "unit.h"
@@ -187,8 +188,8 @@ START_TEST(test_transfer_exact)
 }
 END_TEST
 
-/* adapt_remesh transfers fields and reports volume and surface-mass changes that are small
- * when the interface is resolved. */
+/* fields_transfer moves every field to the rebuilt mesh and reports volume and surface-mass
+ * changes that are small when the interface is resolved; a P1 field linear in z stays exact. */
 START_TEST(test_remesh_report)
 {
   mesh_channel geo = {-3, 3, 1, 0};
@@ -197,28 +198,27 @@ START_TEST(test_remesh_report)
   adapt_params_default(&p);
   p.eps = c.eps;
   p.h_int = 0.25 * pow(2.0, -4.0);
-  mesh *macro = NULL, *m = NULL, *mn = NULL;
+  mesh *macro = NULL, *m = NULL;
+  fields *F = NULL;
   ck_assert_int_eq(adapt_macro(&geo, p.h_bulk, &macro), PF_OK);
   adapt_interface itf = {NULL, phi_cigar, &c};
   ck_assert_int_eq(adapt_build(macro, &itf, &p, &m), PF_OK);
+  ck_assert_int_eq(fields_create(m, &F), PF_OK);
   int n2 = fe_ndof(m, FE_P2);
-  double *f2[2] = {malloc(sizeof(double) * n2), malloc(sizeof(double) * n2)}, *f1[1] = {malloc(sizeof(double) * m->nv)};
-  fe_interpolate(m, FE_P2, phi_cigar, &c, f2[0]);
-  for (int i = 0; i < n2; i++) f2[1][i] = 1.0;
-  for (int i = 0; i < m->nv; i++) f1[0][i] = m->x[2 * i];
+  fe_interpolate(m, FE_P2, phi_cigar, &c, F->f[FIELD_PHI]);
+  for (int i = 0; i < n2; i++) F->f[FIELD_C][i] = 1.0;
+  for (int i = 0; i < m->nv; i++) F->p[i] = m->x[2 * i];
   p.h_int *= sqrt(0.5); /* a different (finer) target forces a different mesh */
-  adapt_report rep;
-  ck_assert_int_eq(adapt_remesh(macro, m, &p, 1e-4, 2, f2, 1, f1, 1, &mn, &rep), PF_OK);
-  ck_assert_int_eq(mesh_check(mn), PF_OK);
+  fields_report rep;
+  ck_assert_int_eq(fields_transfer(F, macro, &p, 1e-4, &rep), PF_OK);
+  ck_assert_int_eq(mesh_check(F->m), PF_OK);
   ck_assert_int_gt(rep.nt_new, rep.nt_old);
+  ck_assert_int_eq(rep.nt_new, F->m->nt);
   ck_assert_double_lt(fabs(rep.V_new / rep.V_old - 1), 1e-4);
   ck_assert_double_lt(fabs(rep.m_new / rep.m_old - 1), 1e-3);
-  for (int i = 0; i < mn->nv; i++) ck_assert_double_eq_tol(f1[0][i], mn->x[2 * i], 1e-12);
-  free(f2[0]);
-  free(f2[1]);
-  free(f1[0]);
-  mesh_destroy(&m);
-  mesh_destroy(&mn);
+  for (int i = 0; i < F->m->nv; i++) ck_assert_double_eq_tol(F->p[i], F->m->x[2 * i], 1e-12);
+  for (int i = 0; i < fe_ndof(F->m, FE_P2); i++) ck_assert_double_eq_tol(F->f[FIELD_C][i], 1.0, 1e-12);
+  fields_destroy(&F);
   mesh_destroy(&macro);
 }
 END_TEST

@@ -6,9 +6,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <stdio.h>
+#include <unistd.h>
+
+#include "adapt.h"
 #include "asm.h"
+#include "cahn_hilliard.h"
+#include "concentration.h"
+#include "contour.h"
+#include "coupled.h"
+#include "extension.h"
+#include "fields.h"
+#include "io_h5.h"
 #include "lin.h"
+#include "locate.h"
+#include "sim.h"
 #include "stokes.h"
+#include "timing.h"
 #include "unit.h"
 
 static char sentinel;
@@ -141,6 +155,229 @@ static void rm_chol(void *p)
   lin_chol_destroy(&ch);
 }
 
+
+/* ---- the solver objects of the time step, on a small channel with a circular interface ---- */
+
+typedef struct {
+  mesh *m, *m2;   /* the channel, and a finer one (a remesh target) */
+  double *phi;    /* tanh profile of a circle of radius 0.5 on m */
+  locator *L;     /* on m */
+  char dir[64];   /* temporary directory for files */
+} octx;
+
+static void octx_init(octx *o)
+{
+  o->m = unit_channel(-1, 1, 1, 0, 24, 12);
+  o->m2 = unit_channel(-1, 1, 1, 0, 30, 15);
+  int n2 = fe_ndof(o->m, FE_P2);
+  o->phi = malloc(sizeof(double) * (size_t)n2);
+  ck_assert_ptr_nonnull(o->phi);
+  for (int i = 0; i < n2; i++) {
+    double x[2];
+    fe_dof_coord(o->m, FE_P2, i, x);
+    o->phi[i] = 0.5 * (1 + tanh((0.5 - hypot(x[0], x[1])) / (sqrt(2.0) * 0.1)));
+  }
+  ck_assert_int_eq(locate_create(o->m, &o->L), PF_OK);
+  snprintf(o->dir, sizeof o->dir, "/tmp/pfcell_alloc_XXXXXX");
+  ck_assert_ptr_nonnull(mkdtemp(o->dir));
+}
+
+static void octx_free(octx *o)
+{
+  char path[128];
+  const char *files[] = {"t.h5", "t.xdmf", "timing.dat"};
+  for (int k = 0; k < 3; k++) snprintf(path, sizeof path, "%s/%s", o->dir, files[k]), remove(path);
+  rmdir(o->dir);
+  locate_destroy(&o->L);
+  free(o->phi);
+  mesh_destroy(&o->m);
+  mesh_destroy(&o->m2);
+}
+
+#define MAKER(name, type, call, destroy_call)          \
+  static int mk_##name(const void *ctx, void **out)    \
+  {                                                    \
+    const octx *o = ctx;                               \
+    type *x = SENTINEL;                                \
+    int st = call;                                     \
+    (void)o;                                           \
+    *out = x;                                          \
+    return st;                                         \
+  }                                                    \
+  static void rm_##name(void *p)                       \
+  {                                                    \
+    type *x = p;                                       \
+    destroy_call;                                      \
+  }
+
+MAKER(ch, ch, ch_create(o->m, LIN_ORDER_DEFAULT, &x), ch_destroy(&x))
+MAKER(conc, conc, conc_create(o->m, LIN_ORDER_DEFAULT, &x), conc_destroy(&x))
+MAKER(ext, ext, ext_create(o->m, &x), ext_destroy(&x))
+MAKER(coupled, coupled, coupled_create(o->m, LIN_ORDER_DEFAULT, &x), coupled_destroy(&x))
+MAKER(locate, locator, locate_create(o->m, &x), locate_destroy(&x))
+MAKER(locate_map, locate_map, locate_map_create(o->L, o->m2, &x), locate_map_destroy(&x))
+
+static const fe_order ORDER3[3] = {FE_P2, FE_P2, FE_P1};
+MAKER(asm_lu, asm_lu, asm_lu_create(o->m, 3, ORDER3, LIN_ORDER_DEFAULT, 0, &x), asm_lu_destroy(&x))
+
+/* more segments than contour_create's first buffer (64), so the growth path runs */
+static int mk_contour(const void *ctx, void **out)
+{
+  const octx *o = ctx;
+  contour *c = SENTINEL;
+  int st = contour_create(o->m, o->phi, 0.5, &c);
+  *out = c;
+  return st;
+}
+static void rm_contour(void *p)
+{
+  contour *c = p;
+  ck_assert_int_gt(c->n, 64);
+  contour_destroy(&c);
+}
+
+/* fields_create owns its mesh on success: each try builds a copy first */
+static int mk_fields(const void *ctx, void **out)
+{
+  const octx *o = ctx;
+  mesh *m = NULL;
+  fields *F = SENTINEL;
+  int st = mesh_create(o->m->nv, o->m->x, o->m->nt, o->m->tv, &o->m->geo, &m);
+  if (st == PF_OK) st = fields_create(m, &F);
+  if (st != PF_OK) {
+    mesh_destroy(&m);
+    F = NULL;
+  }
+  *out = F;
+  return st;
+}
+static void rm_fields(void *p)
+{
+  fields *F = p;
+  ck_assert_int_eq(F->m->nv, 25 * 13);
+  fields_destroy(&F);
+}
+
+static int mk_io_h5(const void *ctx, void **out)
+{
+  const octx *o = ctx;
+  char h5[128], xd[128];
+  snprintf(h5, sizeof h5, "%s/t.h5", o->dir);
+  snprintf(xd, sizeof xd, "%s/t.xdmf", o->dir);
+  io_h5 *w = SENTINEL;
+  int st = io_h5_create(h5, xd, &w);
+  *out = w;
+  return st;
+}
+static void rm_io_h5(void *p)
+{
+  io_h5 *w = p;
+  ck_assert_int_eq(io_h5_close(&w), PF_OK);
+}
+
+/* every triangle marked: the bisection's output buffer is sized by its proven bound */
+static int mk_bisect(const void *ctx, void **out)
+{
+  const octx *o = ctx;
+  char *mark = malloc((size_t)o->m->nt);
+  mesh *b = SENTINEL;
+  memset(mark, 1, (size_t)o->m->nt);
+  int st = adapt_bisect(o->m, mark, &b);
+  free(mark);
+  *out = b;
+  return st;
+}
+static void rm_bisect(void *p)
+{
+  mesh *b = p;
+  ck_assert_int_eq(mesh_check(b), PF_OK);
+  mesh_destroy(&b);
+}
+
+/* timing_open keeping 200 earlier rows (its buffer starts at one byte and grows) */
+static int mk_timing(const void *ctx, void **out)
+{
+  const octx *o = ctx;
+  char path[128];
+  snprintf(path, sizeof path, "%s/timing.dat", o->dir);
+  timing_table *T = calloc(1, sizeof *T);
+  int st = timing_open(T, path, 1000, 0);
+  if (st != PF_OK) {
+    ck_assert_ptr_null(T->kept);
+    free(T);
+    T = NULL;
+  }
+  *out = T;
+  return st;
+}
+static void rm_timing(void *p)
+{
+  timing_table *T = p;
+  int rows = 0;
+  for (const char *s = T->kept; *s; s++) rows += *s == '\n';
+  ck_assert_int_eq(rows, 200);
+  timing_close(T);
+  free(T);
+}
+
+static void write_timing_rows(const octx *o)
+{
+  char path[128];
+  snprintf(path, sizeof path, "%s/timing.dat", o->dir);
+  FILE *f = fopen(path, "w");
+  ck_assert_ptr_nonnull(f);
+  fprintf(f, "# header\n");
+  for (int k = 0; k < 200; k++) fprintf(f, "%d %d 5 100 1 1 1 1 1 1 1 1 1\n", 5 * k, 5 * k + 5);
+  fclose(f);
+}
+
+/* A coarse scene: the default cell, eps 0.08, in a channel of length 4. */
+static int mk_sim(const void *ctx, void **out)
+{
+  (void)ctx;
+  scene sc;
+  sim *S = SENTINEL;
+  int st = scene_defaults(&sc);
+  ck_assert_int_eq(st, PF_OK);
+  sc.model.eps = 0.08;
+  sc.numerics.h_int = 0.04;
+  sc.domain.length = 4;
+  st = sim_create(&sc, &S);
+  *out = S;
+  return st;
+}
+static void rm_sim(void *p)
+{
+  sim *S = p;
+  ck_assert_ptr_nonnull(S->F);
+  ck_assert_ptr_nonnull(S->st);
+  sim_destroy(&S);
+}
+
+START_TEST(test_alloc_step_objects)
+{
+  octx o;
+  octx_init(&o);
+  fail_each(mk_ch, rm_ch, &o, "ch_create");
+  fail_each(mk_conc, rm_conc, &o, "conc_create");
+  fail_each(mk_ext, rm_ext, &o, "ext_create");
+  fail_each(mk_coupled, rm_coupled, &o, "coupled_create");
+  fail_each(mk_asm_lu, rm_asm_lu, &o, "asm_lu_create");
+  fail_each(mk_locate, rm_locate, &o, "locate_create");
+  fail_each(mk_locate_map, rm_locate_map, &o, "locate_map_create");
+  fail_each(mk_contour, rm_contour, &o, "contour_create");
+  fail_each(mk_fields, rm_fields, &o, "fields_create");
+  fail_each(mk_bisect, rm_bisect, &o, "adapt_bisect");
+  fail_each(mk_io_h5, rm_io_h5, &o, "io_h5_create");
+  write_timing_rows(&o);
+  ck_assert_int_gt(fail_each(mk_timing, rm_timing, &o, "timing_open"), 8); /* the buffer grew several times */
+  octx_free(&o);
+}
+END_TEST
+
+START_TEST(test_alloc_sim) { fail_each(mk_sim, rm_sim, NULL, "sim_create"); }
+END_TEST
+
 START_TEST(test_alloc_mesh)
 {
   fail_each(mk_channel, rm_mesh, NULL, "mesh_create_channel");
@@ -265,6 +502,19 @@ START_TEST(test_destroy_null)
   lin_lu_destroy(NULL), lin_lu_destroy(&lu);
   lin_chol_destroy(NULL), lin_chol_destroy(&ch);
   stokes_destroy(NULL), stokes_destroy(&S);
+  fields *F = NULL;
+  sim *Sim = NULL;
+  struct ch *chs = NULL;
+  conc *cc = NULL;
+  ext *ex = NULL;
+  coupled *cp = NULL;
+  fields_destroy(NULL), fields_destroy(&F);
+  sim_destroy(NULL), sim_destroy(&Sim);
+  ch_destroy(NULL), ch_destroy(&chs);
+  conc_destroy(NULL), conc_destroy(&cc);
+  ext_destroy(NULL), ext_destroy(&ex);
+  coupled_destroy(NULL), coupled_destroy(&cp);
+  ck_assert(!F && !Sim && !chs && !cc && !ex && !cp);
 
   static const fe_order order[2] = {FE_P2, FE_P1};
   m = unit_channel(0, 1, 0.5, 0, 1, 1);
@@ -297,6 +547,8 @@ Suite *suite_alloc(void)
   tcase_add_test(tc, test_alloc_mesh_check);
   tcase_add_test(tc, test_alloc_stokes_assemble);
   tcase_add_test(tc, test_alloc_lu_factor_retry);
+  tcase_add_test(tc, test_alloc_step_objects);
+  tcase_add_test(tc, test_alloc_sim);
   tcase_add_test(td, test_destroy_null);
   suite_add_tcase(s, tc);
   suite_add_tcase(s, td);

@@ -31,10 +31,10 @@ static double shared_diff(const sim *A, const sim *B, int *nshared)
 {
   double d = 0;
   *nshared = 0;
-  for (int i = 0; i < A->m->nv; i++)
-    for (int j = 0; j < B->m->nv; j++)
-      if (A->m->x[2 * i] == B->m->x[2 * j] && A->m->x[2 * i + 1] == B->m->x[2 * j + 1]) {
-        d = fmax(d, fabs(A->f[SIM_C][i] - B->f[SIM_C][j]));
+  for (int i = 0; i < A->F->m->nv; i++)
+    for (int j = 0; j < B->F->m->nv; j++)
+      if (A->F->m->x[2 * i] == B->F->m->x[2 * j] && A->F->m->x[2 * i + 1] == B->F->m->x[2 * j + 1]) {
+        d = fmax(d, fabs(A->F->f[FIELD_C][i] - B->F->f[FIELD_C][j]));
         (*nshared)++;
         break;
       }
@@ -47,9 +47,9 @@ START_TEST(test_lattice_noise_mesh_independent)
   int n = 0;
   ck_assert_double_eq_tol(shared_diff(A, B, &n), 0, 1e-14);
   ck_assert_int_gt(n, 100);
-  int n2 = fe_ndof(B->m, FE_P2);
+  int n2 = fe_ndof(B->F->m, FE_P2);
   double lo = INFINITY, hi = -INFINITY;
-  for (int i = 0; i < n2; i++) lo = fmin(lo, B->f[SIM_C][i]), hi = fmax(hi, B->f[SIM_C][i]);
+  for (int i = 0; i < n2; i++) lo = fmin(lo, B->F->f[FIELD_C][i]), hi = fmax(hi, B->F->f[FIELD_C][i]);
   ck_assert(lo >= 0.95 && hi < 1.05 && hi - lo > 0.05); /* width 0.1 about c0 = 1 */
   ck_assert(shared_diff(A, C, &n) > 1e-3);           /* another seed, another field */
   sim_destroy(&A);

@@ -1,0 +1,178 @@
+#include "step.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "contour.h"
+#include "fe.h"
+#include "params.h"
+#include "pf_util.h"
+#include "surface_force.h"
+
+/* Run call and add its wall-clock seconds to S->tm.slot. */
+#define TIMED(slot, call)                 \
+  do {                                    \
+    double t0_ = pf_time();               \
+    PF_TRY(call);                         \
+    S->tm.slot += pf_time() - t0_;        \
+  } while (0)
+
+static int stokes_on(const sim *S) { return S->sc.model.flow == SCENE_FLOW_STOKES; }
+
+/* A copy of phi^{n-1}: the geometry of steps 2 and 4. */
+static int phi_previous(const sim *S, double **out)
+{
+  int st = PF_OK, n2 = fe_ndof(S->F->m, FE_P2);
+  PF_ALLOC(*out, n2);
+  memcpy(*out, S->F->f[FIELD_PHI], sizeof(double) * (size_t)n2);
+done:
+  return st;
+}
+
+/* The surface force of step 2 on phi^{n-1}, c^{n-1} and mu^n. */
+static sforce_ctx surface_force(const sim *S, const double *phi_old, int capillary)
+{
+  const scene *sc = &S->sc;
+  return sforce_context(S->F->m, phi_old, S->F->f[FIELD_MU], S->F->f[FIELD_C], sc->model.Pe, sc->model.grad_cut,
+                        sc->model.surface == SCENE_SURFACE_ACTIVE, capillary);
+}
+
+/* 1. (phi^n, mu^n) from phi^{n-1}, advected by v^{n-1} (frozen interface: unchanged). */
+static int cahn_hilliard(sim *S, const double *phi_old)
+{
+  if (S->sc.model.interface != SCENE_INTERFACE_CH) return PF_OK;
+  fields *F = S->F;
+  ch_params P;
+  params_ch(&S->sc, S->V0, &P);
+  P.V = contour_volume(F->m, phi_old, 0.5);
+  int adv = stokes_on(S);
+  return ch_step(S->chs, &P, phi_old, adv ? F->f[FIELD_VZ] : NULL, adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_PHI],
+                 F->f[FIELD_MU]);
+}
+
+/* 2. (u^n, p^n) on phi^{n-1} with the surface force of c^{n-1}, mu^n. */
+static int stokes_flow(sim *S, const double *phi_old)
+{
+  int st = PF_OK;
+  if (!stokes_on(S)) return PF_OK;
+  fields *F = S->F;
+  stokes_params P;
+  params_stokes(&S->sc, &P);
+  sforce_ctx fc = surface_force(S, phi_old, 1);
+  if (S->sc.model.surface != SCENE_SURFACE_OFF) {
+    P.force = sforce_eval;
+    P.force_ctx = &fc;
+  }
+  PF_TRY(stokes_assemble(S->st, &P, phi_old));
+  PF_TRY(stokes_solve(S->st, F->f[FIELD_UZ], F->f[FIELD_UR], F->p));
+  const stokes_timing *tm = stokes_timings(S->st);
+  S->tm.stokes_assemble = tm->assemble;
+  S->tm.stokes_factor = tm->symbolic + tm->numeric;
+  S->tm.stokes_solve = tm->solve;
+done:
+  return st;
+}
+
+/* 1 + 2 as one system: (phi^n, mu^n, u^n, p^n). */
+static int coupled_flow(sim *S, const double *phi_old)
+{
+  const scene *sc = &S->sc;
+  ch_params CP;
+  params_ch(sc, S->V0, &CP);
+  CP.V = contour_volume(S->F->m, phi_old, 0.5);
+  stokes_params SP;
+  params_stokes(sc, &SP);
+  sforce_ctx fc = surface_force(S, phi_old, 0); /* Marangoni only: the capillary force is implicit */
+  int active = sc->model.surface == SCENE_SURFACE_ACTIVE;
+  if (active) {
+    SP.force = sforce_eval;
+    SP.force_ctx = &fc;
+  }
+  double Pe = sc->model.surface == SCENE_SURFACE_OFF ? 0.0 : sc->model.Pe;
+  return coupled_step(S->cp, &CP, &SP, Pe, active, phi_old, S->F);
+}
+
+/* 3. v^n from phi^n and u^n (extension off: v^n = u^n). */
+static int extend(sim *S)
+{
+  fields *F = S->F;
+  if (!S->ex) {
+    size_t bytes = sizeof(double) * (size_t)fe_ndof(F->m, FE_P2);
+    memcpy(F->f[FIELD_VZ], F->f[FIELD_UZ], bytes);
+    memcpy(F->f[FIELD_VR], F->f[FIELD_UR], bytes);
+    return PF_OK;
+  }
+  ext_params P;
+  params_ext(&S->sc, &P);
+  return ext_solve(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
+}
+
+/* 4. c^n on phi^{n-1}, phi^n, advected by v^n (surface active only). */
+static int concentration(sim *S, const double *phi_old)
+{
+  if (!S->cc) return PF_OK;
+  fields *F = S->F;
+  conc_params P;
+  params_conc(&S->sc, S->m0, &P);
+  P.m_prev = fe_surface_mass(F->m, phi_old, F->f[FIELD_C], S->sc.model.grad_cut);
+  int adv = stokes_on(S);
+  return conc_step(S->cc, &P, phi_old, F->f[FIELD_PHI], F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
+                   adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_C]);
+}
+
+int step_split(sim *S)
+{
+  int st = PF_OK;
+  double *phi_old = NULL;
+  TIMED(ch, phi_previous(S, &phi_old));
+  TIMED(ch, cahn_hilliard(S, phi_old));
+  PF_TRY(stokes_flow(S, phi_old));
+  TIMED(extension, extend(S));
+  TIMED(concentration, concentration(S, phi_old));
+done:
+  free(phi_old);
+  return st;
+}
+
+int step_monolithic(sim *S)
+{
+  int st = PF_OK;
+  double *phi_old = NULL;
+  TIMED(ch, phi_previous(S, &phi_old));
+  TIMED(ch, coupled_flow(S, phi_old));
+  TIMED(extension, extend(S));
+  TIMED(concentration, concentration(S, phi_old));
+done:
+  free(phi_old);
+  return st;
+}
+
+int step_remesh(sim *S)
+{
+  int st = PF_OK;
+  if (S->sc.model.interface != SCENE_INTERFACE_CH || S->fixed_mesh) return PF_OK;
+  if (S->step - S->last_adapt < S->sc.numerics.adapt_interval && !adapt_needed(S->F->m, S->F->f[FIELD_PHI], &S->ap))
+    return PF_OK;
+  double t0 = pf_time();
+  PF_TRY(fields_transfer(S->F, S->macro, &S->ap, S->sc.model.grad_cut, &S->last_remesh));
+  S->last_adapt = S->step;
+  S->nremesh++;
+  PF_TRY(sim_solvers_rebuild(S));
+  S->tm.adapt = pf_time() - t0;
+done:
+  return st;
+}
+
+int step_advance(sim *S)
+{
+  int st = PF_OK;
+  double t0 = pf_time();
+  memset(&S->tm, 0, sizeof S->tm);
+  PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
+  S->step++;
+  S->t = S->sc.numerics.dt * (double)S->step;
+  PF_TRY(step_remesh(S));
+  S->tm.total = pf_time() - t0;
+done:
+  return st;
+}
