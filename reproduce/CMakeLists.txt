@@ -10,7 +10,8 @@ add_custom_target(reproduce-fig1
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig1'" ${CMAKE_CURRENT_SOURCE_DIR}/fig1.gp
   DEPENDS fig1 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2: two seeds of data/scenes/fig2.ini (tens of minutes; --resume continues from the checkpoints)
+# Fig. 2: two seeds of data/scenes/fig2.ini (about 2 hours per case on 2 cores; --resume continues
+# from the checkpoints)
 add_executable(fig2 fig2.c)
 target_link_libraries(fig2 PRIVATE pfcell_core)
 add_custom_target(reproduce-fig2

@@ -75,9 +75,9 @@ mkdir -p "$OUT/$RUNS"
 # for an observed order in time).
 # A scene needs h_int <= eps/2, so the eps 0.02 rungs start at h_int 0.01 (h_int 0.02 and 0.015
 # are the eps 0.04 and 0.03 rungs).  Two settings are not on the polar ladder because the strong
-# start is unstable with them (dt > h_int; docs/fig2_status.md, session 8): dt 0.02 at eps 0.02
+# start is unstable with them (dt > h_int; docs/decisions.md, 13): dt 0.02 at eps 0.02
 # (h_int 0.01), and eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7) at dt 0.01,
-# which blows up within 10 steps; eps 0.01 at a smaller dt costs more than a working session.
+# which blows up within 10 steps; eps 0.01 is stable at dt 0.0025 but costs about 16 s per step.
 if [ "$START" = polar ]; then
   LADDER=${LADDER:-"0.04 0.02 0.02
 0.03 0.015 0.01

@@ -14,7 +14,7 @@
  *   int [mu chi - eps grad phi . grad chi - W''(phi^{n-1}) phi chi / eps] rho
  *       = int [(W'(phi^{n-1}) - W''(phi^{n-1}) phi^{n-1}) / eps + f_mu] chi rho,
  * where dm = rho dA for the axisymmetric div(M grad mu) and dm = dA for the planar one (the
- * paper's choice, MODEL.md): the phi equation is then the pointwise equation
+ * paper's choice, docs/model.md): the phi equation is then the pointwise equation
  * phi_t + v . grad phi = M (d_zz + d_rr) mu tested in the plane, so the planar operator is
  * symmetric and conserves int phi dA.
  * Boundary conditions: no flux of mu and n . grad phi = 0 (natural) on every boundary, except on
@@ -28,7 +28,7 @@
  *  - CH_WALL_OVERDETERMINED: the paper's printed pair "phi = 0, n . grad phi = 0": the phi rows give
  *    way to phi = wall_value (no flux of mu is lost there) and the mu rows keep the natural
  *    n . grad phi = 0, which the cut tanh tail cannot satisfy; the mismatch becomes a layer of mu
- *    on the wall that pushes the interface away (docs/fig2_status.md).
+ *    on the wall that pushes the interface away (docs/decisions.md, 1).
  *  - CH_WALL_NATURAL: the natural conditions only (a 90 degree contact angle if the cell touches).
  */
 #ifndef PF_CAHN_HILLIARD_H

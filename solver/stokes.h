@@ -1,7 +1,7 @@
 /* stokes: axisymmetric Stokes flow with variable viscosity, Boussinesq-Scriven surface
  * viscosity on a diffuse interface and wall friction; Taylor-Hood P2/P1.
  *
- * Strong form (MODEL.md, paper eq. NS 1 phase-field), in the meridian plane (z, rho):
+ * Strong form (docs/model.md, paper eq. NS 1 phase-field), in the meridian plane (z, rho):
  *   -div(eta (grad u + grad u^T)) + grad p - div(|grad phi|* S_visc(u)) + chi k(z) u_z e_z = f,
  *   div u = 0,
  *   S_visc = (1 - nu) P (P : grad u) + nu P (grad u + grad u^T) P,   P = I - n n,  n = grad phi / |grad phi|,

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Marangoni mobility of the cell's side against the wall film (make verify-full; docs/fig2_status.md).
+# Marangoni mobility of the cell's side against the wall film (make verify-full; notes/2026-12-fig2-study.md, session 6).
 #   usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR [WORK_DIR]
 # (the pfcell runs go to WORK_DIR, default OUT_DIR/film_mobility_runs; runs already there are reused)
 # The Fig. 2 cigar (length 3.24) with its height set so that the wall film is d, c = 1 + A P_1(cos theta)
