@@ -4,7 +4,7 @@
  * weight rho, so that  int_Omega3D f dV = 2 pi int f rho dz drho  and the factor 2 pi cancels
  * in every weak form.  fe_elem_eval stores w[q] = (quadrature weight) * |det J| * rho_q; the
  * planar weight (without rho) is kept separately in wp[q] for the few planar operators
- * (MODEL.md: the planar div(M grad mu) option).  Quadrature points are interior to triangles,
+ * (docs/model.md: the planar div(M grad mu) option).  Quadrature points are interior to triangles,
  * so rho_q > 0 and the hoop terms u_rho / rho are evaluated without division by zero.
  *
  * Reference triangle (0,0), (1,0), (0,1); barycentrics l0 = 1 - x - y, l1 = x, l2 = y.

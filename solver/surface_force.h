@@ -1,4 +1,4 @@
-/* surface_force: the force the active cortex exerts on the fluid (paper Sec. II B, MODEL.md
+/* surface_force: the force the active cortex exerts on the fluid (paper Sec. II B, docs/model.md
  * "Momentum"), shared by the split step (a body force of stokes.h) and the monolithic step
  * (coupled.h, where the capillary part is implicit):
  *   f = Pe (3 sqrt 2 sigma(c) mu grad phi  +  |grad phi|* sigma'(c) P grad c),

@@ -25,7 +25,7 @@
  * (F = 74, 17.5 and 3.7 at eps = 0.04, 0.02 and 0.01; s_f = 0.17, 0.093, 0.051).  Asserted: with
  * the natural wall condition (EXT_WALL_FREE) and with v_rho = 0 only (EXT_WALL_NORMAL),
  * |v_z/u_z - 1| < 0.05 on the cylinder; with v = 0, v_z/u_z within a factor 1.5 of 1/(1 + F),
- * which is the defect this study documents (docs/fig2_status.md, session 5). */
+ * which is the defect this study documents (docs/decisions.md, 2). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
