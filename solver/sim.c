@@ -1,5 +1,6 @@
 #include "sim.h"
 
+#include <gsl/gsl_poly.h>
 #include <gsl/gsl_rng.h>
 #include <gsl/gsl_sf_legendre.h>
 #include <math.h>
@@ -241,17 +242,7 @@ static void cell_ends(const sim *S, sim_obs *o)
     /* f(s) = fa (1-s)(1-2s) + fb s(2s-1) + fm 4s(1-s) = A s^2 + B s + C */
     double A = 2 * fa + 2 * fb - 4 * fm, B = -3 * fa - fb + 4 * fm, C = fa;
     double roots[2];
-    int nr = 0;
-    if (fabs(A) < 1e-14) {
-      if (fabs(B) > 0) roots[nr++] = -C / B;
-    } else {
-      double D = B * B - 4 * A * C;
-      if (D >= 0) {
-        double sq = sqrt(D), qq = -0.5 * (B + (B >= 0 ? sq : -sq));
-        roots[nr++] = qq / A;
-        if (qq != 0) roots[nr++] = C / qq;
-      }
-    }
+    int nr = gsl_poly_solve_quadratic(A, B, C, roots, roots + 1);
     for (int k = 0; k < nr; k++) {
       double s = roots[k];
       if (s < 0 || s > 1) continue;
