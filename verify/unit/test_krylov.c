@@ -1,0 +1,128 @@
+/* krylov: FGMRES with the factorisation of a nearby matrix as preconditioner, the way the time
+ * step reuses an earlier step's factors.  A = 5-point convection-diffusion on a g x g grid with
+ * convection speed a; preconditioner: the LU of the same operator with speed a'. */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "krylov.h"
+#include "lin.h"
+#include "unit.h"
+
+/* -Lap u + a d_x u (upwind), Dirichlet, h = 1/(g+1), row-major grid, CSC. */
+static sp_mat *convdiff(int g, double a)
+{
+  int n = g * g, k = 0;
+  sp_mat *A = NULL;
+  ck_assert_int_eq(sp_create(n, 5 * n, &A), PF_OK);
+  double h = 1.0 / (g + 1), d = 1 / (h * h), c = a / h;
+  for (int j = 0; j < n; j++) { /* column j: entries A(i, j) with i the neighbours of j */
+    int x = j % g, y = j / g;
+    A->Ap[j] = k;
+    int rows[5] = {j - g, j - 1, j, j + 1, j + g};
+    int ok[5] = {y > 0, x > 0, 1, x < g - 1, y < g - 1};
+    /* A(i, j): i = j -> 4d + c; i = j + 1 (east neighbour row uses j as its west) -> -d - c */
+    double val[5] = {-d, -d, 4 * d + c, -d - c, -d};
+    for (int q = 0; q < 5; q++)
+      if (ok[q]) A->Ai[k] = rows[q], A->Ax[k++] = val[q];
+  }
+  A->Ap[n] = k;
+  A->nnz = k;
+  return A;
+}
+
+typedef struct {
+  const sp_mat *A, *P;
+  lin_lu *lu;
+} ctx;
+
+static void apply(void *c, const double *x, double *y) { sp_matvec(((ctx *)c)->A, x, y); }
+static int precond(void *c, const double *r, double *z)
+{
+  ctx *C = c;
+  return lin_lu_solve(C->lu, C->P, r, z);
+}
+
+static void run(double a_prec, double tol, int maxit, int *its, double *relres, double *err, int *status)
+{
+  int g = 30, n = g * g;
+  sp_mat *A = convdiff(g, 40), *P = convdiff(g, a_prec);
+  lin_lu *lu = NULL;
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  ck_assert_int_eq(lin_lu_factor(lu, P), PF_OK);
+  double *b = malloc(sizeof(double) * n), *x = calloc(n, sizeof(double)), *xe = malloc(sizeof(double) * n);
+  unsigned long long s = 7;
+  for (int i = 0; i < n; i++) xe[i] = unit_rand(&s);
+  sp_matvec(A, xe, b);
+  ctx C = {A, P, lu};
+  krylov_op op = {apply, precond, &C};
+  krylov *K = NULL;
+  ck_assert_int_eq(krylov_create(n, 10, &K), PF_OK);
+  krylov_report rep;
+  *status = krylov_fgmres(K, &op, b, x, tol, maxit, &rep);
+  *its = rep.its;
+  *relres = rep.relres;
+  *err = unit_maxdiff(n, x, xe);
+  krylov_destroy(&K);
+  lin_lu_destroy(&lu);
+  sp_destroy(&A);
+  sp_destroy(&P);
+  free(b);
+  free(x);
+  free(xe);
+}
+
+/* Exact preconditioner: one iteration; nearby one: a few; the true residual meets tol. */
+START_TEST(test_fgmres_nearby_factor)
+{
+  int its, status;
+  double relres, err;
+  run(40, 1e-10, 50, &its, &relres, &err, &status);
+  ck_assert_int_eq(status, PF_OK);
+  ck_assert_int_eq(its, 1);
+  ck_assert_double_lt(relres, 1e-10);
+  run(30, 1e-10, 50, &its, &relres, &err, &status);
+  ck_assert_int_eq(status, PF_OK);
+  ck_assert_int_gt(its, 1);
+  ck_assert_int_lt(its, 15);
+  ck_assert_double_lt(relres, 1e-10);
+  ck_assert_double_lt(err, 1e-7);
+}
+END_TEST
+
+/* A far preconditioner and too few iterations: PF_ERR_SOLVER with the residual reached. */
+START_TEST(test_fgmres_reports_failure)
+{
+  int its, status;
+  double relres, err;
+  run(0, 1e-12, 3, &its, &relres, &err, &status);
+  ck_assert_int_eq(status, PF_ERR_SOLVER);
+  ck_assert_int_eq(its, 3);
+  ck_assert_double_gt(relres, 1e-12);
+  ck_assert(strstr(pf_error_message(), "relative residual") != NULL);
+}
+END_TEST
+
+/* Restarts: with restart 10 and a poor preconditioner it still converges over several cycles. */
+START_TEST(test_fgmres_restarts)
+{
+  int its, status;
+  double relres, err;
+  run(0, 1e-8, 200, &its, &relres, &err, &status);
+  ck_assert_int_eq(status, PF_OK);
+  ck_assert_int_gt(its, 10);
+  ck_assert_double_lt(relres, 1e-8);
+}
+END_TEST
+
+Suite *suite_krylov(void)
+{
+  Suite *s = suite_create("krylov");
+  TCase *tc = tcase_create("fgmres");
+  tcase_set_timeout(tc, UNIT_TIMEOUT);
+  tcase_add_test(tc, test_fgmres_nearby_factor);
+  tcase_add_test(tc, test_fgmres_reports_failure);
+  tcase_add_test(tc, test_fgmres_restarts);
+  suite_add_tcase(s, tc);
+  return s;
+}
