@@ -40,12 +40,8 @@ static double residual(const sp_mat *A, const double *x, const double *b)
 /* x = D \ b densely. */
 static void dense_reference(int n, const double *D, const double *b, double *x)
 {
-  double *A = malloc(sizeof(double) * (size_t)(n * n));
-  ck_assert_ptr_nonnull(A);
-  memcpy(A, D, sizeof(double) * (size_t)(n * n));
   memcpy(x, b, sizeof(double) * (size_t)n);
-  ck_assert_int_eq(unit_dense_solve(n, A, x), 0);
-  free(A);
+  ck_assert_int_eq(unit_dense_solve(n, D, x), 0);
 }
 
 /* Factor + solve; returns the status of the first failing call. */

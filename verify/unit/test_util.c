@@ -86,6 +86,21 @@ START_TEST(test_nan_fill)
 }
 END_TEST
 
+/* The dense reference solver: a system that needs a row exchange (zero leading entry) is solved
+ * to round-off; a singular one returns -1 and leaves b. */
+START_TEST(test_dense_solve)
+{
+  const double A[9] = {0, 2, 1, 1, 1, 0, 3, 0, 2}, x[3] = {1, -2, 0.5};
+  const double S[4] = {1, 2, 2, 4};
+  double b[3], c[2] = {1, 1};
+  for (int i = 0; i < 3; i++) b[i] = A[3 * i] * x[0] + A[3 * i + 1] * x[1] + A[3 * i + 2] * x[2];
+  ck_assert_int_eq(unit_dense_solve(3, A, b), 0);
+  ck_assert_msg(unit_maxdiff(3, b, x) < 1e-15, "dense solve error %g", unit_maxdiff(3, b, x));
+  ck_assert_int_eq(unit_dense_solve(2, S, c), -1);
+  ck_assert(c[0] == 1 && c[1] == 1);
+}
+END_TEST
+
 Suite *suite_util(void)
 {
   Suite *s = suite_create("util");
@@ -95,6 +110,7 @@ Suite *suite_util(void)
   tcase_add_test(tc, test_status_names);
   tcase_add_test(tc, test_alloc_hook);
   tcase_add_test(tc, test_nan_fill);
+  tcase_add_test(tc, test_dense_solve);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -27,9 +27,9 @@ Suite *suite_ch(void);
 
 /* Pseudo-random number in [-1, 1) from a 64-bit LCG (Knuth's MMIX constants). */
 double unit_rand(unsigned long long *state);
-/* x = A \ b for a dense row-major n x n matrix by Gaussian elimination with partial pivoting;
- * A is overwritten, x replaces b.  Returns 0, or -1 when a pivot is (numerically) zero. */
-int unit_dense_solve(int n, double *A, double *b);
+/* x = A \ b for a dense row-major n x n matrix (GSL's LU with partial pivoting); x replaces b,
+ * A is not changed.  Returns 0, or -1 when a pivot is below 1e-13 max |A_ij| (b then unchanged). */
+int unit_dense_solve(int n, const double *A, double *b);
 /* CSC copy of the nonzeros of the dense row-major matrix D (NULL when allocation fails). */
 sp_mat *unit_csc_from_dense(int n, const double *D);
 /* max_i |a_i - b_i| */

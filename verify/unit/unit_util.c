@@ -1,7 +1,9 @@
-/* Helpers shared by the unit tests: random numbers, a dense reference solver, CSC from dense,
- * and channel meshes. */
+/* Helpers shared by the unit tests: random numbers, a dense reference solver (GSL), CSC from
+ * dense, and channel meshes. */
+#include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "unit.h"
 
@@ -11,31 +13,22 @@ double unit_rand(unsigned long long *state)
   return (double)(*state >> 11) * (2.0 / 9007199254740992.0) - 1.0; /* top 53 bits */
 }
 
-int unit_dense_solve(int n, double *A, double *b)
+int unit_dense_solve(int n, const double *A, double *b)
 {
   double scale = 0;
+  int sign = 0, ok = 1;
+  gsl_matrix *LU = gsl_matrix_alloc((size_t)n, (size_t)n);
+  gsl_permutation *p = gsl_permutation_alloc((size_t)n);
+  gsl_vector_view x = gsl_vector_view_array(b, (size_t)n);
+  ck_assert(LU && p);
+  memcpy(LU->data, A, sizeof(double) * (size_t)n * (size_t)n);
   for (int i = 0; i < n * n; i++) scale = fmax(scale, fabs(A[i]));
-  for (int k = 0; k < n; k++) {
-    int p = k;
-    for (int i = k + 1; i < n; i++)
-      if (fabs(A[i * n + k]) > fabs(A[p * n + k])) p = i;
-    if (!(fabs(A[p * n + k]) > 1e-13 * scale)) return -1;
-    if (p != k) {
-      for (int j = 0; j < n; j++) { double t = A[k * n + j]; A[k * n + j] = A[p * n + j]; A[p * n + j] = t; }
-      double t = b[k]; b[k] = b[p]; b[p] = t;
-    }
-    for (int i = k + 1; i < n; i++) {
-      double l = A[i * n + k] / A[k * n + k];
-      for (int j = k; j < n; j++) A[i * n + j] -= l * A[k * n + j];
-      b[i] -= l * b[k];
-    }
-  }
-  for (int k = n - 1; k >= 0; k--) {
-    double s = b[k];
-    for (int j = k + 1; j < n; j++) s -= A[k * n + j] * b[j];
-    b[k] = s / A[k * n + k];
-  }
-  return 0;
+  gsl_linalg_LU_decomp(LU, p, &sign);
+  for (int k = 0; k < n; k++) ok &= fabs(gsl_matrix_get(LU, k, k)) > 1e-13 * scale;
+  if (ok) gsl_linalg_LU_svx(LU, p, &x.vector);
+  gsl_permutation_free(p);
+  gsl_matrix_free(LU);
+  return ok ? 0 : -1;
 }
 
 sp_mat *unit_csc_from_dense(int n, const double *D)
