@@ -24,6 +24,8 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CHECK IMPORTED_TARGET check)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
+# The high-level H5LT calls (solver/io_h5.c): Debian's serial build names it hdf5_serial_hl.
+find_library(HDF5_HL_LIB NAMES hdf5_hl hdf5_serial_hl HINTS ${HDF5_LIBRARY_DIRS} REQUIRED)
 
 # SuiteSparse 5.x ships no .pc files on Debian 12: look the libraries up directly.
 find_path(SUITESPARSE_INCLUDE_DIR umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -40,7 +42,7 @@ list(REMOVE_ITEM PF_CORE_SOURCES ${CMAKE_SOURCE_DIR}/solver/main.c)
 add_library(pfcell_core STATIC ${PF_CORE_SOURCES})
 target_include_directories(pfcell_core PUBLIC ${CMAKE_SOURCE_DIR}/solver)
 target_compile_definitions(pfcell_core PUBLIC PFCELL_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
-target_link_libraries(pfcell_core PUBLIC suitesparse PkgConfig::GSL PkgConfig::HDF5 PkgConfig::INIH m)
+target_link_libraries(pfcell_core PUBLIC suitesparse PkgConfig::GSL ${HDF5_HL_LIB} PkgConfig::HDF5 PkgConfig::INIH m)
 
 add_executable(pfcell solver/main.c)
 target_link_libraries(pfcell PRIVATE pfcell_core)

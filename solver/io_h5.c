@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <hdf5.h>
+#include <hdf5_hl.h>
 #include <limits.h>
 #include <math.h>
 #include <stdarg.h>
@@ -79,24 +80,20 @@ static int h5_error(const char *file, int line, const char *fmt, ...)
 
 /* ---- small HDF5 helpers ---- */
 
-/* Dataset loc/name of file type ft from memory type mt: rows x cols, or rows when cols = 0. */
-static int write_dset(hid_t loc, const char *where, const char *name, hid_t ft, hid_t mt, int rows, int cols,
-                      const void *buf)
+/* Dataset loc/name of H5LT's memory type mt, which it also stores (H5T_NATIVE_DOUBLE, _INT:
+ * IEEE F64LE and I32LE, as writer_new checks): rows x cols, or rows when cols = 0. */
+static int write_dset(hid_t loc, const char *where, const char *name, hid_t mt, int rows, int cols, const void *buf)
 {
   int st = PF_OK;
-  hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
-  hid_t s = H5_NONE, d = H5_NONE;
-  H5_TRY(s = H5Screate_simple(cols ? 2 : 1, dims, NULL), "io_h5: cannot create dataspace for %s/%s", where, name);
-  H5_TRY(d = H5Dcreate2(loc, name, ft, s, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-         "io_h5: cannot create dataset %s/%s", where, name);
-  H5_TRY(H5Dwrite(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf), "io_h5: cannot write dataset %s/%s", where, name);
+  const hsize_t dims[2] = {(hsize_t)rows, (hsize_t)cols};
+  H5_TRY(H5LTmake_dataset(loc, name, cols ? 2 : 1, dims, mt, buf), "io_h5: cannot write dataset %s/%s", where,
+         name);
 done:
-  if (d >= 0) H5Dclose(d);
-  if (s >= 0) H5Sclose(s);
   return st;
 }
 
-/* Scalar attribute `name` of object obj (relative to loc; "." for loc itself). */
+/* Scalar attribute `name` of object obj (relative to loc; "." for loc itself).  Not H5LT's
+ * H5LTset_attribute_*, which make a one-element array, not a scalar (docs/hdf5_layout.md). */
 static int write_attr(hid_t loc, const char *where, const char *obj, const char *name, hid_t ft, hid_t mt,
                       const void *val)
 {
@@ -126,12 +123,8 @@ static int write_attr_int(hid_t loc, const char *where, const char *obj, const c
 static int read_attr(hid_t f, const char *path, const char *obj, const char *name, hid_t mt, void *v)
 {
   int st = PF_OK;
-  hid_t a = H5_NONE;
-  H5_TRY(a = H5Aopen_by_name(f, obj, name, H5P_DEFAULT, H5P_DEFAULT), "io_h5: cannot open attribute %s:%s %s",
-         path, obj, name);
-  H5_TRY(H5Aread(a, mt, v), "io_h5: cannot read attribute %s:%s %s", path, obj, name);
+  H5_TRY(H5LTget_attribute(f, obj, name, mt, v), "io_h5: cannot read attribute %s:%s %s", path, obj, name);
 done:
-  if (a >= 0) H5Aclose(a);
   return st;
 }
 
@@ -140,25 +133,20 @@ static int read_attr_double(hid_t f, const char *path, const char *obj, const ch
   return read_attr(f, path, obj, name, H5T_NATIVE_DOUBLE, v);
 }
 
-/* Open dataset dset (an absolute path in f, rank 1 or 2) as *d, to be closed by the caller
- * (also on failure), and get its shape *rows x *cols (*cols = 1 for rank 1). */
-static int open_dset(hid_t f, const char *path, const char *dset, hid_t *d, int *rows, int *cols)
+/* The shape *rows x *cols of dataset dset (an absolute path in f, rank 1 or 2; *cols = 1 for rank 1). */
+static int dset_shape(hid_t f, const char *path, const char *dset, int *rows, int *cols)
 {
   int st = PF_OK, nd = 0;
   hsize_t dims[2] = {0, 1};
-  hid_t s = H5_NONE;
-  H5_TRY(*d = H5Dopen2(f, dset, H5P_DEFAULT), "io_h5: cannot open dataset %s:%s", path, dset);
-  H5_TRY(s = H5Dget_space(*d), "io_h5: cannot get the dataspace of %s:%s", path, dset);
-  H5_TRY(nd = H5Sget_simple_extent_ndims(s), "io_h5: cannot get the rank of %s:%s", path, dset);
+  H5_TRY(H5LTget_dataset_ndims(f, dset, &nd), "io_h5: cannot open dataset %s:%s", path, dset);
   PF_CHECK(nd == 1 || nd == 2, PF_ERR_IO, "io_h5: dataset %s:%s has rank %d, expected 1 or 2", path, dset, nd);
-  H5_TRY(H5Sget_simple_extent_dims(s, dims, NULL), "io_h5: cannot get the shape of %s:%s", path, dset);
+  H5_TRY(H5LTget_dataset_info(f, dset, dims, NULL, NULL), "io_h5: cannot get the shape of %s:%s", path, dset);
   PF_CHECK(dims[1] > 0 && dims[0] <= (hsize_t)INT_MAX / dims[1], PF_ERR_IO,
            "io_h5: dataset %s:%s is too large (%llu x %llu)", path, dset, (unsigned long long)dims[0],
            (unsigned long long)dims[1]);
   *rows = (int)dims[0];
   *cols = (int)dims[1];
 done:
-  if (s >= 0) H5Sclose(s);
   return st;
 }
 
@@ -167,20 +155,18 @@ done:
 static int read_dset(hid_t f, const char *path, const char *dset, hid_t mt, int *rows, int *cols, void **out)
 {
   int st = PF_OK, r = 0, c = 0;
-  hid_t d = H5_NONE;
   void *buf = NULL;
   *out = NULL;
-  PF_TRY(open_dset(f, path, dset, &d, &r, &c));
+  PF_TRY(dset_shape(f, path, dset, &r, &c));
   size_t bytes = (size_t)r * (size_t)c * H5Tget_size(mt);
   PF_CHECK((buf = pf_malloc(bytes)) != NULL, PF_ERR_MEM, "out of memory allocating %zu bytes", bytes);
-  H5_TRY(H5Dread(d, mt, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf), "io_h5: cannot read dataset %s:%s", path, dset);
+  H5_TRY(H5LTread_dataset(f, dset, mt, buf), "io_h5: cannot read dataset %s:%s", path, dset);
   *rows = r;
   *cols = c;
   *out = buf;
   buf = NULL;
 done:
   free(buf);
-  if (d >= 0) H5Dclose(d);
   return st;
 }
 
@@ -339,6 +325,8 @@ static int writer_new(const char *fn, const char *h5path, const char *xdmfpath, 
   PF_CHECK(dir_len(h5path) == dir_len(xdmfpath) && strncmp(h5path, xdmfpath, dir_len(h5path)) == 0, PF_ERR_ARG,
            "%s: %s and %s must be in the same directory (the XDMF file names the HDF5 file without "
            "directories)", fn, h5path, xdmfpath);
+  PF_CHECK(H5Tequal(H5T_NATIVE_DOUBLE, H5T_IEEE_F64LE) > 0 && H5Tequal(H5T_NATIVE_INT, H5T_STD_I32LE) > 0,
+           PF_ERR_IO, "%s: native double and int are not the stored IEEE F64LE and I32LE (docs/hdf5_layout.md)", fn);
   PF_CALLOC(w, 1);
   w->file = w->gcpl = H5_NONE;
   PF_TRY(str_cat(h5path, "", &w->h5path));
@@ -458,10 +446,10 @@ static int write_step_mesh(hid_t g, const char *where, double time, const mesh *
   PF_TRY(write_attr_double(g, where, ".", "z1", m->geo.z1));
   PF_TRY(write_attr_double(g, where, ".", "R", m->geo.R));
   PF_TRY(write_attr_double(g, where, ".", "slant_deg", m->geo.slant_deg));
-  PF_TRY(write_dset(g, where, "nodes", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, m->nv + m->ne, 2, nodes));
-  PF_TRY(write_dset(g, where, "tri6", H5T_STD_I32LE, H5T_NATIVE_INT, m->nt, 6, tri6));
-  PF_TRY(write_dset(g, where, "vertices", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, m->nv, 2, m->x));
-  PF_TRY(write_dset(g, where, "triangles", H5T_STD_I32LE, H5T_NATIVE_INT, m->nt, 3, m->tv));
+  PF_TRY(write_dset(g, where, "nodes", H5T_NATIVE_DOUBLE, m->nv + m->ne, 2, nodes));
+  PF_TRY(write_dset(g, where, "tri6", H5T_NATIVE_INT, m->nt, 6, tri6));
+  PF_TRY(write_dset(g, where, "vertices", H5T_NATIVE_DOUBLE, m->nv, 2, m->x));
+  PF_TRY(write_dset(g, where, "triangles", H5T_NATIVE_INT, m->nt, 3, m->tv));
 done:
   return st;
 }
@@ -494,7 +482,7 @@ int io_h5_write_step(io_h5 *w, double time, const mesh *m, int nfield, const cha
   for (int f = 0; f < nfield; f++) {
     if (orders[f] == FE_P1) p1_at_nodes(m, data[f], val);
     const double *v = orders[f] == FE_P1 ? val : data[f];
-    PF_TRY(write_dset(g, where, names[f], H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, n2, 0, v));
+    PF_TRY(write_dset(g, where, names[f], H5T_NATIVE_DOUBLE, n2, 0, v));
     PF_TRY(write_attr_int(g, where, names[f], "order", (int)orders[f]));
   }
   H5_TRY(H5Gclose(g), "io_h5: cannot close group %s", where);
@@ -568,7 +556,7 @@ static int read_field_name(hid_t f, const char *path, hid_t g, const char *gpath
   char name[IO_H5_NAME_MAX], dset[128];
   htri_t field = 0;
   ssize_t len = 0;
-  hid_t o = H5_NONE, d = H5_NONE;
+  hid_t o = H5_NONE;
   H5_TRY(o = H5Oopen_by_idx(g, ".", idx, H5_ITER_INC, j, H5P_DEFAULT), "io_h5: cannot open link %llu of %s:%s",
          (unsigned long long)j, path, gpath);
   H5_TRY(field = H5Aexists(o, "order"), "io_h5: cannot look up attributes in %s:%s", path, gpath);
@@ -578,12 +566,11 @@ static int read_field_name(hid_t f, const char *path, hid_t g, const char *gpath
   PF_CHECK(len < IO_H5_NAME_MAX && valid_name(name), PF_ERR_IO, "io_h5: %s:%s: bad field name \"%s%s\"", path,
            gpath, name, len < IO_H5_NAME_MAX ? "" : "...");
   snprintf(dset, sizeof dset, "%s/%s", gpath, name);
-  PF_TRY(open_dset(f, path, dset, &d, &n, &c));
+  PF_TRY(dset_shape(f, path, dset, &n, &c));
   PF_CHECK(n == s->n2 && c == 1, PF_ERR_IO, "io_h5: %s:%s has %d x %d values, expected %d (the nodes)", path,
            dset, n, c, s->n2);
   snprintf(s->names[s->nfield++], IO_H5_NAME_MAX, "%s", name);
 done:
-  if (d >= 0) H5Dclose(d);
   if (o >= 0) H5Oclose(o);
   return st;
 }
@@ -596,16 +583,14 @@ static int read_step(hid_t f, const char *path, int k, io_step *s)
   unsigned crt = 0;
   char g[32], dset[64];
   H5G_info_t info;
-  hid_t grp = H5_NONE, gcpl = H5_NONE, d = H5_NONE;
+  hid_t grp = H5_NONE, gcpl = H5_NONE;
   snprintf(g, sizeof g, "/step_%06d", k);
   PF_TRY(read_attr_double(f, path, g, "time", &s->time));
   snprintf(dset, sizeof dset, "%s/tri6", g);
-  PF_TRY(open_dset(f, path, dset, &d, &s->nt, &c));
+  PF_TRY(dset_shape(f, path, dset, &s->nt, &c));
   PF_CHECK(c == 6, PF_ERR_IO, "io_h5: %s:%s has %d columns, expected 6", path, dset, c);
-  H5Dclose(d);
-  d = H5_NONE;
   snprintf(dset, sizeof dset, "%s/nodes", g);
-  PF_TRY(open_dset(f, path, dset, &d, &s->n2, &c));
+  PF_TRY(dset_shape(f, path, dset, &s->n2, &c));
   PF_CHECK(c == 2, PF_ERR_IO, "io_h5: %s:%s has %d columns, expected 2", path, dset, c);
   H5_TRY(grp = H5Gopen2(f, g, H5P_DEFAULT), "io_h5: cannot open group %s:%s", path, g);
   H5_TRY(gcpl = H5Gget_create_plist(grp), "io_h5: cannot get the creation properties of %s:%s", path, g);
@@ -616,7 +601,6 @@ static int read_step(hid_t f, const char *path, int k, io_step *s)
   H5_index_t idx = crt & H5P_CRT_ORDER_TRACKED ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
   for (hsize_t j = 0; j < info.nlinks; j++) PF_TRY(read_field_name(f, path, grp, g, idx, j, s));
 done:
-  if (d >= 0) H5Dclose(d);
   if (gcpl >= 0) H5Pclose(gcpl);
   if (grp >= 0) H5Gclose(grp);
   return st;
@@ -810,6 +794,7 @@ int io_h5_write_array(const char *h5path, const char *dset, int rows, int cols, 
     o = H5_NONE;
     H5_TRY(H5Ldelete(f, dset, H5P_DEFAULT), "io_h5: cannot delete %s:%s", h5path, dset);
   }
+  /* low-level, not H5LTmake_dataset: the missing groups on the path come from the lcpl */
   H5_TRY(lcpl = H5Pcreate(H5P_LINK_CREATE), "io_h5: cannot create a link property list for %s", h5path);
   H5_TRY(H5Pset_create_intermediate_group(lcpl, 1), "io_h5: cannot set up %s", h5path);
   H5_TRY(s = H5Screate_simple(cols == 1 ? 1 : 2, dims, NULL), "io_h5: cannot create dataspace for %s:%s", h5path,
