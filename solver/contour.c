@@ -60,6 +60,22 @@ static void seg_bucket_range(const contour *c, const double *s, int *r)
   r[3] = (int)((fmax(s[1], s[3]) - c->y0) / c->h);
 }
 
+/* Room for segment c->n: the capacity *cap doubles when full (pf_malloc, so the allocation
+ * sweep reaches it). */
+static int grow_segments(contour *c, int *cap)
+{
+  int st = PF_OK;
+  double *grown = NULL;
+  if (c->n < *cap) return PF_OK;
+  PF_ALLOC(grown, 8 * (size_t)*cap);
+  memcpy(grown, c->seg, sizeof(double) * 4 * (size_t)c->n);
+  free(c->seg);
+  c->seg = grown;
+  *cap *= 2;
+done:
+  return st;
+}
+
 int contour_create(const mesh *m, const double *phi, double level, contour **out)
 {
   int st = PF_OK, cap = 64, *fill = NULL;
@@ -81,12 +97,7 @@ int contour_create(const mesh *m, const double *phi, double level, contour **out
         fs[i] = v[SUB[k][i]];
       }
       if (!tri_segment(xs, fs, level, s)) continue;
-      if (c->n == cap) {
-        double *ns = realloc(c->seg, sizeof(double) * 8 * (size_t)cap);
-        PF_CHECK(ns, PF_ERR_MEM, "contour_create: out of memory (%d segments)", c->n);
-        c->seg = ns;
-        cap *= 2;
-      }
+      PF_TRY(grow_segments(c, &cap));
       memcpy(c->seg + 4 * c->n++, s, sizeof s);
     }
   }

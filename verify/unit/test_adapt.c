@@ -315,6 +315,37 @@ START_TEST(test_contour_polylines)
 }
 END_TEST
 
+/* Every allocation of contour_create (the segment array grows from 64 past 128) fails in turn:
+ * PF_ERR_MEM and no contour each time (no leak under ASan), then the full contour. */
+START_TEST(test_contour_alloc_fail)
+{
+  mesh *m = unit_channel(-1, 1, 1, 0, 32, 16);
+  int n2 = fe_ndof(m, FE_P2), st = PF_ERR_MEM;
+  double *phi = malloc(sizeof(double) * n2);
+  ck_assert_ptr_nonnull(phi);
+  for (int i = 0; i < n2; i++) {
+    double x[2];
+    fe_dof_coord(m, FE_P2, i, x);
+    phi[i] = 0.5 - sd_shape(0, x);
+  }
+  contour *c = NULL;
+  long nfail = 0;
+  for (long k = 1; k < 100 && st != PF_OK; k++) {
+    pf_alloc_fail_after(k);
+    st = contour_create(m, phi, 0.5, &c);
+    pf_alloc_fail_after(0);
+    ck_assert_msg(st == PF_OK || (st == PF_ERR_MEM && !c), "k = %ld: status %d", k, st);
+    nfail += st == PF_ERR_MEM;
+  }
+  ck_assert_int_eq(st, PF_OK);
+  /* the struct, the first 64 segments, two doublings, the bucket arrays start, idx, fill */
+  ck_assert_msg(c->n > 128 && nfail >= 7, "%d segments, %ld allocations failed in turn", c->n, nfail);
+  contour_destroy(&c);
+  free(phi);
+  mesh_destroy(&m);
+}
+END_TEST
+
 Suite *suite_adapt(void)
 {
   Suite *s = suite_create("adapt");
@@ -327,6 +358,7 @@ Suite *suite_adapt(void)
   tcase_add_test(tc, test_remesh_report);
   tcase_add_test(tc, test_contour_volume);
   tcase_add_loop_test(tc, test_contour_polylines, 0, 2);
+  tcase_add_test(tc, test_contour_alloc_fail);
   suite_add_tcase(s, tc);
   return s;
 }
