@@ -71,7 +71,9 @@ int asm_create(const mesh *m, int nfield, const fe_order *order, const int *coup
   }
 
   /* Column j holds the rows i of every element containing j whose field couples to j's field.
-   * Two passes (count, fill) with a marker. */
+   * Two passes (count, fill) with a marker.  Built here, not by umfpack_di_triplet_to_col with
+   * its Map (which would give pos at once): that route goes through several arrays of
+   * nt * nloc^2 ints and took 2.5 times as long (Stokes, 29k unknowns) to 5 times (149k). */
   PF_ALLOC(mark, n);
   for (int i = 0; i < n; i++) mark[i] = -1;
   int *Ap = NULL, *Ai = NULL;
