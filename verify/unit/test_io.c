@@ -4,6 +4,7 @@
  * Restarts: reopening a series for appending (dropping the steps after the checkpoint, also in
  * a layout-1 file), and extra datasets written next to the steps. */
 #include <hdf5.h>
+#include <hdf5_hl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -526,9 +527,7 @@ static int h5_version(const char *path, int set, int v)
     H5Aclose(a);
     H5Sclose(s);
   } else {
-    hid_t a = H5Aopen(f, "io_h5_version", H5P_DEFAULT);
-    ck_assert(a >= 0 && H5Aread(a, H5T_NATIVE_INT, &v) >= 0);
-    H5Aclose(a);
+    ck_assert(H5LTget_attribute_int(f, "/", "io_h5_version", &v) >= 0);
   }
   ck_assert(H5Fclose(f) >= 0);
   return v;
@@ -552,11 +551,9 @@ static void make_layout1(const char *src, const char *dst)
     ck_assert(gs >= 0 && gd >= 0);
     for (int i = 0; i < 5; i++) {
       double v = 0;
-      hid_t as = H5Aopen(gs, attrs[i], H5P_DEFAULT);
       hid_t ad = H5Acreate2(gd, attrs[i], H5T_IEEE_F64LE, sc, H5P_DEFAULT, H5P_DEFAULT);
-      ck_assert(as >= 0 && ad >= 0);
-      ck_assert(H5Aread(as, H5T_NATIVE_DOUBLE, &v) >= 0 && H5Awrite(ad, H5T_NATIVE_DOUBLE, &v) >= 0);
-      H5Aclose(as);
+      ck_assert(ad >= 0 && H5LTget_attribute_double(gs, ".", attrs[i], &v) >= 0);
+      ck_assert(H5Awrite(ad, H5T_NATIVE_DOUBLE, &v) >= 0);
       H5Aclose(ad);
     }
     for (int i = 0; i < 6; i++) ck_assert(H5Ocopy(gs, dsets[i], gd, dsets[i], H5P_DEFAULT, H5P_DEFAULT) >= 0);
