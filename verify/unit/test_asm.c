@@ -180,10 +180,7 @@ START_TEST(test_asm_values)
   unsigned long long seed = 5;
   for (int i = 0; i < n; i++) x[i] = unit_rand(&seed);
   sp_matvec(F.s->A, x, y);
-  for (int i = 0; i < n; i++) {
-    yd[i] = 0;
-    for (int j = 0; j < n; j++) yd[i] += F.D[i * n + j] * x[j];
-  }
+  unit_dense_matvec(n, F.D, x, yd);
   ck_assert_msg(unit_maxdiff(n, y, yd) < 1e-12, "sp_matvec differs from dense by %g", unit_maxdiff(n, y, yd));
   for (int i = 0; i < n; i++)
     for (int j = 0; j < n; j++) {

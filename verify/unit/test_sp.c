@@ -49,10 +49,7 @@ START_TEST(test_sp_dense_matvec_find)
   ck_assert(memcmp(D, E, sizeof D) == 0);
   for (int i = 0; i < N; i++) x[i] = unit_rand(&seed);
   sp_matvec(A, x, y);
-  for (int i = 0; i < N; i++) {
-    yd[i] = 0;
-    for (int j = 0; j < N; j++) yd[i] += D[i * N + j] * x[j];
-  }
+  unit_dense_matvec(N, D, x, yd);
   ck_assert_msg(unit_maxdiff(N, y, yd) < 1e-14, "matvec differs by %g", unit_maxdiff(N, y, yd));
   for (int j = 0; j < N; j++)
     for (int i = 0; i < N; i++) {

@@ -30,6 +30,8 @@ double unit_rand(unsigned long long *state);
 /* x = A \ b for a dense row-major n x n matrix (GSL's LU with partial pivoting); x replaces b,
  * A is not changed.  Returns 0, or -1 when a pivot is below 1e-13 max |A_ij| (b then unchanged). */
 int unit_dense_solve(int n, const double *A, double *b);
+/* y = A x for a dense row-major n x n matrix (gsl_blas_dgemv). */
+void unit_dense_matvec(int n, const double *A, const double *x, double *y);
 /* CSC copy of the nonzeros of the dense row-major matrix D (NULL when allocation fails). */
 sp_mat *unit_csc_from_dense(int n, const double *D);
 /* max_i |a_i - b_i| */

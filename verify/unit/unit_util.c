@@ -1,5 +1,6 @@
-/* Helpers shared by the unit tests: random numbers, a dense reference solver (GSL), CSC from
- * dense, and channel meshes. */
+/* Helpers shared by the unit tests: random numbers, dense reference solve and product (GSL),
+ * CSC from dense, and channel meshes. */
+#include <gsl/gsl_blas.h>
 #include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdlib.h>
@@ -29,6 +30,14 @@ int unit_dense_solve(int n, const double *A, double *b)
   gsl_permutation_free(p);
   gsl_matrix_free(LU);
   return ok ? 0 : -1;
+}
+
+void unit_dense_matvec(int n, const double *A, const double *x, double *y)
+{
+  gsl_matrix_const_view M = gsl_matrix_const_view_array(A, (size_t)n, (size_t)n);
+  gsl_vector_const_view xv = gsl_vector_const_view_array(x, (size_t)n);
+  gsl_vector_view yv = gsl_vector_view_array(y, (size_t)n);
+  gsl_blas_dgemv(CblasNoTrans, 1.0, &M.matrix, &xv.vector, 0.0, &yv.vector);
 }
 
 sp_mat *unit_csc_from_dense(int n, const double *D)
