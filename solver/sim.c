@@ -242,7 +242,7 @@ static void cell_ends(const sim *S, sim_obs *o)
     /* f(s) = fa (1-s)(1-2s) + fb s(2s-1) + fm 4s(1-s) = A s^2 + B s + C */
     double A = 2 * fa + 2 * fb - 4 * fm, B = -3 * fa - fb + 4 * fm, C = fa;
     double roots[2];
-    int nr = gsl_poly_solve_quadratic(A, B, C, roots, roots + 1);
+    int nr = gsl_poly_solve_quadratic(fabs(A) < 1e-14 ? 0 : A, B, C, roots, roots + 1); /* A ~ 0: linear */
     for (int k = 0; k < nr; k++) {
       double s = roots[k];
       if (s < 0 || s > 1) continue;

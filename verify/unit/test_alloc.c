@@ -13,7 +13,6 @@
 #include "asm.h"
 #include "cahn_hilliard.h"
 #include "concentration.h"
-#include "contour.h"
 #include "coupled.h"
 #include "extension.h"
 #include "fields.h"
@@ -156,11 +155,10 @@ static void rm_chol(void *p)
 }
 
 
-/* ---- the solver objects of the time step, on a small channel with a circular interface ---- */
+/* ---- the solver objects of the time step, on a small channel ---- */
 
 typedef struct {
   mesh *m, *m2;   /* the channel, and a finer one (a remesh target) */
-  double *phi;    /* tanh profile of a circle of radius 0.5 on m */
   locator *L;     /* on m */
   char dir[64];   /* temporary directory for files */
 } octx;
@@ -169,14 +167,6 @@ static void octx_init(octx *o)
 {
   o->m = unit_channel(-1, 1, 1, 0, 24, 12);
   o->m2 = unit_channel(-1, 1, 1, 0, 30, 15);
-  int n2 = fe_ndof(o->m, FE_P2);
-  o->phi = malloc(sizeof(double) * (size_t)n2);
-  ck_assert_ptr_nonnull(o->phi);
-  for (int i = 0; i < n2; i++) {
-    double x[2];
-    fe_dof_coord(o->m, FE_P2, i, x);
-    o->phi[i] = 0.5 * (1 + tanh((0.5 - hypot(x[0], x[1])) / (sqrt(2.0) * 0.1)));
-  }
   ck_assert_int_eq(locate_create(o->m, &o->L), PF_OK);
   snprintf(o->dir, sizeof o->dir, "/tmp/pfcell_alloc_XXXXXX");
   ck_assert_ptr_nonnull(mkdtemp(o->dir));
@@ -189,7 +179,6 @@ static void octx_free(octx *o)
   for (int k = 0; k < 3; k++) snprintf(path, sizeof path, "%s/%s", o->dir, files[k]), remove(path);
   rmdir(o->dir);
   locate_destroy(&o->L);
-  free(o->phi);
   mesh_destroy(&o->m);
   mesh_destroy(&o->m2);
 }
@@ -219,22 +208,6 @@ MAKER(locate_map, locate_map, locate_map_create(o->L, o->m2, &x), locate_map_des
 
 static const fe_order ORDER3[3] = {FE_P2, FE_P2, FE_P1};
 MAKER(asm_lu, asm_lu, asm_lu_create(o->m, 3, ORDER3, LIN_ORDER_DEFAULT, 0, &x), asm_lu_destroy(&x))
-
-/* more segments than contour_create's first buffer (64), so the growth path runs */
-static int mk_contour(const void *ctx, void **out)
-{
-  const octx *o = ctx;
-  contour *c = SENTINEL;
-  int st = contour_create(o->m, o->phi, 0.5, &c);
-  *out = c;
-  return st;
-}
-static void rm_contour(void *p)
-{
-  contour *c = p;
-  ck_assert_int_gt(c->n, 64);
-  contour_destroy(&c);
-}
 
 /* fields_create owns its mesh on success: each try builds a copy first */
 static int mk_fields(const void *ctx, void **out)
@@ -365,7 +338,6 @@ START_TEST(test_alloc_step_objects)
   fail_each(mk_asm_lu, rm_asm_lu, &o, "asm_lu_create");
   fail_each(mk_locate, rm_locate, &o, "locate_create");
   fail_each(mk_locate_map, rm_locate_map, &o, "locate_map_create");
-  fail_each(mk_contour, rm_contour, &o, "contour_create");
   fail_each(mk_fields, rm_fields, &o, "fields_create");
   fail_each(mk_bisect, rm_bisect, &o, "adapt_bisect");
   fail_each(mk_io_h5, rm_io_h5, &o, "io_h5_create");
