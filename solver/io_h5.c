@@ -433,7 +433,11 @@ static void p2_geometry(const mesh *m, double *nodes, int *tri6)
 static void p1_at_nodes(const mesh *m, const double *u, double *v)
 {
   memcpy(v, u, sizeof *v * (size_t)m->nv);
-  for (int e = 0; e < m->ne; e++) v[m->nv + e] = 0.5 * (u[m->ev[2 * e]] + u[m->ev[2 * e + 1]]);
+  for (int e = 0; e < m->ne; e++) {
+    int d[3];
+    fe_edge_dofs(m, e, d);
+    v[d[2]] = 0.5 * (u[d[0]] + u[d[1]]);
+  }
 }
 
 /* Everything of one step but its fields, into the open group g. */
