@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "krylov.h"
 #include "pf_util.h"
 
 void asm_destroy(asm_system **s)
@@ -222,17 +223,59 @@ void asm_lu_destroy(asm_lu **s)
   if (!s || !*s) return;
   asm_destroy(&(*s)->sys);
   lin_lu_destroy(&(*s)->lu);
+  krylov_destroy(&(*s)->K);
   free((*s)->b);
   free((*s)->x);
   free(*s);
   *s = NULL;
 }
 
+void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r)
+{
+  s->max_its = r->max_its;
+  s->tol = r->tol;
+}
+
+static void lu_matvec(void *ctx, const double *x, double *y) { sp_matvec(((asm_lu *)ctx)->sys->A, x, y); }
+static int lu_precond(void *ctx, const double *r, double *z)
+{
+  asm_lu *s = ctx;
+  return lin_lu_apply(s->lu, s->sys->A, r, z);
+}
+
+/* FGMRES on the new matrix with the old factors; *ok = 1 if it met the tolerance within max_its
+ * (otherwise the caller factorises: not converging is no error). */
+static int solve_reusing(asm_lu *s, int *ok)
+{
+  int st = PF_OK;
+  krylov_report rep = {0, 0};
+  *ok = 0;
+  if (!s->K) PF_TRY(krylov_create(s->sys->n, s->max_its, &s->K));
+  krylov_op op = {lu_matvec, lu_precond, s};
+  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, s->max_its, &rep) == PF_OK;
+  s->last.its = rep.its;
+  if (!*ok) pf_error_clear();
+done:
+  return st;
+}
+
 int asm_lu_solve(asm_lu *s, const char *what)
 {
   int st = PF_OK;
+  double t0 = pf_time();
+  s->last = (asm_solve_info){0, 0, 0, 0};
+  if (s->max_its > 0 && lin_lu_factored(s->lu)) {
+    int ok;
+    PF_TRY(solve_reusing(s, &ok));
+    if (ok) goto check;
+  }
+  double t1 = pf_time();
   PF_TRY(lin_lu_factor(s->lu, s->sys->A));
+  s->last.t_factor = pf_time() - t1;
+  s->last.factored = 1;
   PF_TRY(lin_lu_solve(s->lu, s->sys->A, s->b, s->x));
+check:
+  s->last.t_solve = pf_time() - t0 - s->last.t_factor;
   for (int i = 0; i < s->sys->n; i++)
     PF_CHECK(isfinite(s->x[i]), PF_ERR_NUMERIC, "%s: non-finite solution at unknown %d", what, i);
 done:

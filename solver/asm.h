@@ -44,15 +44,41 @@ int asm_constrain_rows(asm_system *s, int nd, const int *row, const int *col, co
 
 /* asm_lu: an assembled system with its UMFPACK solver, right-hand side b and solution x: what
  * every linear step owns (symmetric: prefer UMFPACK's symmetric strategy, lin.h). */
+typedef struct krylov krylov;
+
+/* The last solve of a linear step: Krylov iterations (0: direct), whether it factorised, and the
+ * seconds of the factorisation and of the rest (Krylov or direct solve). */
+typedef struct {
+  int its, factored;
+  double t_factor, t_solve;
+} asm_solve_info;
+
+/* Factor reuse of a linear step (scene numerics.solver = reuse): max_its 0 means a new
+ * factorisation at every solve. */
+typedef struct {
+  int max_its;
+  double tol;
+} asm_reuse;
+
 typedef struct {
   asm_system *sys;
   lin_lu *lu;
   double *b, *x;
+  /* factor reuse (asm_lu_set_reuse): the last factors precondition FGMRES on the new matrix */
+  int max_its;  /* 0: factor at every solve */
+  double tol;   /* relative residual of the Krylov solve */
+  krylov *K;
+  asm_solve_info last;
 } asm_lu;
 
 int asm_lu_create(const mesh *m, int nfield, const fe_order *order, lin_ordering ord, int symmetric, asm_lu **out);
 void asm_lu_destroy(asm_lu **s);
-/* x = A \ b (factorisation with symbolic reuse), checked finite; `what` names the system in messages. */
+/* x = A \ b, checked finite; `what` names the system in messages.  Without reuse: a numeric
+ * factorisation (symbolic analysis reused) and a direct solve.  With reuse (max_its > 0) and
+ * factors from an earlier solve: FGMRES from the previous x, preconditioned by those factors, to
+ * ||b - A x|| <= tol ||b||; a new factorisation and a direct solve only when that takes more than
+ * max_its iterations. */
 int asm_lu_solve(asm_lu *s, const char *what);
+void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r);
 
 #endif

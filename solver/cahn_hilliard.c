@@ -145,6 +145,7 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
   }
   PF_TRY(ch_wall_impose(P, m, c->L->sys, 0, c->L->b));
   c->t_assemble = pf_time() - t0;
+  asm_lu_set_reuse(c->L, &P->reuse);
   PF_TRY(asm_lu_solve(c->L, "ch_step"));
   memcpy(phi, c->L->x, sizeof(double) * (size_t)n2);
   memcpy(mu, c->L->x + n2, sizeof(double) * (size_t)n2);
@@ -152,5 +153,6 @@ done:
   return st;
 }
 
+const asm_solve_info *ch_last_solve(const ch *c) { return &c->L->last; }
 const lin_stats *ch_lin_stats(const ch *c) { return lin_lu_stats(c->L->lu); }
 double ch_assemble_seconds(const ch *c) { return c->t_assemble; }

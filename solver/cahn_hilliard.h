@@ -48,6 +48,7 @@ typedef struct {
   /* manufactured sources f_phi, f_mu at (z, rho) (may be NULL) */
   void (*source)(const double *x, double *f, void *ctx);
   void *source_ctx;
+  asm_reuse reuse; /* factor reuse of the solve (asm.h); zero: factorise every time */
 } ch_params;
 
 typedef struct ch ch;
@@ -59,6 +60,8 @@ void ch_destroy(ch **c);
 int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, const double *vr, double *phi,
             double *mu);
 const lin_stats *ch_lin_stats(const ch *c);
+/* The last solve: iterations, factorisation, seconds (asm.h). */
+const asm_solve_info *ch_last_solve(const ch *c);
 double ch_assemble_seconds(const ch *c);
 
 /* Building blocks for the coupled step: the 12 x 12 element matrix and load [phi 0..5 | mu 6..11]

@@ -105,10 +105,12 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
     asm_add(c->L->sys, t, K);
     for (int i = 0; i < 6; i++) c->L->b[d[i]] += F[i];
   }
+  asm_lu_set_reuse(c->L, &P->reuse);
   PF_TRY(asm_lu_solve(c->L, "conc_step"));
   memcpy(c_new, c->L->x, sizeof(double) * (size_t)n);
 done:
   return st;
 }
 
+const asm_solve_info *conc_last_solve(const conc *c) { return &c->L->last; }
 const lin_stats *conc_lin_stats(const conc *c) { return lin_lu_stats(c->L->lu); }

@@ -30,6 +30,7 @@ typedef struct {
   double dt, grad_cut, d_floor, alpha;
   conc_correction correction;
   double m0, m_prev; /* m(0) and m(t^{n-1}) (3D surface masses) */
+  asm_reuse reuse;   /* factor reuse of the solve (asm.h); zero: factorise every time */
 } conc_params;
 
 typedef struct conc conc;
@@ -41,5 +42,7 @@ void conc_destroy(conc **c);
 int conc_step(conc *c, const conc_params *P, const double *phi_old, const double *phi, const double *c_old,
               const double *vz, const double *vr, double *c_new);
 const lin_stats *conc_lin_stats(const conc *c);
+/* The last solve: iterations, factorisation, seconds (asm.h). */
+const asm_solve_info *conc_last_solve(const conc *c);
 
 #endif

@@ -103,6 +103,7 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
   int pin = nd > 0 && c->idx[nd - 1] == 2 * n2;
   PF_TRY(asm_dirichlet(c->L->sys, nd, c->idx, c->val, c->L->b));
   PF_TRY(ch_wall_impose(CP, m, c->L->sys, off_phi, c->L->b));
+  asm_lu_set_reuse(c->L, &SP->reuse);
   PF_TRY(asm_lu_solve(c->L, "coupled_step"));
   if (pin) stokes_pressure_zero_mean(m, c->L->x + 2 * n2);
   memcpy(fl->f[FIELD_UZ], c->L->x, sizeof(double) * (size_t)n2);
@@ -114,4 +115,5 @@ done:
   return st;
 }
 
+const asm_solve_info *coupled_last_solve(const coupled *c) { return &c->L->last; }
 const lin_stats *coupled_lin_stats(const coupled *c) { return lin_lu_stats(c->L->lu); }

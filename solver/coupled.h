@@ -28,5 +28,7 @@ void coupled_destroy(coupled **c);
 int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, double Pe, int active,
                  const double *phi_old, fields *fl);
 const lin_stats *coupled_lin_stats(const coupled *c);
+/* The last solve: iterations, factorisation, seconds (asm.h). */
+const asm_solve_info *coupled_last_solve(const coupled *c);
 
 #endif

@@ -142,6 +142,21 @@ done:
   return st;
 }
 
+int lin_lu_apply(lin_lu *lu, const sp_mat *A, const double *b, double *x)
+{
+  int st = PF_OK, s;
+  double control[UMFPACK_CONTROL];
+  PF_CHECK(lu->numeric && lu->factored, PF_ERR_ARG, "lin_lu_apply: no valid factorisation (the last one failed)");
+  memcpy(control, lu->control, sizeof control);
+  control[UMFPACK_IRSTEP] = 0; /* the factors alone: A is not the factored matrix */
+  s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, lu->numeric, control, lu->info);
+  PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK solve: %s (status %d)", umf_message(s), s);
+done:
+  return st;
+}
+
+int lin_lu_factored(const lin_lu *lu) { return lu->numeric && lu->factored; }
+
 const lin_stats *lin_lu_stats(const lin_lu *lu) { return &lu->stats; }
 
 /* ---- CHOLMOD ---- */

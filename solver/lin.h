@@ -33,6 +33,11 @@ void lin_lu_destroy(lin_lu **lu);
 int lin_lu_factor(lin_lu *lu, const sp_mat *A);
 /* x = A \ b with the last factorisation (x and b may not alias). */
 int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x);
+/* x = (L U)^{-1} b with the last factorisation and no iterative refinement: the preconditioner
+ * of a Krylov solve (krylov.h) whose matrix A has the factored pattern but newer values. */
+int lin_lu_apply(lin_lu *lu, const sp_mat *A, const double *b, double *x);
+/* 1 if the last numeric factorisation succeeded. */
+int lin_lu_factored(const lin_lu *lu);
 const lin_stats *lin_lu_stats(const lin_lu *lu);
 const char *lin_ordering_name(lin_ordering ord);
 

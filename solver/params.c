@@ -1,5 +1,11 @@
 #include "params.h"
 
+asm_reuse params_reuse(const scene *sc)
+{
+  if (sc->numerics.solver != SCENE_SOLVER_REUSE) return (asm_reuse){0, 0};
+  return (asm_reuse){sc->numerics.krylov_max_its, sc->numerics.krylov_tol};
+}
+
 lin_ordering params_ordering(const scene *sc)
 {
   switch (sc->numerics.ordering) {
@@ -23,6 +29,7 @@ void params_ch(const scene *sc, double V0, ch_params *P)
             : sc->boundary.wall_phi == SCENE_WALLPHI_OVERDETERMINED ? CH_WALL_OVERDETERMINED
                                                                     : CH_WALL_NATURAL;
   P->wall_value = 0;
+  P->reuse = params_reuse(sc);
 }
 
 /* Channel ends: parallel flow with the given normal stress (0: open, p_left/p_right: pressure),
@@ -53,6 +60,7 @@ void params_stokes(const scene *sc, stokes_params *P)
   P->fric_left = sc->model.friction_left;
   P->fric_right = sc->model.friction_right;
   P->fric_layer = sc->model.friction_layer;
+  P->reuse = params_reuse(sc);
   channel_ends(sc, P);
 }
 
@@ -75,6 +83,7 @@ void params_conc(const scene *sc, double m0, conc_params *P)
   P->alpha = sc->model.alpha;
   P->correction = sc->model.mass_correction == SCENE_MASSCORR_PAPER ? CONC_CORR_PAPER : CONC_CORR_RESTORING;
   P->m0 = m0;
+  P->reuse = params_reuse(sc);
 }
 
 void params_adapt(const scene *sc, adapt_params *P)

@@ -13,6 +13,8 @@
 #include "scene.h"
 #include "stokes.h"
 
+/* Factor reuse of the linear steps (numerics.solver, krylov_tol, krylov_max_its). */
+asm_reuse params_reuse(const scene *sc);
 /* Fill-reducing ordering of the direct solvers (numerics.ordering). */
 lin_ordering params_ordering(const scene *sc);
 /* Cahn-Hilliard with target volume V0; P->V (the current volume) is the caller's. */

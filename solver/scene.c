@@ -50,6 +50,7 @@ static const char *const W_WALLV[] = {"noslip", "normal", "free", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
+static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 
 #define OFF(m) offsetof(scene, m)
 #define REAL(sec, key, m, lo, hi, lo_open, hi_open, def, doc) \
@@ -142,6 +143,12 @@ static const key_info KEYS[] = {
          "the fine band reaches this many eps beyond the interface"),
   CHOICE("numerics", "ordering", numerics.ordering, W_ORDER, SCENE_ORDER_DEFAULT,
          "fill-reducing ordering of the sparse factorisations"),
+  CHOICE("numerics", "solver", numerics.solver, W_SOLVER, SCENE_SOLVER_DIRECT,
+         "linear systems of a step: direct: a new factorisation every step; reuse: FGMRES preconditioned "
+         "by the last factorisation, a new one only when that needs more than krylov_max_its iterations"),
+  POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
+  INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
+      "solver = reuse: iterations before the step factorises anew"),
   POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
   POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
   POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),

@@ -51,8 +51,9 @@ typedef enum { SCENE_WALLV_NOSLIP, SCENE_WALLV_NORMAL, SCENE_WALLV_FREE } scene_
 typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_init_c;
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
+typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
 
-#define SCENE_NKEYS 55        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 58        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -97,6 +98,9 @@ typedef struct {
     int adapt_interval;
     double adapt_margin;
     scene_ordering ordering;
+    scene_solver solver;
+    double krylov_tol;
+    int krylov_max_its;
   } numerics;
   struct {
     double table_interval, field_interval, checkpoint_interval;

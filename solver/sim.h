@@ -19,6 +19,7 @@
 
 typedef struct {
   double ch, stokes_assemble, stokes_factor, stokes_solve, extension, concentration, adapt, total; /* s, last step */
+  int factorisations, krylov_its; /* of the UMFPACK systems in the last step (numerics.solver) */
 } sim_timing;
 
 /* Where a run stands besides its fields (what a checkpoint keeps). */

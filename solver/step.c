@@ -19,6 +19,13 @@
 
 static int stokes_on(const sim *S) { return S->sc.model.flow == SCENE_FLOW_STOKES; }
 
+/* Factorisations and Krylov iterations of the step (numerics.solver = reuse). */
+static void count_solve(sim *S, const asm_solve_info *li)
+{
+  S->tm.factorisations += li->factored;
+  S->tm.krylov_its += li->its;
+}
+
 /* A copy of phi^{n-1}: the geometry of steps 2 and 4. */
 static int phi_previous(const sim *S, double **out)
 {
@@ -46,8 +53,10 @@ static int cahn_hilliard(sim *S, const double *phi_old)
   params_ch(&S->sc, S->V0, &P);
   P.V = contour_volume(F->m, phi_old, 0.5);
   int adv = stokes_on(S);
-  return ch_step(S->chs, &P, phi_old, adv ? F->f[FIELD_VZ] : NULL, adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_PHI],
-                 F->f[FIELD_MU]);
+  int st = ch_step(S->chs, &P, phi_old, adv ? F->f[FIELD_VZ] : NULL, adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_PHI],
+                   F->f[FIELD_MU]);
+  count_solve(S, ch_last_solve(S->chs));
+  return st;
 }
 
 /* 2. (u^n, p^n) on phi^{n-1} with the surface force of c^{n-1}, mu^n. */
@@ -65,6 +74,7 @@ static int stokes_flow(sim *S, const double *phi_old)
   }
   PF_TRY(stokes_assemble(S->st, &P, phi_old));
   PF_TRY(stokes_solve(S->st, F->f[FIELD_UZ], F->f[FIELD_UR], F->p));
+  count_solve(S, stokes_last_solve(S->st));
   const stokes_timing *tm = stokes_timings(S->st);
   S->tm.stokes_assemble = tm->assemble;
   S->tm.stokes_factor = tm->symbolic + tm->numeric;
@@ -89,7 +99,9 @@ static int coupled_flow(sim *S, const double *phi_old)
     SP.force_ctx = &fc;
   }
   double Pe = sc->model.surface == SCENE_SURFACE_OFF ? 0.0 : sc->model.Pe;
-  return coupled_step(S->cp, &CP, &SP, Pe, active, phi_old, S->F);
+  int st = coupled_step(S->cp, &CP, &SP, Pe, active, phi_old, S->F);
+  count_solve(S, coupled_last_solve(S->cp));
+  return st;
 }
 
 /* 3. v^n from phi^n and u^n (extension off: v^n = u^n). */
@@ -116,8 +128,10 @@ static int concentration(sim *S, const double *phi_old)
   params_conc(&S->sc, S->m0, &P);
   P.m_prev = fe_surface_mass(F->m, phi_old, F->f[FIELD_C], S->sc.model.grad_cut);
   int adv = stokes_on(S);
-  return conc_step(S->cc, &P, phi_old, F->f[FIELD_PHI], F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
-                   adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_C]);
+  int st = conc_step(S->cc, &P, phi_old, F->f[FIELD_PHI], F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
+                     adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_C]);
+  count_solve(S, conc_last_solve(S->cc));
+  return st;
 }
 
 int step_split(sim *S)

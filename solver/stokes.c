@@ -282,6 +282,7 @@ void stokes_pressure_zero_mean(const mesh *m, double *p)
 int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
 {
   int st = PF_OK;
+  asm_lu_set_reuse(S->L, &P->reuse);
   const mesh *m = S->m;
   const fe_quad *q = fe_quad_degree(8);
   int n = S->L->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
@@ -317,9 +318,10 @@ int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
   int n2 = fe_ndof(m, FE_P2), n1 = m->nv;
   PF_TRY(asm_lu_solve(S->L, "stokes_solve"));
   const lin_stats *ls = lin_lu_stats(S->L->lu);
-  S->tm.symbolic = ls->t_symbolic;
-  S->tm.numeric = ls->t_numeric;
-  S->tm.solve = ls->t_solve;
+  const asm_solve_info *li = &S->L->last;
+  S->tm.symbolic = li->factored ? ls->t_symbolic : 0;
+  S->tm.numeric = li->factored ? li->t_factor - ls->t_symbolic : 0;
+  S->tm.solve = li->t_solve;
   if (S->pin_pressure) stokes_pressure_zero_mean(m, S->L->x + 2 * n2);
   memcpy(u_z, S->L->x, sizeof(double) * (size_t)n2);
   memcpy(u_rho, S->L->x + n2, sizeof(double) * (size_t)n2);
@@ -329,6 +331,7 @@ done:
 }
 
 const stokes_timing *stokes_timings(const stokes *S) { return &S->tm; }
+const asm_solve_info *stokes_last_solve(const stokes *S) { return &S->L->last; }
 const asm_system *stokes_system(const stokes *S) { return S->L->sys; }
 const double *stokes_rhs(const stokes *S) { return S->L->b; }
 int stokes_ndof(const stokes *S) { return S->L->sys->n; }

@@ -61,6 +61,7 @@ typedef struct {
   void (*force)(const fe_elem *E, int q, double *f, void *ctx);
   void *force_ctx;
   stokes_bc bc[MESH_NLABEL];
+  asm_reuse reuse; /* factor reuse of the solve (asm.h); zero: factorise every time */
 } stokes_params;
 
 typedef struct {
@@ -79,6 +80,8 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi);
 /* Factor (symbolic analysis reused while the mesh is unchanged) and solve. */
 int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p);
 const stokes_timing *stokes_timings(const stokes *S);
+/* The last solve: iterations, factorisation, seconds (asm.h). */
+const asm_solve_info *stokes_last_solve(const stokes *S);
 const asm_system *stokes_system(const stokes *S);
 const double *stokes_rhs(const stokes *S);
 int stokes_ndof(const stokes *S);

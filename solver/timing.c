@@ -11,7 +11,7 @@
 static const char *HEADER =
     "# where the time goes (s, sums over the steps of each process segment of the run)\n"
     "# step_from step_to steps mean_ndof ch stokes_assemble stokes_factor stokes_solve extension concentration "
-    "adapt output total\n";
+    "adapt output total factorisations krylov_its\n";
 
 void timing_add(timing_table *T, long step, const sim_timing *tm, int ndof, double output, double total)
 {
@@ -26,6 +26,8 @@ void timing_add(timing_table *T, long step, const sim_timing *tm, int ndof, doub
   T->adapt += tm->adapt;
   T->output += output;
   T->total += total;
+  T->factorisations += tm->factorisations;
+  T->krylov_its += tm->krylov_its;
 }
 
 /* Append line (n characters) to the kept rows, growing the buffer geometrically. */
@@ -77,9 +79,9 @@ int timing_write(const timing_table *T, const char *path)
   fputs(HEADER, f);
   fputs(T->kept, f);
   if (n > 0)
-    fprintf(f, "%ld %ld %ld %.0f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f\n", T->from, T->to, n,
+    fprintf(f, "%ld %ld %ld %.0f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %.3f %ld %ld\n", T->from, T->to, n,
             T->ndof_sum / (double)n, T->ch, T->assemble, T->factor, T->solve, T->extension, T->concentration,
-            T->adapt, T->output, T->total);
+            T->adapt, T->output, T->total, T->factorisations, T->krylov_its);
   PF_TRY(pf_atomic_commit(f, tmp, path));
 done:
   return st;

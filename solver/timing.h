@@ -11,6 +11,7 @@
 typedef struct {
   long from, to;
   double ndof_sum, ch, assemble, factor, solve, extension, concentration, adapt, output, total;
+  long factorisations, krylov_its;
   char *kept; /* earlier segments' rows, as read */
 } timing_table;
 

@@ -117,11 +117,14 @@ int main(int argc, char **argv)
   while (f && fgets(line, sizeof line, f)) {
     if (line[0] == '#') continue;
     double v[10];
-    long from, to, n;
-    int k = sscanf(line, "%ld %ld %ld %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &from, &to, &n, &v[0], &v[1], &v[2],
-                   &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9]);
-    vc_expect(k == 13, "timing.dat row '%s' has %d of 13 columns", line, k);
+    long from, to, n, nfac, nits;
+    int k = sscanf(line, "%ld %ld %ld %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %ld %ld", &from, &to, &n, &v[0], &v[1],
+                   &v[2], &v[3], &v[4], &v[5], &v[6], &v[7], &v[8], &v[9], &nfac, &nits);
+    vc_expect(k == 15, "timing.dat row '%s' has %d of 15 columns", line, k);
     if (nseg < 2) seg[nseg][0] = from, seg[nseg][1] = to, seg[nseg][2] = n;
+    vc_expect(k < 15 || (nfac >= n && nits == 0), /* solver = direct: every system factorised every step */
+              "timing.dat segment %ld..%ld: %ld factorisations and %ld Krylov iterations in %ld direct steps", from, to,
+              nfac, nits, n);
     double parts = 0;
     for (int j = 1; j < 9; j++) parts += v[j];
     vc_expect(v[0] > 0 && parts > 0 && parts <= v[9] * (1 + 1e-9) + 2e-3,

@@ -1,4 +1,4 @@
-/* krylov: FGMRES with the factorisation of a nearby matrix as preconditioner, the way the time
+/* krylov: FGMRES, and asm_lu's factor reuse built on it.  FGMRES with the factorisation of a nearby matrix as preconditioner, the way the time
  * step reuses an earlier step's factors.  A = 5-point convection-diffusion on a g x g grid with
  * convection speed a; preconditioner: the LU of the same operator with speed a'. */
 #include <math.h>
@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "krylov.h"
+#include "stokes.h"
 #include "lin.h"
 #include "unit.h"
 
@@ -115,6 +116,51 @@ START_TEST(test_fgmres_restarts)
 }
 END_TEST
 
+/* Stokes solve of a pressure-driven channel with viscosity eta; reuse as given. */
+static void stokes_with(stokes *S, const mesh *m, double eta, const asm_reuse *r, double *u)
+{
+  stokes_params P;
+  stokes_params_default(&P);
+  P.eta_out_right = eta; /* a viscosity gradient from 1 on the left: the solution is not Poiseuille */
+  P.bc[MESH_LEFT] = (stokes_bc){STOKES_BC_PARALLEL, 1.0, NULL, NULL};
+  P.bc[MESH_RIGHT] = (stokes_bc){STOKES_BC_PARALLEL, 0.0, NULL, NULL};
+  P.reuse = *r;
+  int n2 = fe_ndof(m, FE_P2);
+  ck_assert_int_eq(stokes_assemble(S, &P, NULL), PF_OK);
+  ck_assert_int_eq(stokes_solve(S, u, u + n2, u + 2 * n2), PF_OK);
+}
+
+/* asm_lu with reuse: a nearby matrix is solved by FGMRES on the old factors (no factorisation)
+ * to the direct solution; one that needs more than max_its iterations is factorised anew. */
+START_TEST(test_reuse_stokes)
+{
+  mesh *m = unit_channel(0, 2, 0.5, 0, 8, 4);
+  stokes *S = NULL, *R = NULL;
+  ck_assert_int_eq(stokes_create(m, LIN_ORDER_DEFAULT, &S), PF_OK);
+  ck_assert_int_eq(stokes_create(m, LIN_ORDER_DEFAULT, &R), PF_OK);
+  int n = stokes_ndof(S);
+  double *u = malloc(sizeof(double) * n), *ur = malloc(sizeof(double) * n);
+  asm_reuse reuse = {8, 1e-11}, direct = {0, 0}, tight = {1, 1e-14};
+  stokes_with(S, m, 1.2, &reuse, u);
+  ck_assert_int_eq(stokes_last_solve(S)->factored, 1); /* nothing to reuse yet */
+  stokes_with(S, m, 1.22, &reuse, u);
+  ck_assert_int_eq(stokes_last_solve(S)->factored, 0);
+  ck_assert_int_gt(stokes_last_solve(S)->its, 0);
+  stokes_with(R, m, 1.22, &direct, ur);
+  ck_assert_int_eq(stokes_last_solve(R)->its, 0);
+  ck_assert_double_lt(unit_maxdiff(n, u, ur), 1e-8);
+  stokes_with(S, m, 3.0, &tight, u); /* one iteration cannot reach 1e-14: factorise */
+  ck_assert_int_eq(stokes_last_solve(S)->factored, 1);
+  stokes_with(R, m, 3.0, &direct, ur);
+  ck_assert_double_lt(unit_maxdiff(n, u, ur), 1e-12);
+  free(u);
+  free(ur);
+  stokes_destroy(&S);
+  stokes_destroy(&R);
+  mesh_destroy(&m);
+}
+END_TEST
+
 Suite *suite_krylov(void)
 {
   Suite *s = suite_create("krylov");
@@ -123,6 +169,7 @@ Suite *suite_krylov(void)
   tcase_add_test(tc, test_fgmres_nearby_factor);
   tcase_add_test(tc, test_fgmres_reports_failure);
   tcase_add_test(tc, test_fgmres_restarts);
+  tcase_add_test(tc, test_reuse_stokes);
   suite_add_tcase(s, tc);
   return s;
 }

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# step.sh PFCELL [quick|full]: seconds per step and per simulated time unit of the Fig. 2 scene,
+# today's method against the new one, one run after the other, with their accuracy against a
+# reference run of the same rung.  Writes reports/bench/step.dat and step.png (bench/step.gp).
+#
+# Scene: data/scenes/fig2.ini from the polarised start c = 1 + 0.9 cos(theta), to T = 0.5
+# (quick) or 2 (full).  Rungs (eps, dt): coarse (0.04, 0.02) and default (0.02, 0.01).
+# Methods, as scene overrides on top of the rung:
+#   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2
+#   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO (docs/performance.md)
+# plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
+# rung), so each method has three sizes for the fitted exponent of the chart.
+# Accuracy, against a reference of the same rung (the run at dt/4 of today's method, computed
+# here for the coarse rung; for the default rung the committed ladder run at dt 0.0025,
+# reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025): the mean of u_cell over the last half of
+# [0, T] (rows at multiples of 0.1, as in the ladder's tables), c_R - c_L at T, and the largest |V/V0 - 1| and |m/m0 - 1| of the run.
+# Runs go to $BENCH_RUNS (default build/bench-step); a finished run (its last table row at T)
+# is not repeated, so an interrupted benchmark continues.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+[ $# -ge 1 ] || { echo "usage: $0 PFCELL [quick|full]" >&2; exit 2; }
+pfcell=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+variant=${2:-quick}
+case $variant in quick) T=0.5 ;; full) T=2 ;; *) echo "step.sh: variant must be quick or full" >&2; exit 2 ;; esac
+runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
+out=${BENCH_OUT:-$root/reports/bench}
+NEW_METHOD=${NEW_METHOD:-numerics.solver=reuse}
+NEW_H_RATIO=${NEW_H_RATIO:-1}
+mkdir -p "$runs" "$out"
+log() { echo "[bench-step] $*" >&2; }
+
+start=(init.concentration=mode init.amplitude=0.9 "numerics.t_end=$T" output.table_interval=0.01
+       "output.field_interval=$T" output.checkpoint_interval=0.5)
+
+# run NAME overrides...: one pfcell run (skipped when finished, continued when interrupted)
+run() {
+  local name=$1 dir=$runs/$1
+  shift
+  if [ -f "$dir/timeseries.dat" ] && awk -v T="$T" '!/^#/ {t = $2} END {exit !(t >= T - 1e-9)}' "$dir/timeseries.dat"; then
+    log "$name: done before"
+    return
+  fi
+  local restart=()
+  [ -f "$dir/checkpoint.h5" ] && restart=(--restart "$dir/checkpoint.h5")
+  log "$name: $*"
+  "$pfcell" run "$root/data/scenes/fig2.ini" "${start[@]}" "$@" --out "$dir" --quiet "${restart[@]}"
+}
+
+half() { awk -v a="$1" 'BEGIN {print a / 2}'; }
+
+# rung NAME EPS DT
+declare -A EPS DT
+EPS[coarse]=0.04; DT[coarse]=0.02
+EPS[default]=0.02; DT[default]=0.01
+for r in coarse default; do
+  e=${EPS[$r]} dt=${DT[$r]}
+  run "${r}_today" model.eps=$e numerics.h_int=$(half $e) numerics.dt=$dt numerics.solver=direct
+  # shellcheck disable=SC2086
+  run "${r}_new" model.eps=$e numerics.h_int=$(awk -v a=$e -v k=$NEW_H_RATIO 'BEGIN {print a * k}') numerics.dt=$dt $NEW_METHOD
+done
+run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.005 numerics.solver=direct
+run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 numerics.solver=direct
+# shellcheck disable=SC2086
+run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
+
+# row NAME SCENE METHOD REFERENCE_TIMESERIES: one line of step.dat
+row() {
+  local d=$runs/$1
+  awk -v name="$2" -v method="$3" -v T="$T" -v ref="$4" -v hint="$(grep -m1 '^h_int' "$d/scene.ini" | sed 's/.*= *//')" \
+      -v dt="$(grep -m1 '^dt' "$d/scene.ini" | sed 's/.*= *//')" '
+    function stats(file, tag,   line, f, n) {
+      while ((getline line < file) > 0) {
+        if (line ~ /^#/) continue
+        n = split(line, f, " ")
+        if (f[2] > T + 1e-9) continue
+        tenth = f[2] * 10 - int(f[2] * 10 + 0.5); if (tenth < 0) tenth = -tenth
+        if (f[2] >= T / 2 - 1e-9 && tenth < 1e-6) { S[tag, "u"] += f[5]; S[tag, "n"]++ } # rows at multiples of 0.1
+        if (f[2] >= T - 1e-9) S[tag, "dc"] = f[11] - f[10]
+        v = f[3] - 1; if (v < 0) v = -v; if (v > S[tag, "V"]) S[tag, "V"] = v
+        m = f[4] - 1; if (m < 0) m = -m; if (m > S[tag, "m"]) S[tag, "m"] = m
+      }
+      close(file)
+    }
+    FNR == NR && !/^#/ { steps += $3; ndof += $4 * $3; for (k = 5; k <= 13; k++) P[k] += $k; fac += $14; its += $15; next }
+    END {
+      stats(DIR "/timeseries.dat", "run"); stats(ref, "ref")
+      u = S["run", "u"] / S["run", "n"]; ur = S["ref", "u"] / S["ref", "n"]
+      eu = (u - ur) / ur; if (eu < 0) eu = -eu
+      ed = (S["run", "dc"] - S["ref", "dc"]) / S["ref", "dc"]; if (ed < 0) ed = -ed
+      printf "%s %s %g %g %.0f %d %.4f", name, method, hint, dt, ndof / steps, steps, P[13] / steps
+      for (k = 5; k <= 12; k++) printf " %.4f", P[k] / steps
+      printf " %.1f %.2f %.2f %.6f %.6f %.3e %.5f %.5f %.3e %.3e %.3e\n", P[13] / (steps * dt), fac / steps, its / steps,
+        u, ur, eu, S["run", "dc"], S["ref", "dc"], ed, S["run", "V"], S["run", "m"]
+    }' DIR="$d" "$d/timing.dat"
+}
+
+ref_default=$root/reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025/timeseries.dat
+tmp=$out/step.dat.tmp
+{
+  echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
+  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps; machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
+  echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
+  echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
+  echo "# V_drift, m_drift: largest |V/V0 - 1| and |m/m0 - 1|; fact, its: factorisations and Krylov iterations per step"
+  echo "# scene method h_int dt ndof steps s_step ch assemble factor solve extension concentration adapt output s_per_time fact its u_mean u_ref err_u dc dc_ref err_dc V_drift m_drift"
+  row coarse_today coarse today "$runs/coarse_ref/timeseries.dat"
+  row coarse_new coarse new "$runs/coarse_ref/timeseries.dat"
+  row default_today default today "$ref_default"
+  row default_new default new "$ref_default"
+  row scale_today scale today "$ref_default"
+  row scale_new scale new "$ref_default"
+} > "$tmp"
+mv "$tmp" "$out/step.dat"
+log "wrote $out/step.dat"
+if command -v gnuplot > /dev/null; then
+  gnuplot -e "dat='$out/step.dat'; png='$out/step.png'" "$here/step.gp" && log "wrote $out/step.png"
+fi
