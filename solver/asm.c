@@ -264,9 +264,10 @@ int asm_lu_solve(asm_lu *s, const char *what)
   int st = PF_OK;
   double t0 = pf_time();
   s->last = (asm_solve_info){0, 0, 0, 0};
-  if (s->max_its > 0 && lin_lu_factored(s->lu)) {
+  if (s->max_its > 0 && s->misses < 2 && lin_lu_factored(s->lu)) {
     int ok;
     PF_TRY(solve_reusing(s, &ok));
+    s->misses = ok ? 0 : s->misses + 1;
     if (ok) goto check;
   }
   double t1 = pf_time();

@@ -68,6 +68,7 @@ typedef struct {
   int max_its;  /* 0: factor at every solve */
   double tol;   /* relative residual of the Krylov solve */
   krylov *K;
+  int misses;   /* consecutive reuse attempts that needed a new factorisation */
   asm_solve_info last;
 } asm_lu;
 
@@ -77,7 +78,8 @@ void asm_lu_destroy(asm_lu **s);
  * factorisation (symbolic analysis reused) and a direct solve.  With reuse (max_its > 0) and
  * factors from an earlier solve: FGMRES from the previous x, preconditioned by those factors, to
  * ||b - A x|| <= tol ||b||; a new factorisation and a direct solve only when that takes more than
- * max_its iterations. */
+ * max_its iterations.  After two such misses in a row the system stops trying (its matrix moves
+ * too fast for the factors of the step before) and factorises at every solve. */
 int asm_lu_solve(asm_lu *s, const char *what);
 void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r);
 

@@ -304,7 +304,7 @@ static void write_timing_rows(const octx *o)
   fclose(f);
 }
 
-/* A coarse scene: the default cell, eps 0.08, in a channel of length 4. */
+/* A coarse scene: the default cell, eps 0.16 and h_int 0.08, in a channel of length 4. */
 static int mk_sim(const void *ctx, void **out)
 {
   (void)ctx;
@@ -312,8 +312,8 @@ static int mk_sim(const void *ctx, void **out)
   sim *S = SENTINEL;
   int st = scene_defaults(&sc);
   ck_assert_int_eq(st, PF_OK);
-  sc.model.eps = 0.08;
-  sc.numerics.h_int = 0.04;
+  sc.model.eps = 0.16;
+  sc.numerics.h_int = 0.08;
   sc.domain.length = 4;
   st = sim_create(&sc, &S);
   *out = S;
@@ -508,9 +508,11 @@ END_TEST
 Suite *suite_alloc(void)
 {
   Suite *s = suite_create("alloc");
-  TCase *tc = tcase_create("fail_each"), *td = tcase_create("destroy");
+  TCase *tc = tcase_create("fail_each"), *td = tcase_create("destroy"), *ts = tcase_create("sim");
   tcase_set_timeout(tc, UNIT_TIMEOUT);
   tcase_set_timeout(td, UNIT_TIMEOUT);
+  tcase_set_timeout(ts, 5 * UNIT_TIMEOUT); /* a whole sim_create per failing allocation */
+  tcase_add_test(ts, test_alloc_sim);
   tcase_add_test(tc, test_alloc_mesh);
   tcase_add_test(tc, test_alloc_sp);
   tcase_add_test(tc, test_alloc_asm);
@@ -520,9 +522,9 @@ Suite *suite_alloc(void)
   tcase_add_test(tc, test_alloc_stokes_assemble);
   tcase_add_test(tc, test_alloc_lu_factor_retry);
   tcase_add_test(tc, test_alloc_step_objects);
-  tcase_add_test(tc, test_alloc_sim);
   tcase_add_test(td, test_destroy_null);
   suite_add_tcase(s, tc);
   suite_add_tcase(s, td);
+  suite_add_tcase(s, ts);
   return s;
 }

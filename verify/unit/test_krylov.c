@@ -153,6 +153,12 @@ START_TEST(test_reuse_stokes)
   ck_assert_int_eq(stokes_last_solve(S)->factored, 1);
   stokes_with(R, m, 3.0, &direct, ur);
   ck_assert_double_lt(unit_maxdiff(n, u, ur), 1e-12);
+  stokes_with(S, m, 5.0, &tight, u); /* the second miss in a row */
+  ck_assert_int_eq(stokes_last_solve(S)->factored, 1);
+  ck_assert_int_gt(stokes_last_solve(S)->its, 0);
+  stokes_with(S, m, 5.02, &reuse, u); /* would converge, but the system has stopped trying */
+  ck_assert_int_eq(stokes_last_solve(S)->factored, 1);
+  ck_assert_int_eq(stokes_last_solve(S)->its, 0);
   free(u);
   free(ur);
   stokes_destroy(&S);
