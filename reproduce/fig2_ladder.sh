@@ -73,8 +73,8 @@ mkdir -p "$OUT/$RUNS"
 # h_int = 0.01, where a run costs a quarter as much).  noise: about 25 core-hours to t = 15;
 # polar: about 4 core-hours to t = 2, and 1 more for the channel cases (dt is refined to 0.0025
 # for an observed order in time).
-# A scene needs h_int <= eps/2, so the eps 0.02 rungs start at h_int 0.01 (h_int 0.02 and 0.015
-# are the eps 0.04 and 0.03 rungs).  Two settings are not on the polar ladder because the strong
+# The eps 0.02 rungs start at h_int 0.01 = eps/2 (the scene rule until 2026-12-16; h_int = eps is
+# allowed now, docs/decisions.md 12; h_int 0.02 and 0.015 are the eps 0.04 and 0.03 rungs).  Two settings are not on the polar ladder because the strong
 # start is unstable with them (dt > h_int; docs/decisions.md, 13): dt 0.02 at eps 0.02
 # (h_int 0.01), and eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7) at dt 0.01,
 # which blows up within 10 steps; eps 0.01 is stable at dt 0.0025 but costs about 16 s per step.

@@ -642,9 +642,9 @@ static int validate_mesh(const scene *s)
   if (!(s->numerics.h_bulk >= s->numerics.h_int))
     FAIL_AT(KEY("numerics", "h_bulk"), ": need h_bulk >= h_int (%s)",
             also(s, KEY("numerics", "h_int"), a, sizeof a));
-  if (!(s->numerics.h_int <= 0.5 * eps))
-    FAIL_AT(KEY("numerics", "h_int"), " is too coarse for eps = %g: need h_int <= eps/2 = %g (%s)", eps,
-            0.5 * eps, also(s, KEY("model", "eps"), a, sizeof a));
+  if (!(s->numerics.h_int <= eps))
+    FAIL_AT(KEY("numerics", "h_int"), " is too coarse for eps = %g: need h_int <= eps (%s)", eps,
+            also(s, KEY("model", "eps"), a, sizeof a));
 done:
   return st;
 }

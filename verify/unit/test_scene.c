@@ -230,7 +230,7 @@ START_TEST(test_overrides)
     {"model.Pe", {"\"model.Pe\"", "section.key=value"}, 0},
     {"Pe=20", {"\"Pe=20\"", "section.key=value"}, 0},
     {"numerics.h_int=0.05",
-     {"numerics.h_int = 0.05 is too coarse for eps = 0.02: need h_int <= eps/2 = 0.01"}, 1},
+     {"numerics.h_int = 0.05 is too coarse for eps = 0.02: need h_int <= eps"}, 1},
     {"cell.height=2", {"cell.height = 2", "does not fit"}, 1},
   };
   for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -340,8 +340,8 @@ static const bad_scene BAD[] = {
   {"[cell]\nshape = ellipsoid\n", 0, 2, {"cell.shape = ellipsoid", "cigar, sphere"}},
   /* consistency (scene_validate) */
   {"[numerics]\nh_int = 0.05\n", 1, 2,
-   {"numerics.h_int = 0.05 is too coarse for eps = 0.02: need h_int <= eps/2 = 0.01"}},
-  {"[model]\neps = 0.005\n", 1, 2, {"numerics.h_int = 0.00552 is too coarse", "model.eps = 0.005"}},
+   {"numerics.h_int = 0.05 is too coarse for eps = 0.02: need h_int <= eps"}},
+  {"[model]\neps = 0.004\n", 1, 2, {"numerics.h_int = 0.00552 is too coarse", "model.eps = 0.004"}},
   {"[numerics]\nh_bulk = 0.001\n", 1, 2, {"numerics.h_bulk = 0.001", "h_bulk >= h_int"}},
   {"[cell]\nheight = 2.1\nlength = 3.24\n", 1, 2, {"cell.height = 2.1", "does not fit"}},
   {"[cell]\nshape = sphere\nradius = 1\n", 1, 3, {"cell.radius = 1", "does not fit"}},
