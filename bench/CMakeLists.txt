@@ -14,3 +14,13 @@ add_custom_target(bench
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   USES_TERMINAL
   COMMENT "Running benchmarks into reports/bench/")
+
+# make bench-step (quick, t = 0.5) and bench-step-full (t = 2): bench/step.sh alone
+add_custom_target(bench-step
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step.sh $<TARGET_FILE:pfcell> quick
+  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
+  COMMENT "Fig. 2 step benchmark into reports/bench/step.dat")
+add_custom_target(bench-step-full
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step.sh $<TARGET_FILE:pfcell> full
+  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
+  COMMENT "Fig. 2 step benchmark (to t = 2) into reports/bench/step.dat")

@@ -15,7 +15,7 @@
 # runs are skipped.
 #
 # Environment: BENCH_MAX_NDOF (default 200000), BENCH_ORDERINGS, BENCH_BLAS (ref openblas), BENCH_OUT,
-# BENCHES (stokes).
+# BENCHES (stokes adapt step), BENCH_STEP (quick or full; bench/step.sh).
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -25,7 +25,7 @@ build=$(cd "$1" && pwd)
 out=${BENCH_OUT:-$root/reports/bench}
 mkdir -p "$out"
 
-BENCHES=${BENCHES:-stokes adapt}
+BENCHES=${BENCHES:-stokes adapt step}
 BENCH_MAX_NDOF=${BENCH_MAX_NDOF:-200000}
 BENCH_ORDERINGS=${BENCH_ORDERINGS:-default amd metis cholmod}
 BENCH_BLAS=${BENCH_BLAS:-ref openblas}
@@ -139,6 +139,11 @@ bench_adapt() {
       publish "$tmpd/adapt.png" "$out/adapt.png"
   fi
   rm -rf "$tmpd"
+}
+
+# step: the Fig. 2 time step, today's method against the new one (bench/step.sh)
+bench_step() {
+  BENCH_OUT=$out bash "$here/step.sh" "$build/pfcell" "${BENCH_STEP:-quick}"
 }
 
 t_all=$SECONDS
