@@ -23,6 +23,7 @@ root=$(cd "$here/.." && pwd)
 pfcell=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 variant=${2:-quick}
 case $variant in quick) T=0.5 ;; full) T=2 ;; *) echo "step.sh: variant must be quick or full" >&2; exit 2 ;; esac
+T=${BENCH_T:-$T} # a shorter end time, only to check the script itself
 runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
 NEW_METHOD=${NEW_METHOD:-numerics.solver=reuse}
@@ -85,12 +86,15 @@ row() {
     FNR == NR && !/^#/ { steps += $3; ndof += $4 * $3; for (k = 5; k <= 13; k++) P[k] += $k; fac += $14; its += $15; next }
     END {
       stats(DIR "/timeseries.dat", "run"); stats(ref, "ref")
-      u = S["run", "u"] / S["run", "n"]; ur = S["ref", "u"] / S["ref", "n"]
-      eu = (u - ur) / ur; if (eu < 0) eu = -eu
-      ed = (S["run", "dc"] - S["ref", "dc"]) / S["ref", "dc"]; if (ed < 0) ed = -ed
+      if (!S["run", "n"] || !S["ref", "n"] || !S["ref", "dc"]) { u = ur = eu = ed = "nan" } # T < 0.1: no rows to average
+      else {
+        u = S["run", "u"] / S["run", "n"]; ur = S["ref", "u"] / S["ref", "n"]
+        eu = (u - ur) / ur; if (eu < 0) eu = -eu
+        ed = (S["run", "dc"] - S["ref", "dc"]) / S["ref", "dc"]; if (ed < 0) ed = -ed
+      }
       printf "%s %s %g %g %.0f %d %.4f", name, method, hint, dt, ndof / steps, steps, P[13] / steps
       for (k = 5; k <= 12; k++) printf " %.4f", P[k] / steps
-      printf " %.1f %.2f %.2f %.6f %.6f %.3e %.5f %.5f %.3e %.3e %.3e\n", P[13] / (steps * dt), fac / steps, its / steps,
+      printf " %.1f %.2f %.2f %s %s %s %.5f %.5f %s %.3e %.3e\n", P[13] / (steps * dt), fac / steps, its / steps,
         u, ur, eu, S["run", "dc"], S["ref", "dc"], ed, S["run", "V"], S["run", "m"]
     }' DIR="$d" "$d/timing.dat"
 }
