@@ -34,6 +34,9 @@ static void usage(FILE *f)
           "         out/<scene name>): scene.ini, timeseries.dat, profiles/, fields.h5 + fields.xdmf\n"
           "         (ParaView), checkpoint.h5.  --restart DIR/checkpoint.h5 continues a run;\n"
           "         Ctrl-C or SIGTERM writes a checkpoint and stops (exit status 130 / 143).\n"
+          "         Guards ([guards] keys) watch volume, surface mass, non-finite values, the\n"
+          "         interface Courant number, topology and c < 0: they warn, or stop the run with\n"
+          "         exit status 3; DIR/run_status.txt says how the run ended.\n"
           "  check  validate the scene and print it fully resolved, with every default\n"
           "  demo   Poiseuille inflow (mean speed 1) past a frozen cigar-shaped cell with a\n"
           "         viscous cortex (nu = 1) in a channel of radius 1 and length 12; writes\n"
@@ -41,6 +44,9 @@ static void usage(FILE *f)
           "         DIR/centreline.dat (z u_z p on the axis) and DIR/summary.txt.\n"
           "         Default DIR: out/demo.\n");
 }
+
+/* Exit status of a run stopped by a guard (README: 0 done, 1 error, 2 usage, 3 guard, 128 + signal). */
+#define PFCELL_EXIT_GUARD 3
 
 static int die(int st)
 {
@@ -153,6 +159,29 @@ static void progress(const sim *S, const sim_obs *o, double secs, double eta, vo
           S->tm.stokes_factor, S->tm.stokes_solve, S->tm.extension, S->tm.concentration, S->tm.adapt, eta);
 }
 
+/* A guard reports (guard.h): one line on stderr, even with --quiet; a stop is kept for the end. */
+typedef struct {
+  guard_event stop;
+  long checkpoint_step;
+  int stopped;
+} guard_seen;
+
+static void on_guard(const guard_event *ev, long checkpoint_step, void *ctx)
+{
+  guard_seen *g = ctx;
+  char what[256];
+  guard_describe(ev, what, sizeof what);
+  if (ev->action == SCENE_GUARD_STOP) {
+    g->stop = *ev;
+    g->checkpoint_step = checkpoint_step;
+    g->stopped = 1;
+    return;
+  }
+  fprintf(stderr, "pfcell: warning: guard %s at step %ld, t = %g: %s (reported once; guards.%s_action = stop "
+                  "stops the run)\n", guard_name(ev->kind), ev->step, ev->t, what,
+          ev->kind == GUARD_CELLS || ev->kind == GUARD_AXIS ? "topology" : guard_name(ev->kind));
+}
+
 /* Load SCENE.ini and apply the section.key=value arguments; the rest stay for the caller. */
 static int load_scene(int argc, char **argv, int first, scene *sc, int *used)
 {
@@ -210,8 +239,19 @@ static int cmd_run(int argc, char **argv, int check_only)
   }
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
-  run_options opt = {out, restart, &stop_signal, 0, quiet ? NULL : progress, NULL};
+  guard_seen gs = {0};
+  run_options opt = {out, restart, &stop_signal, 0, quiet ? NULL : progress, NULL, on_guard, &gs};
   if ((st = run_scene(&sc, &opt, &stopped))) return die(st);
+  if (stopped == RUN_GUARD_STOP) {
+    char what[256], ck[1200] = "no checkpoint was written before it";
+    guard_describe(&gs.stop, what, sizeof what);
+    if (gs.checkpoint_step >= 0)
+      snprintf(ck, sizeof ck, "the checkpoint of step %ld (%s/checkpoint.h5) is kept", gs.checkpoint_step, out);
+    fprintf(stderr, "pfcell: stopped by guard %s at step %ld, t = %g: %s; the results are not trustworthy (a "
+                    "smaller numerics.dt usually helps). No output of step %ld was written; %s; status in %s/run_status.txt\n",
+            guard_name(gs.stop.kind), gs.stop.step, gs.stop.t, what, gs.stop.step, ck, out);
+    return PFCELL_EXIT_GUARD;
+  }
   if (stopped) {
     fprintf(stderr, "pfcell: stopped by signal %d; checkpoint written: continue with --restart %s/checkpoint.h5\n",
             (int)stop_signal, out);

@@ -9,6 +9,7 @@
 
 #include "contour.h"
 #include "fe.h"
+#include "guard.h"
 #include "io_h5.h"
 #include "locate.h"
 #include "pf_util.h"
@@ -185,12 +186,18 @@ done:
 /* ---- time series ---- */
 
 static const char *TS_HEADER =
-    "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof step_seconds\n";
+    "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof step_seconds cells axis_cells "
+    "courant\n";
 
-static void ts_row(FILE *f, long step, const sim_obs *o, double secs)
+/* cells, axis_cells: the guards' cell count and the cells touching the axis (z_left ... c_right
+ * are NaN when axis_cells = 0: no phi = 1/2 crossing on the axis); courant: the interface
+ * Courant number (guard.h). */
+static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, double secs)
 {
-  fprintf(f, "%ld %.6f %.10f %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d %.4f\n", step, o->t, o->V_rel, o->m_rel,
-          o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, secs);
+  int cells = (int)g->value[GUARD_CELLS];
+  fprintf(f, "%ld %.6f %.10f %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d %.4f %d %d %.4e\n", step, o->t, o->V_rel,
+          o->m_rel, o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, secs,
+          cells, cells - (int)g->value[GUARD_AXIS], g->value[GUARD_COURANT]);
   fflush(f);
 }
 
@@ -223,13 +230,117 @@ done:
 }
 
 
+/* ---- run_status.txt ---- */
+
+/* The run's status file (README "Outputs"): a first line saying where the run stands, then one
+ * line per guard warning.  Lines are "word key=value ...". */
+typedef struct {
+  char warn[GUARD_N][256];
+  int nwarn;
+} run_log;
+
+/* dir/run_status.txt = line and the warnings, atomically.  Nonzero on failure; records no
+ * error message, so that the error path can use it without losing the error it reports. */
+static int status_write(const char *dir, const run_log *lg, const char *line)
+{
+  char path[PATHLEN], tmp[PATHLEN + 8];
+  snprintf(path, sizeof path, "%s/run_status.txt", dir);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return 1;
+  int bad = fprintf(f, "%s\n", line) < 0;
+  for (int i = 0; i < lg->nwarn; i++) bad |= fprintf(f, "%s\n", lg->warn[i]) < 0;
+  bad |= fflush(f) != 0;
+  bad |= fclose(f) != 0;
+  if (bad || rename(tmp, path) != 0) {
+    remove(tmp);
+    return 1;
+  }
+  return 0;
+}
+
+static int status_set(const char *dir, const run_log *lg, const char *line)
+{
+  int st = PF_OK;
+  PF_CHECK(status_write(dir, lg, line) == 0, PF_ERR_IO, "cannot write %s/run_status.txt: %s", dir, strerror(errno));
+done:
+  return st;
+}
+
+/* "word guard=NAME step=N t=T value=X threshold=H" */
+static void event_line(const guard_event *ev, const char *word, char *buf, size_t n)
+{
+  snprintf(buf, n, "%s guard=%s step=%ld t=%.10g value=%.6g threshold=%.6g", word, guard_name(ev->kind), ev->step,
+           ev->t, ev->value, ev->threshold);
+}
+
+/* The warnings of the run that wrote the checkpoint (its run_status.txt, beside it) up to the
+ * checkpoint's step stay in the log, and those guards do not warn again. */
+static void status_resume(const char *ckpt, long upto, run_log *lg, guard_state *gs)
+{
+  char path[PATHLEN], line[256], name[64];
+  const char *slash = strrchr(ckpt, '/');
+  snprintf(path, sizeof path, "%.*s/run_status.txt", slash ? (int)(slash - ckpt) : 1, slash ? ckpt : ".");
+  FILE *f = fopen(path, "r");
+  if (!f) return;
+  while (fgets(line, sizeof line, f) && lg->nwarn < GUARD_N) {
+    long step;
+    line[strcspn(line, "\n")] = '\0';
+    if (sscanf(line, "warning guard=%63s step=%ld", name, &step) != 2 || step > upto) continue;
+    int k = guard_lookup(name);
+    if (k < 0 || gs->warned[k]) continue;
+    gs->warned[k] = 1;
+    snprintf(lg->warn[lg->nwarn++], sizeof lg->warn[0], "%s", line);
+  }
+  fclose(f);
+}
+
+/* The guards on the state after a step: report each event (opt->on_guard), log the warnings,
+ * and on a stop write the status and set *halt. */
+static int guard_step(const sim *S, const run_options *opt, guard_state *gs, run_log *lg, const char *out,
+                      long ckpt_step, guard_values *gv, int *halt)
+{
+  int st = PF_OK, nev = 0;
+  guard_event ev[GUARD_N];
+  char line[512], running[128];
+  *halt = 0;
+  PF_TRY(guard_check(S, gs, ev, &nev, gv));
+  for (int i = 0; i < nev; i++) {
+    if (opt->on_guard) opt->on_guard(&ev[i], ckpt_step, opt->on_guard_ctx);
+    if (ev[i].action == SCENE_GUARD_WARN && lg->nwarn < GUARD_N) event_line(&ev[i], "warning", lg->warn[lg->nwarn++], 256);
+  }
+  if (nev && ev[0].action == SCENE_GUARD_STOP) {
+    *halt = 1;
+    event_line(&ev[0], "stopped", line, sizeof line - 64);
+    size_t len = strlen(line);
+    if (ckpt_step >= 0) snprintf(line + len, sizeof line - len, " checkpoint_step=%ld", ckpt_step);
+    else snprintf(line + len, sizeof line - len, " checkpoint_step=none");
+    PF_TRY(status_set(out, lg, line));
+  } else if (nev) {
+    snprintf(running, sizeof running, "running step=%ld t=%.10g", S->step, S->t);
+    PF_TRY(status_set(out, lg, running));
+  }
+done:
+  return st;
+}
+
+/* "error status=NAME message=FIRST LINE OF THE MESSAGE" (best effort: the error stays the one reported). */
+static void status_error(const char *out, const run_log *lg, int err)
+{
+  char line[1024];
+  const char *msg = pf_error_message();
+  int n = (int)strcspn(msg, "\n");
+  snprintf(line, sizeof line, "error status=%s message=%.*s", pf_status_name(err), n > 900 ? 900 : n, msg);
+  status_write(out, lg, line);
+}
+
 /* ---- the run ---- */
 
-static int write_tables(const sim *S, const sim_obs *o, const char *out, FILE *ts, double secs)
+static int write_tables(const sim *S, const sim_obs *o, const guard_values *g, const char *out, FILE *ts,
+                        double secs)
 {
   int st = PF_OK;
   char path[PATHLEN];
-  ts_row(ts, S->step, o, secs);
+  ts_row(ts, S->step, o, g, secs);
   snprintf(path, sizeof path, "%s/profiles/surface_%08ld.dat", out, S->step);
   PF_TRY(run_write_surface(S, path));
   snprintf(path, sizeof path, "%s/profiles/centreline_%08ld.dat", out, S->step);
@@ -243,7 +354,10 @@ done:
 static int check_restart_scene(const scene *sc, const char *ckpt)
 {
   static const char *const may_change[] = {"numerics.t_end", "output.table_interval", "output.field_interval",
-                                           "output.checkpoint_interval", NULL};
+                                           "output.checkpoint_interval", "guards.volume", "guards.volume_action",
+                                           "guards.mass", "guards.mass_action", "guards.finite_action",
+                                           "guards.courant", "guards.courant_action", "guards.topology_action",
+                                           "guards.c_negative", "guards.c_negative_action", NULL};
   int st = PF_OK;
   char path[PATHLEN], what[256];
   const char *slash = strrchr(ckpt, '/');
@@ -260,7 +374,7 @@ static int check_restart_scene(const scene *sc, const char *ckpt)
   PF_TRY(scene_load(path, &old));
   PF_CHECK(scene_first_difference(&old, sc, may_change, what, sizeof what) < 0, PF_ERR_INPUT,
            "restart from %s: the run that wrote it (%s) had another scene: %s in this run. A restart "
-           "continues the same scene; only numerics.t_end and the output.* intervals may change",
+           "continues the same scene; only numerics.t_end, the output.* intervals and the guards.* keys may change",
            ckpt, path, what);
 done:
   return st;
@@ -268,20 +382,28 @@ done:
 
 int run_scene(const scene *sc, const run_options *opt, int *stopped)
 {
-  int st = PF_OK;
+  int st = PF_OK, have_dir = 0, halt = 0;
   sim *S = NULL;
   io_h5 *fw = NULL;
   FILE *ts = NULL, *f = NULL;
-  char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN];
+  char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN], line[256];
   const char *out = opt->out;
   timing_table prof = {0};
-  *stopped = 0;
+  guard_state gs = {{0}};
+  guard_values gv;
+  run_log lg = {0};
+  *stopped = RUN_FINISHED;
   if (opt->restart) PF_TRY(check_restart_scene(sc, opt->restart)); /* before anything is written */
   PF_TRY(make_dir(out));
+  have_dir = 1;
   snprintf(path, sizeof path, "%s/profiles", out);
   PF_TRY(make_dir(path));
   PF_TRY(sim_create(sc, &S));
   if (opt->restart) PF_TRY(run_checkpoint_read(S, opt->restart));
+  long ckpt_step = opt->restart ? S->step : -1; /* the checkpoint on disk */
+  if (opt->restart) status_resume(opt->restart, S->step, &lg, &gs);
+  snprintf(line, sizeof line, "running step=%ld t=%.10g", S->step, S->t);
+  PF_TRY(status_set(out, &lg, line));
 
   snprintf(path, sizeof path, "%s/scene.ini", out);
   PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
@@ -306,24 +428,36 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   double wall0 = pf_time();
   sim_obs o;
   if (!opt->restart) {
+    PF_TRY(guard_step(S, opt, &gs, &lg, out, ckpt_step, &gv, &halt));
+    if (halt) *stopped = RUN_GUARD_STOP;
     PF_TRY(sim_observe(S, &o));
-    PF_TRY(write_tables(S, &o, out, ts, 0));
+    PF_TRY(write_tables(S, &o, &gv, out, ts, 0));
     PF_TRY(fields_append(S->F, S->t, fw));
   }
-  while (S->step < n_end) {
+  while (S->step < n_end && !halt) {
     if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && steps_here >= opt->max_steps)) {
-      *stopped = 1;
+      *stopped = RUN_INTERRUPTED;
       break;
     }
     double t0 = pf_time();
     PF_TRY(step_advance(S));
     steps_here++;
     double t1 = pf_time(), secs = t1 - t0;
+    /* the guards come before any output of the step: a stop keeps the outputs and the
+     * checkpoint of the steps before */
+    PF_TRY(guard_step(S, opt, &gs, &lg, out, ckpt_step, &gv, &halt));
+    if (halt) {
+      *stopped = RUN_GUARD_STOP;
+      break;
+    }
     int table = S->step % n_table == 0 || S->step == n_end;
     if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
-    if (table) PF_TRY(write_tables(S, &o, out, ts, secs));
+    if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
-    if (S->step % n_ckpt == 0) PF_TRY(run_checkpoint_write(S, out));
+    if (S->step % n_ckpt == 0) {
+      PF_TRY(run_checkpoint_write(S, out));
+      ckpt_step = S->step;
+    }
     double t2 = pf_time();
     timing_add(&prof, S->step, &S->tm, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->F->m, FE_P2) + S->F->m->nv, t2 - t1,
                t2 - t0);
@@ -333,9 +467,15 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
       opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
     }
   }
-  PF_TRY(run_checkpoint_write(S, out));
+  if (*stopped != RUN_GUARD_STOP) {
+    PF_TRY(run_checkpoint_write(S, out));
+    snprintf(line, sizeof line, "%s step=%ld t=%.10g%s%ld", *stopped ? "interrupted" : "finished", S->step, S->t,
+             *stopped ? " checkpoint_step=" : " checkpoint_step=", S->step);
+  }
   PF_TRY(timing_write(&prof, tpath));
+  if (*stopped != RUN_GUARD_STOP) PF_TRY(status_set(out, &lg, line));
 done:
+  if (st != PF_OK && have_dir) status_error(out, &lg, st);
   timing_close(&prof);
   if (f) fclose(f);
   if (ts) fclose(ts);

@@ -4,7 +4,12 @@
  *   profiles/surface_SSSSSSSS.dat, profiles/centreline_SSSSSSSS.dat   at the table interval
  *   fields.h5 + fields.xdmf                                           at the field interval
  *   checkpoint.h5    the full state, written atomically at the checkpoint interval, at the end
- *                    and when stopped; `--restart` continues from it.
+ *                    and when stopped (not when a guard stops the run); `--restart` continues
+ *                    from it.
+ *   run_status.txt   first line: running | finished | interrupted | stopped guard=NAME ... |
+ *                    error ..., each with step=N t=T (README "Outputs"); then one line per guard
+ *                    warning (warning guard=NAME step=N t=T value=X threshold=H).
+ * After every step the guards (guard.h) are evaluated before any output of the step.
  * Output times are whole numbers of steps (interval / dt rounded, at least 1), so a
  * restarted run writes exactly what the uninterrupted one would.  Every table row is flushed
  * as it is written; files rewritten whole go through a temporary file and a rename. */
@@ -13,6 +18,7 @@
 
 #include <signal.h>
 
+#include "guard.h"
 #include "scene.h"
 #include "sim.h"
 
@@ -25,9 +31,18 @@ typedef struct {
   /* progress after each step (may be NULL) */
   void (*progress)(const sim *S, const sim_obs *o, double step_seconds, double eta_seconds, void *ctx);
   void *progress_ctx;
+  /* a guard reports (guard.h): a warning, or the stop that ends the run; checkpoint_step: the
+   * step of the checkpoint on disk (-1: none).  May be NULL. */
+  void (*on_guard)(const guard_event *ev, long checkpoint_step, void *ctx);
+  void *on_guard_ctx;
 } run_options;
 
-/* Returns PF_OK when t_end is reached or the run was stopped (then *stopped = 1). */
+/* How a run that returns PF_OK ended. */
+enum { RUN_FINISHED = 0, RUN_INTERRUPTED = 1, RUN_GUARD_STOP = 2 };
+
+/* Returns PF_OK when t_end is reached (*stopped = RUN_FINISHED), the run was stopped by opt->stop
+ * or max_steps (RUN_INTERRUPTED, checkpoint written) or by a guard (RUN_GUARD_STOP: no output of
+ * the step that tripped it, the checkpoint of an earlier step kept). */
 int run_scene(const scene *sc, const run_options *opt, int *stopped);
 /* Write the checkpoint of S to dir/checkpoint.h5 (atomically). */
 int run_checkpoint_write(const sim *S, const char *dir);

@@ -50,6 +50,8 @@ static const char *const W_WALLV[] = {"noslip", "normal", "free", NULL};
 static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
+static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
+static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
 
 #define OFF(m) offsetof(scene, m)
 #define REAL(sec, key, m, lo, hi, lo_open, hi_open, def, doc) \
@@ -145,13 +147,34 @@ static const key_info KEYS[] = {
   POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
   POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
   POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),
+  POS("guards", "volume", guards.volume, 0.02, "the volume guard trips when |V/V0 - 1| > volume"),
+  CHOICE("guards", "volume_action", guards.volume_action, W_GUARD, SCENE_GUARD_STOP,
+         "what the volume guard does: off, warn (once) or stop the run"),
+  POS("guards", "mass", guards.mass, 0.02,
+      "the surface-mass guard trips when |m/m0 - 1| > mass (surface = active only)"),
+  CHOICE("guards", "mass_action", guards.mass_action, W_GUARD, SCENE_GUARD_STOP,
+         "what the surface-mass guard does"),
+  CHOICE("guards", "finite_action", guards.finite_action, W_GUARD, SCENE_GUARD_STOP,
+         "what the guard on non-finite values (NaN, inf) in any field does"),
+  POS("guards", "courant", guards.courant, 2,
+      "the Courant guard trips when max |v| dt / h_int over the nodes with 0.05 < phi < 0.95 exceeds courant"),
+  CHOICE("guards", "courant_action", guards.courant_action, W_GUARD, SCENE_GUARD_STOP,
+         "what the Courant guard does"),
+  CHOICE("guards", "topology_action", guards.topology_action, W_GUARD_AUTO, SCENE_GUARD_AUTO,
+         "what the topology guards (cells: number of components of phi > 1/2 other than cell.count; "
+         "axis: a component off the axis) do; auto: stop with one cell, warn with two"),
+  POS("guards", "c_negative", guards.c_negative, 1e-3,
+      "the concentration guard trips when min c < -c_negative on the nodes with 0.05 < phi < 0.95 "
+      "(surface = active only)"),
+  CHOICE("guards", "c_negative_action", guards.c_negative_action, W_GUARD, SCENE_GUARD_WARN,
+         "what the concentration guard does"),
 };
 enum { NKEYS = (int)(sizeof KEYS / sizeof KEYS[0]) };
 _Static_assert(NKEYS == SCENE_NKEYS, "SCENE_NKEYS in scene.h must match the KEYS table");
 _Static_assert(sizeof(scene_shape) == sizeof(int), "choice fields are stored as int");
 
-static const char *const SECTIONS[] = {"domain", "cell",     "model",  "boundary",
-                                       "init",   "numerics", "output", NULL};
+static const char *const SECTIONS[] = {"domain",   "cell",   "model",  "boundary", "init",
+                                       "numerics", "output", "guards", NULL};
 
 /* ---- small helpers ---- */
 
@@ -437,21 +460,42 @@ done:
   return st;
 }
 
-/* fgets-style reader for ini_parse_stream: counts lines and stops at the first error. */
+/* Byte i of the line str (n bytes) is a control character that a scene file may not hold: any
+ * below 0x20 or 0x7f but tab, the newline and a carriage return before it (a NUL would cut the
+ * line short unseen; a carriage return inside it, an escape, ... would garble the messages). */
+static int bad_control(const char *str, size_t n, size_t i)
+{
+  unsigned char u = (unsigned char)str[i];
+  if (u == '\t' || u == '\n' || (u == '\r' && (i + 1 == n || str[i + 1] == '\n'))) return 0;
+  return u < 0x20 || u == 0x7f;
+}
+
+/* fgets-style reader for ini_parse_stream: counts lines, rejects control characters and
+ * over-long lines, and stops at the first error. */
 static char *read_line(char *str, int num, void *stream)
 {
   load_ctx *c = stream;
-  if (c->st != PF_OK || !fgets(str, num, c->f)) return NULL;
+  size_t n = 0;
+  int ch = 0;
+  if (c->st != PF_OK) return NULL;
+  while (n + 1 < (size_t)num && (ch = getc(c->f)) != EOF) {
+    str[n++] = (char)ch;
+    if (ch == '\n') break;
+  }
+  if (n == 0) return NULL;
+  str[n] = '\0';
   c->line++;
-  size_t n = strlen(str);
-  if (n && str[n - 1] != '\n') {
-    int ch = getc(c->f);
-    if (ch != EOF) {
-      c->st = pf_error(PF_ERR_INPUT, __FILE__, __LINE__, "%s:%d: line longer than %d characters", c->path,
-                       c->line, num - 2);
+  if (str[n - 1] != '\n' && n + 1 == (size_t)num && (ch = getc(c->f)) != EOF) {
+    c->st = pf_error(PF_ERR_INPUT, __FILE__, __LINE__, "%s:%d: line longer than %d characters", c->path, c->line,
+                     num - 2);
+    return NULL;
+  }
+  for (size_t i = 0; i < n; i++)
+    if (bad_control(str, n, i)) {
+      c->st = pf_error(PF_ERR_INPUT, __FILE__, __LINE__, "%s:%d: control character 0x%02x at column %zu: a scene "
+                       "file is plain text", c->path, c->line, (unsigned char)str[i], i + 1);
       return NULL;
     }
-  }
   char *p = str;
   if (c->line == 1 && !strncmp(p, "\xEF\xBB\xBF", 3)) p += 3;
   while (*p == ' ' || *p == '\t') p++;
@@ -516,6 +560,10 @@ int scene_override(scene *s, const char *assignment)
   int st = PF_OK;
   char sec[64], name[64], value[256];
   PF_CHECK(s && assignment, PF_ERR_ARG, "scene_override: NULL argument");
+  for (size_t i = 0, n = strlen(assignment); i < n; i++)
+    PF_CHECK(!bad_control(assignment, n, i) && assignment[i] != '\n' && assignment[i] != '\r', PF_ERR_INPUT,
+             "command line: control character 0x%02x at position %zu of an override", (unsigned char)assignment[i],
+             i + 1);
   const char *eq = strchr(assignment, '='), *dot = strchr(assignment, '.');
   PF_CHECK(eq && dot && dot < eq, PF_ERR_INPUT, "command line: \"%s\": expected section.key=value", assignment);
   trim_copy(sec, sizeof sec, assignment, (size_t)(dot - assignment));

@@ -51,8 +51,10 @@ typedef enum { SCENE_WALLV_NOSLIP, SCENE_WALLV_NORMAL, SCENE_WALLV_FREE } scene_
 typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_init_c;
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
+/* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
+typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 55        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 65        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -101,6 +103,11 @@ typedef struct {
   struct {
     double table_interval, field_interval, checkpoint_interval;
   } output;
+  struct {
+    double volume, mass, courant, c_negative; /* thresholds (guard.h) */
+    scene_guard_action volume_action, mass_action, finite_action, courant_action, topology_action,
+        c_negative_action;
+  } guards;
   /* Provenance, for messages only (not part of the scene's value): the file last loaded and,
    * per key in docs order, the line that set it (0: default, -1: command line). */
   char source[SCENE_SOURCE_MAX];

@@ -338,6 +338,12 @@ static const bad_scene BAD[] = {
   {"[boundary]\nends = shut\n", 0, 2, {"boundary.ends = shut", "one of: open, inflow, pressure, closed"}},
   {"[numerics]\nordering = colamd\n", 0, 2, {"numerics.ordering = colamd", "default, amd, metis, cholmod"}},
   {"[cell]\nshape = ellipsoid\n", 0, 2, {"cell.shape = ellipsoid", "cigar, sphere"}},
+  {"[guards]\ncourant = 0\n", 0, 2, {"guards.courant = 0", "courant > 0"}},
+  {"[guards]\ntopology_action = maybe\n", 0, 2, {"guards.topology_action = maybe", "one of: off, warn, stop, auto"}},
+  {"[guards]\nvolume_action = auto\n", 0, 2, {"guards.volume_action = auto", "one of: off, warn, stop"}},
+  /* control characters (found by verify/fuzz_scene.c: they were echoed into the messages) */
+  {"[model]\nPe = 2\x1b[0m\n", 0, 2, {"control character 0x1b at column 7", "plain text"}},
+  {"[model]\nPe = 2\r5\n", 0, 2, {"control character 0x0d at column 7"}},
   /* consistency (scene_validate) */
   {"[numerics]\nh_int = 0.05\n", 1, 2,
    {"numerics.h_int = 0.05 is too coarse for eps = 0.02: need h_int <= eps/2 = 0.01"}},

@@ -25,6 +25,7 @@ Suite *suite_adapt(void);
 Suite *suite_sim(void);
 Suite *suite_ch(void);
 Suite *suite_docs(void);
+Suite *suite_guard(void);
 
 /* Pseudo-random number in [-1, 1) from a 64-bit LCG (Knuth's MMIX constants). */
 double unit_rand(unsigned long long *state);

@@ -1,0 +1,167 @@
+#include "guard.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "contour.h"
+#include "fe.h"
+#include "pf_util.h"
+
+static const char *const NAMES[GUARD_N] = {"finite", "volume", "mass", "courant", "cells", "axis", "c_negative"};
+
+const char *guard_name(guard_kind k) { return k >= 0 && k < GUARD_N ? NAMES[k] : NULL; }
+
+int guard_lookup(const char *name)
+{
+  for (int k = 0; k < GUARD_N; k++)
+    if (strcmp(NAMES[k], name) == 0) return k;
+  return -1;
+}
+
+void guard_describe(const guard_event *ev, char *buf, size_t n)
+{
+  double x = ev->value, h = ev->threshold;
+  switch (ev->kind) {
+  case GUARD_FINITE: snprintf(buf, n, "%.0f non-finite values in the fields", x); break;
+  case GUARD_VOLUME: snprintf(buf, n, "|V/V0 - 1| = %.4g > %.4g (guards.volume)", x, h); break;
+  case GUARD_MASS: snprintf(buf, n, "|m/m0 - 1| = %.4g > %.4g (guards.mass)", x, h); break;
+  case GUARD_COURANT:
+    snprintf(buf, n, "interface Courant number max |v| dt / h_int = %.4g > %.4g (guards.courant)", x, h);
+    break;
+  case GUARD_CELLS: snprintf(buf, n, "%.0f cells (components of phi > 1/2) where the scene has %.0f", x, h); break;
+  case GUARD_AXIS: snprintf(buf, n, "%.0f cell(s) no longer touch the axis (pinched to a ring)", x); break;
+  case GUARD_C_NEGATIVE: snprintf(buf, n, "min c = %.4g < -%.4g (guards.c_negative)", -x, h); break;
+  default: snprintf(buf, n, "unknown guard"); break;
+  }
+}
+
+int guard_trips(guard_kind k, double x, double h)
+{
+  if (k == GUARD_CELLS) return x != h;
+  return x > h;
+}
+
+/* Non-finite values in the P2 fields and in p. */
+static double count_nonfinite(const fields *F)
+{
+  long bad = 0;
+  int n2 = fe_ndof(F->m, FE_P2);
+  for (int k = 0; k < FIELD_NP2; k++)
+    for (int i = 0; i < n2; i++) bad += !isfinite(F->f[k][i]);
+  for (int i = 0; i < F->m->nv; i++) bad += !isfinite(F->p[i]);
+  return (double)bad;
+}
+
+/* max |v| dt / h_int and -min c over the band nodes 0.05 < phi < 0.95. */
+static void band_values(const sim *S, double *courant, double *cneg)
+{
+  const fields *F = S->F;
+  const double *phi = F->f[FIELD_PHI], *vz = F->f[FIELD_VZ], *vr = F->f[FIELD_VR], *c = F->f[FIELD_C];
+  double vmax = 0, cmin = 0;
+  int n2 = fe_ndof(F->m, FE_P2);
+  for (int i = 0; i < n2; i++) {
+    if (!(phi[i] > 0.05 && phi[i] < 0.95)) continue;
+    vmax = fmax(vmax, hypot(vz[i], vr[i]));
+    cmin = fmin(cmin, c[i]);
+  }
+  *courant = vmax * S->sc.numerics.dt / S->sc.numerics.h_int;
+  *cneg = -cmin;
+}
+
+static int uf_root(int *up, int i)
+{
+  while (up[i] != i) i = up[i] = up[up[i]];
+  return i;
+}
+
+/* Cells: components of the nodes with phi > 1/2 joined within triangles, and how many of them
+ * hold a node of an axis edge. */
+static int count_cells(const mesh *m, const double *phi, int *ncell, int *noff)
+{
+  int st = PF_OK, n2 = fe_ndof(m, FE_P2), d[6];
+  int *up = NULL;
+  char *axis = NULL;
+  PF_ALLOC(up, n2);
+  PF_CALLOC(axis, n2);
+  for (int i = 0; i < n2; i++) up[i] = i;
+  for (int t = 0; t < m->nt; t++) {
+    fe_dofs(m, FE_P2, t, d);
+    int first = -1;
+    for (int k = 0; k < 6; k++) {
+      if (!(phi[d[k]] > 0.5)) continue;
+      if (first < 0) first = uf_root(up, d[k]);
+      else up[uf_root(up, d[k])] = first;
+    }
+  }
+  for (int e = 0; e < m->ne; e++)
+    if (m->elabel[e] == MESH_AXIS) {
+      fe_edge_dofs(m, e, d);
+      for (int k = 0; k < 3; k++) axis[d[k]] = 1;
+    }
+  /* bit 1: the node is on the axis; bit 4 (of a root): its cell touches the axis */
+  for (int i = 0; i < n2; i++)
+    if (phi[i] > 0.5 && (axis[i] & 1)) axis[uf_root(up, i)] |= 4;
+  *ncell = *noff = 0;
+  for (int i = 0; i < n2; i++)
+    if (phi[i] > 0.5 && uf_root(up, i) == i) {
+      (*ncell)++;
+      *noff += !(axis[i] & 4);
+    }
+done:
+  free(up);
+  free(axis);
+  return st;
+}
+
+int guard_measure(const sim *S, guard_values *g)
+{
+  int st = PF_OK, ncell = 0, noff = 0;
+  const scene *sc = &S->sc;
+  const fields *F = S->F;
+  int active = sc->model.surface == SCENE_SURFACE_ACTIVE;
+  memset(g, 0, sizeof *g);
+  g->value[GUARD_FINITE] = count_nonfinite(F);
+  g->value[GUARD_VOLUME] = fabs(contour_volume(F->m, F->f[FIELD_PHI], 0.5) / S->V0 - 1);
+  g->value[GUARD_MASS] =
+      active ? fabs(fe_surface_mass(F->m, F->f[FIELD_PHI], F->f[FIELD_C], sc->model.grad_cut) / S->m0 - 1) : 0;
+  band_values(S, &g->value[GUARD_COURANT], &g->value[GUARD_C_NEGATIVE]);
+  if (!active) g->value[GUARD_C_NEGATIVE] = 0;
+  PF_TRY(count_cells(F->m, F->f[FIELD_PHI], &ncell, &noff));
+  g->value[GUARD_CELLS] = ncell;
+  g->value[GUARD_AXIS] = noff;
+  const scene_guard_action topo = sc->guards.topology_action == SCENE_GUARD_AUTO
+                                      ? (sc->cell.count == 1 ? SCENE_GUARD_STOP : SCENE_GUARD_WARN)
+                                      : sc->guards.topology_action;
+  const double h[GUARD_N] = {0, sc->guards.volume, sc->guards.mass, sc->guards.courant, sc->cell.count, 0,
+                             sc->guards.c_negative};
+  const int a[GUARD_N] = {sc->guards.finite_action, sc->guards.volume_action, sc->guards.mass_action,
+                          sc->guards.courant_action, topo, topo, sc->guards.c_negative_action};
+  for (int k = 0; k < GUARD_N; k++) {
+    g->threshold[k] = h[k];
+    g->action[k] = a[k];
+    g->applies[k] = (k != GUARD_MASS && k != GUARD_C_NEGATIVE) || active;
+  }
+done:
+  return st;
+}
+
+int guard_check(const sim *S, guard_state *gs, guard_event *ev, int *nev, guard_values *out)
+{
+  int st = PF_OK;
+  guard_values g;
+  *nev = 0;
+  PF_TRY(guard_measure(S, &g));
+  for (int pass = 0; pass < 2; pass++) /* stops first, then warnings */
+    for (int k = 0; k < GUARD_N; k++) {
+      int want = pass ? SCENE_GUARD_WARN : SCENE_GUARD_STOP;
+      if (!g.applies[k] || g.action[k] != want || !guard_trips(k, g.value[k], g.threshold[k])) continue;
+      if (want == SCENE_GUARD_WARN && gs->warned[k]) continue;
+      if (want == SCENE_GUARD_WARN) gs->warned[k] = 1;
+      ev[(*nev)++] = (guard_event){k, want, S->step, S->t, g.value[k], g.threshold[k]};
+    }
+  if (out) *out = g;
+done:
+  return st;
+}

@@ -1,0 +1,66 @@
+/* guard: is the run still sane?  Measured on the state after each whole step (step_advance,
+ * remeshing included).  run_scene (run.h) evaluates the guards after every step, before it
+ * writes any output of that step; step_advance does not, so a program that calls step_advance
+ * directly (the verification studies) runs unguarded unless it calls guard_check itself.
+ *
+ *   guard       value                                              trips when       key ([guards])
+ *   finite      number of non-finite values in phi, mu, u, v, c, p > 0                finite_action
+ *   volume      |V/V0 - 1|, V the sharp volume of phi > 1/2        > volume         volume_action
+ *   mass        |m/m0 - 1|, m = int |grad phi|* c (surface active) > mass           mass_action
+ *   courant     max |v| dt / h_int over the P2 nodes with          > courant        courant_action
+ *               0.05 < phi < 0.95, v = (v_z, v_rho) the extended velocity
+ *   cells       number of cells (components of phi > 1/2)          != cell.count    topology_action
+ *   axis        number of those cells that do not touch the axis   > 0              topology_action
+ *   c_negative  -min c over the P2 nodes with 0.05 < phi < 0.95    > c_negative     c_negative_action
+ *               (surface active)
+ * Cells: the P2 nodes with phi > 1/2, two of them joined when they belong to one triangle
+ * (union-find); a cell touches the axis when it holds a node of an axis edge.  So a neck
+ * narrower than a triangle separates two cells, and a cell whose axis nodes all fall below 1/2
+ * (a ring: its ends have met) is off the axis.
+ * Actions (scene_guard_action): off; warn: report once per run; stop: report and stop the run;
+ * auto (topology only): stop when cell.count = 1, warn when it is 2. */
+#ifndef PF_GUARD_H
+#define PF_GUARD_H
+
+#include "sim.h"
+
+typedef enum {
+  GUARD_FINITE, GUARD_VOLUME, GUARD_MASS, GUARD_COURANT, GUARD_CELLS, GUARD_AXIS, GUARD_C_NEGATIVE, GUARD_N
+} guard_kind;
+
+/* Every guard's value on one state, its threshold and the action of the scene for it. */
+typedef struct {
+  double value[GUARD_N], threshold[GUARD_N];
+  int action[GUARD_N];  /* SCENE_GUARD_OFF, _WARN or _STOP (auto resolved) */
+  int applies[GUARD_N]; /* 0 where the scene makes the guard meaningless (mass, c with a passive surface) */
+} guard_values;
+
+/* One report: guard k tripped at this step with this value. */
+typedef struct {
+  guard_kind kind;
+  int action; /* SCENE_GUARD_WARN or SCENE_GUARD_STOP */
+  long step;
+  double t, value, threshold;
+} guard_event;
+
+/* What a run remembers between steps: which guards have warned already. */
+typedef struct {
+  int warned[GUARD_N];
+} guard_state;
+
+/* "finite", "volume", ...; NULL outside the range. */
+const char *guard_name(guard_kind k);
+/* The guard of that name, or -1. */
+int guard_lookup(const char *name);
+/* The value, in words, with its threshold: "|V/V0 - 1| = 0.031 > 0.02 (guards.volume)". */
+void guard_describe(const guard_event *ev, char *buf, size_t n);
+/* Measure every guard on S. */
+int guard_measure(const sim *S, guard_values *g);
+/* Whether guard k trips with value x against threshold h. */
+int guard_trips(guard_kind k, double x, double h);
+/* Measure S and list the guards that report at this step (stops always; warnings the first
+ * time only, marking them in gs) in ev[0 .. *nev - 1] (room for GUARD_N), stops first; the
+ * values in *g if g is not NULL. */
+int guard_check(const sim *S, guard_state *gs, guard_event *ev, int *nev, guard_values *g);
+
+#endif
