@@ -67,3 +67,10 @@ if(CHECK_FOUND)
   add_test(NAME unit_tests COMMAND unit_tests)
   set_tests_properties(unit_tests PROPERTIES LABELS "unit;fast")
 endif()
+
+# Hostile input (issue 20): 10,000 mutated scene files through scene_load/scene_validate/scene_write,
+# the path of `pfcell check`; under ASan + UBSan in make sanitize (label unit), in Release in make test
+add_executable(fuzz_scene fuzz_scene.c)
+target_link_libraries(fuzz_scene PRIVATE pfverify)
+add_test(NAME fuzz_scene COMMAND fuzz_scene --source ${CMAKE_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(fuzz_scene PROPERTIES LABELS "unit;fast")
