@@ -15,6 +15,8 @@
  *   caseX/arrows_tT.dat    z rho u_z u_rho on a coarser grid (spacing 0.1), for arrows;
  *   caseX/surface_tT.dat   the surface profile (run_write_surface's columns);
  * and surface profiles at the profile times (0.5, 1.36, 3, 6, 10, t_end, those up to t_end).
+ * A case that a guard stops (run_status.txt, solver/run.h) fails the driver (exit status 3) and
+ * gets no summary; so does one whose run_status.txt says anything but finished or interrupted.
  * After both cases, DIR/summary.dat: per case the seed, the direction, the end speed, the
  * largest volume and surface-mass drift over the run, and the run time.
  * The PNGs are drawn from these tables by reproduce/fig2.gp. */
@@ -118,11 +120,16 @@ static int summarise(const char *dir, ts_sum *s)
   memset(s, 0, sizeof *s);
   double prev = 0;
   while (fgets(line, sizeof line, f)) {
-    double v[13];
+    double v[16];
+    int nv = 0;
     if (line[0] == '#') continue;
-    if (sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-               &v[6], &v[7], &v[8], &v[9], &v[10], &v[11], &v[12]) != 13)
-      continue;
+    for (char *p = line, *end; nv < 16; p = end) { /* 13 columns (older runs) or 16; step_seconds last */
+      v[nv] = strtod(p, &end);
+      if (end == p) break;
+      nv++;
+    }
+    if (nv != 13 && nv != 16) continue;
+    v[12] = v[nv - 1];
     s->t_end = v[1];
     s->vdrift = fmax(s->vdrift, fabs(v[2] - 1));
     s->mdrift = fmax(s->mdrift, fabs(v[3] - 1));
@@ -134,6 +141,19 @@ static int summarise(const char *dir, ts_sum *s)
   }
   fclose(f);
   return s->rows == 0;
+}
+
+/* The run in dir is not known to have failed: its run_status.txt says finished, or says
+ * interrupted (a resumable case), or is absent (runs older than the status file). */
+static int run_finished(const char *dir)
+{
+  char path[PATHLEN + 32], word[32] = "";
+  snprintf(path, sizeof path, "%s/run_status.txt", dir);
+  FILE *f = fopen(path, "r");
+  if (!f) return 1;
+  int n = fscanf(f, "%31s", word);
+  fclose(f);
+  return n == 1 && (strcmp(word, "finished") == 0 || strcmp(word, "interrupted") == 0);
 }
 
 static int usage(void)
@@ -202,6 +222,11 @@ int main(int argc, char **argv)
     if (!quiet)
       fprintf(stderr, "fig2: %s, seed %lu%s -> %s\n", names[k], seeds[k], have_ck ? " (resumed)" : "", dir);
     if (run_scene(&sc, &o, &stopped) != PF_OK) goto fail;
+    if (stopped == RUN_GUARD_STOP) {
+      fprintf(stderr, "fig2: %s was stopped by a guard (%s/run_status.txt): it failed, no summary or figure\n",
+              names[k], dir);
+      return 3;
+    }
     if (stopped) {
       fprintf(stderr, "fig2: stopped; checkpoint in %s, continue with --resume\n", dir);
       return 130;
@@ -211,6 +236,11 @@ int main(int argc, char **argv)
   for (int k = 0; k < 2; k++) {
     char dir[PATHLEN - 64];
     snprintf(dir, sizeof dir, "%s/%s", out, names[k]);
+    if (!run_finished(dir)) {
+      fprintf(stderr, "fig2: %s/run_status.txt does not say finished (stopped by a guard, failed or running); no "
+              "summary\n", dir);
+      return 3;
+    }
     if (summarise(dir, &sum[k]) || sum[k].t_end < sc.numerics.t_end - 0.5 * sc.numerics.dt) {
       fprintf(stderr, "fig2: %s has not reached t_end = %g yet; no summary\n", dir, sc.numerics.t_end);
       return 0;

@@ -27,7 +27,8 @@
 # case at T (OUTDIR/CHT_column.dat: axis velocity and pressure gradient of the column on either
 # side of the cell, their Poiseuille ratio, the pressure difference across the cell).
 # Every run is a pfcell run with its own checkpoint: an interrupted ladder continues where it
-# stopped (runs that reached T are not repeated).
+# stopped (runs that reached T are not repeated).  A run whose run_status.txt says a guard
+# stopped it (or it failed) is not rerun and is listed as failed, never tabulated.
 # Columns of the table:
 #   h_int dt eps ndof wall_s u_cell_end rel_diff_to_finest
 # ndof: Stokes unknowns at T; wall_s: the sum of the step times (from timeseries.dat, each row's
@@ -104,7 +105,7 @@ with_rel() {
 # step times, and u_cell at T (noise) or its mean over [T - 1, T] (polar; trapezoid rule)
 run_stats() {
   awk -v dt="$2" -v T="$T" -v mean="$MEAN" '!/^#/ && NF >= 13 && $2 <= T + dt / 2 {
-      w += $13 * ($1 - prev); prev = $1; u = $5; n = $12
+      w += $NF * ($1 - prev); prev = $1; u = $5; n = $12
       if ($2 >= T - 1 - dt / 2) { if (have) { I += 0.5 * (u + pu) * ($2 - pt); L += $2 - pt }; have = 1 }
       pu = u; pt = $2 }
       END {if (mean) u = I / L; printf "%d %.1f %.8e\n", n, w, u}' "$1/timeseries.dat"
@@ -113,8 +114,11 @@ run_stats() {
 RUN=${LADDER_RUN:-1}
 JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
 
-# reached DIR DT: the run in DIR has a table row at t >= T - DT/2
+# failed DIR: the run's run_status.txt (solver/run.h) says a guard stopped it or it failed
+failed() { [ -f "$1/run_status.txt" ] && head -n 1 "$1/run_status.txt" | grep -qE '^(stopped|error)'; }
+# reached DIR DT: the run in DIR has not failed and has a table row at t >= T - DT/2
 reached() {
+  failed "$1" && return 1
   awk -v T="$T" -v dt="$2" '!/^#/ && NF >= 13 {t = $2} END {exit !(t + 0 >= T - dt / 2)}' "$1/timeseries.dat" \
     2>/dev/null
 }
@@ -123,6 +127,10 @@ run_rung() {
   local dir=$1 dt=$2
   shift 2
   reached "$dir" "$dt" && return 0
+  if failed "$dir"; then
+    echo "ladder: $dir: failed earlier, not rerun: $(head -n 1 "$dir/run_status.txt")" >&2
+    return 3
+  fi
   if [ -f "$dir/checkpoint.h5" ]; then
     echo "ladder: $dir: continuing from its checkpoint" >&2
     "$PFCELL" "$@" --out "$dir" --quiet --restart "$dir/checkpoint.h5"
@@ -175,6 +183,10 @@ rows=() short=()
 while read -r eps h dt; do
   [ -z "$eps" ] && continue
   d=$(rung_dir "$eps" "$h" "$dt")
+  if failed "$d"; then
+    short+=("# failed: eps $eps h_int $h dt $dt: $(head -n 1 "$d/run_status.txt")")
+    continue
+  fi
   if ! reached "$d" "$dt"; then
     short+=("$(awk -v r="eps $eps h_int $h dt $dt" '!/^#/ && NF >= 13 {t = $2; u = $5
         d = $3 - 1; if (d < 0) d = -d; if (d > dv) dv = d}

@@ -94,6 +94,7 @@ int pf_atomic_commit(FILE *f, const char *tmp, const char *path)
   bad |= fclose(f) != 0;
   PF_CHECK(!bad && rename(tmp, path) == 0, PF_ERR_IO, "cannot write %s: %s", path, strerror(errno));
 done:
+  if (st != PF_OK) remove(tmp); /* path keeps its previous contents */
   return st;
 }
 

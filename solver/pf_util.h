@@ -61,8 +61,9 @@ double pf_time(void);
 
 /* Small text files written atomically: pf_atomic_open(path, tmp, n) opens path.tmp for writing
  * (tmp receives that name, n its size; NULL if it does not fit or cannot be opened);
- * pf_atomic_commit(f, tmp, path) flushes and closes f and renames tmp to path (PF_ERR_IO with
- * the reason on failure), so a reader sees the old file or the whole new one. */
+ * pf_atomic_commit(f, tmp, path) flushes and closes f (also when it fails) and renames tmp to
+ * path (PF_ERR_IO with the reason on failure; tmp is removed), so a reader sees the old file or
+ * the whole new one. */
 #include <stdio.h>
 FILE *pf_atomic_open(const char *path, char *tmp, size_t n);
 int pf_atomic_commit(FILE *f, const char *tmp, const char *path);

@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -84,8 +85,9 @@ int run_write_surface(const sim *S, const char *path)
     }
     fprintf(f, "\n\n");
   }
-  PF_TRY(pf_atomic_commit(f, tmp, path));
+  st = pf_atomic_commit(f, tmp, path); /* closes f, also on failure */
   f = NULL;
+  PF_TRY(st);
 done:
   if (f) fclose(f);
   free(first);
@@ -135,8 +137,9 @@ static int write_centreline(const sim *S, const char *path)
     fprintf(f, "%.6f %.6e %.6e %.6e %.6e\n", nodes[k].z, S->F->f[FIELD_UZ][i], S->F->f[FIELD_VZ][i], S->F->f[FIELD_PHI][i],
             S->F->f[FIELD_C][i]);
   }
-  PF_TRY(pf_atomic_commit(f, tmp, path));
+  st = pf_atomic_commit(f, tmp, path); /* closes f, also on failure */
   f = NULL;
+  PF_TRY(st);
 done:
   if (f) fclose(f);
   free(nodes);
@@ -146,7 +149,29 @@ done:
 
 /* ---- checkpoint ---- */
 
-enum { ST_T, ST_STEP, ST_V0, ST_M0, ST_LAST_ADAPT, ST_NREMESH, ST_N };
+/* The state array of a checkpoint: the history, then a 64-bit FNV-1a checksum of the history,
+ * the mesh and every field, as two exact 32-bit halves.  Checkpoints written before the
+ * checksum have ST_SUM_HI entries and are read without the check. */
+enum { ST_T, ST_STEP, ST_V0, ST_M0, ST_LAST_ADAPT, ST_NREMESH, ST_SUM_HI, ST_SUM_LO, ST_N };
+
+static uint64_t fnv1a(uint64_t h, const void *p, size_t n)
+{
+  const unsigned char *b = p;
+  for (size_t i = 0; i < n; i++) h = (h ^ b[i]) * 1099511628211ULL;
+  return h;
+}
+
+/* h = FNV-1a of state[0 .. ST_SUM_HI - 1], the mesh (x, tv) and the fields in order. */
+static uint64_t checkpoint_sum(const fields *F, const double *state)
+{
+  const mesh *m = F->m;
+  int n2 = fe_ndof(m, FE_P2);
+  uint64_t h = fnv1a(14695981039346656037ULL, state, sizeof(double) * ST_SUM_HI);
+  h = fnv1a(h, m->x, sizeof(double) * 2 * (size_t)m->nv);
+  h = fnv1a(h, m->tv, sizeof(int) * 3 * (size_t)m->nt);
+  for (int k = 0; k < FIELD_NP2; k++) h = fnv1a(h, F->f[k], sizeof(double) * (size_t)n2);
+  return fnv1a(h, F->p, sizeof(double) * (size_t)m->nv);
+}
 
 int run_checkpoint_write(const sim *S, const char *dir)
 {
@@ -157,12 +182,27 @@ int run_checkpoint_write(const sim *S, const char *dir)
   snprintf(fin, sizeof fin, "%s/checkpoint.h5", dir);
   PF_TRY(fields_write(S->F, S->t, h5, xd));
   sim_history h = sim_get_history(S);
-  double state[ST_N] = {h.t, (double)h.step, h.V0, h.m0, (double)h.last_adapt, (double)h.nremesh};
+  double state[ST_N] = {h.t, (double)h.step, h.V0, h.m0, (double)h.last_adapt, (double)h.nremesh, 0, 0};
+  uint64_t sum = checkpoint_sum(S->F, state);
+  state[ST_SUM_HI] = (double)(sum >> 32);
+  state[ST_SUM_LO] = (double)(sum & 0xffffffffu);
   PF_TRY(io_h5_write_array(h5, "state", 1, ST_N, state));
   PF_CHECK(rename(h5, fin) == 0, PF_ERR_IO, "cannot rename %s to %s: %s", h5, fin, strerror(errno));
   remove(xd);
 done:
+  if (st != PF_OK) remove(h5), remove(xd); /* the previous checkpoint.h5 stays as it was */
   return st;
+}
+
+/* A failed read: one message naming the file, with the reason underneath. */
+static int not_a_checkpoint(int st, const char *path)
+{
+  char why[600];
+  const char *m = pf_error_message();
+  int n = (int)strcspn(m, "\n");
+  snprintf(why, sizeof why, "%.*s", n > 590 ? 590 : n, m);
+  return pf_error(st == PF_ERR_MEM ? st : PF_ERR_IO, __FILE__, __LINE__,
+                  "%s is not a readable pfcell checkpoint (truncated, corrupted or not a checkpoint): %s", path, why);
 }
 
 int run_checkpoint_read(sim *S, const char *path)
@@ -170,13 +210,25 @@ int run_checkpoint_read(sim *S, const char *path)
   int st = PF_OK, rows = 0, cols = 0;
   fields *F = NULL;
   double *state = NULL, t;
-  PF_TRY(io_h5_read_array(path, "state", &rows, &cols, &state));
-  PF_CHECK(rows * (cols ? cols : 1) >= ST_N, PF_ERR_IO, "%s: state has %d entries, expected %d", path, rows * cols, ST_N);
-  PF_TRY(fields_read(path, &t, &F));
+  if ((st = io_h5_read_array(path, "state", &rows, &cols, &state)) != PF_OK) goto unreadable;
+  int n = rows * (cols ? cols : 1);
+  PF_CHECK(n == ST_N || n == ST_SUM_HI, PF_ERR_IO,
+           "%s is not a readable pfcell checkpoint: its state has %d entries, expected %d", path, n, ST_N);
+  if ((st = fields_read(path, &t, &F)) != PF_OK) goto unreadable;
+  uint64_t sum = checkpoint_sum(F, state);
+  PF_CHECK(n == ST_SUM_HI || ((double)(sum >> 32) == state[ST_SUM_HI] && (double)(sum & 0xffffffffu) == state[ST_SUM_LO]),
+           PF_ERR_IO, "%s is not a readable pfcell checkpoint: its checksum does not match its contents (corrupted)",
+           path);
+  PF_CHECK(isfinite(state[ST_T]) && state[ST_STEP] >= 0 && state[ST_V0] > 0 && isfinite(state[ST_M0]), PF_ERR_IO,
+           "%s is not a readable pfcell checkpoint: its state (t %g, step %g, V0 %g, m0 %g) is not a run's", path,
+           state[ST_T], state[ST_STEP], state[ST_V0], state[ST_M0]);
   sim_history h = {state[ST_T], lround(state[ST_STEP]), state[ST_V0], state[ST_M0], lround(state[ST_LAST_ADAPT]),
                    (int)lround(state[ST_NREMESH])};
   PF_TRY(sim_set_state(S, F, &h));
   F = NULL;
+  goto done;
+unreadable:
+  st = not_a_checkpoint(st, path);
 done:
   fields_destroy(&F);
   free(state);
@@ -186,18 +238,18 @@ done:
 /* ---- time series ---- */
 
 static const char *TS_HEADER =
-    "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof step_seconds cells axis_cells "
-    "courant\n";
+    "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof cells axis_cells courant "
+    "step_seconds\n";
 
 /* cells, axis_cells: the guards' cell count and the cells touching the axis (z_left ... c_right
  * are NaN when axis_cells = 0: no phi = 1/2 crossing on the axis); courant: the interface
- * Courant number (guard.h). */
+ * Courant number (guard.h).  The wall-clock step_seconds stays the last column. */
 static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, double secs)
 {
   int cells = (int)g->value[GUARD_CELLS];
-  fprintf(f, "%ld %.6f %.10f %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d %.4f %d %d %.4e\n", step, o->t, o->V_rel,
-          o->m_rel, o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, secs,
-          cells, cells - (int)g->value[GUARD_AXIS], g->value[GUARD_COURANT]);
+  fprintf(f, "%ld %.6f %.10f %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d %d %d %.4e %.4f\n", step, o->t, o->V_rel,
+          o->m_rel, o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, cells,
+          cells - (int)g->value[GUARD_AXIS], g->value[GUARD_COURANT], secs);
   fflush(f);
 }
 
@@ -220,8 +272,9 @@ static int ts_open(const char *path, long upto, int fresh, FILE **out)
     fclose(in);
     in = NULL;
   }
-  PF_TRY(pf_atomic_commit(f, tmp, path));
+  st = pf_atomic_commit(f, tmp, path); /* closes f, also on failure */
   f = NULL;
+  PF_TRY(st);
   PF_CHECK((*out = fopen(path, "a")) != NULL, PF_ERR_IO, "cannot append to %s: %s", path, strerror(errno));
 done:
   if (f) fclose(f);
@@ -329,7 +382,9 @@ static void status_error(const char *out, const run_log *lg, int err)
   char line[1024];
   const char *msg = pf_error_message();
   int n = (int)strcspn(msg, "\n");
-  snprintf(line, sizeof line, "error status=%s message=%.*s", pf_status_name(err), n > 900 ? 900 : n, msg);
+  static const char *const word[] = {"ok", "arg", "memory", "solver", "io", "input", "numeric"};
+  snprintf(line, sizeof line, "error status=%s message=%.*s", err > 0 && err <= PF_ERR_NUMERIC ? word[err] : "unknown",
+           n > 900 ? 900 : n, msg);
   status_write(out, lg, line);
 }
 
@@ -408,8 +463,9 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   snprintf(path, sizeof path, "%s/scene.ini", out);
   PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   PF_TRY(scene_write(sc, f));
-  PF_TRY(pf_atomic_commit(f, tmp, path));
+  st = pf_atomic_commit(f, tmp, path); /* closes f, also on failure */
   f = NULL;
+  PF_TRY(st);
 
   snprintf(path, sizeof path, "%s/timeseries.dat", out);
   PF_TRY(ts_open(path, S->step, opt->restart == NULL, &ts));
@@ -433,6 +489,10 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     PF_TRY(sim_observe(S, &o));
     PF_TRY(write_tables(S, &o, &gv, out, ts, 0));
     PF_TRY(fields_append(S->F, S->t, fw));
+    if (!halt) { /* so that a run a guard stops early still leaves a checkpoint */
+      PF_TRY(run_checkpoint_write(S, out));
+      ckpt_step = 0;
+    }
   }
   while (S->step < n_end && !halt) {
     if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && steps_here >= opt->max_steps)) {

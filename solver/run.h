@@ -3,8 +3,9 @@
  *   timeseries.dat   one row per table interval (columns named in the '#' header)
  *   profiles/surface_SSSSSSSS.dat, profiles/centreline_SSSSSSSS.dat   at the table interval
  *   fields.h5 + fields.xdmf                                           at the field interval
- *   checkpoint.h5    the full state, written atomically at the checkpoint interval, at the end
- *                    and when stopped (not when a guard stops the run); `--restart` continues
+ *   checkpoint.h5    the full state, written atomically at the start of a fresh run, at the
+ *                    checkpoint interval, at the end and when stopped (not when a guard stops
+ *                    the run: the checkpoint of an earlier step stays); `--restart` continues
  *                    from it.
  *   run_status.txt   first line: running | finished | interrupted | stopped guard=NAME ... |
  *                    error ..., each with step=N t=T (README "Outputs"); then one line per guard

@@ -74,3 +74,8 @@ add_executable(fuzz_scene fuzz_scene.c)
 target_link_libraries(fuzz_scene PRIVATE pfverify)
 add_test(NAME fuzz_scene COMMAND fuzz_scene --source ${CMAKE_SOURCE_DIR} --out ${CMAKE_BINARY_DIR}/verify-fast)
 set_tests_properties(fuzz_scene PROPERTIES LABELS "unit;fast")
+# a run that goes wrong stops by itself (guards), and hostile files around a run: corrupt and
+# truncated checkpoints given to --restart, a full disk (/dev/full); under ASan in make sanitize
+add_test(NAME guard_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guard_stop.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+add_test(NAME hostile_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_io.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(guard_stop hostile_io PROPERTIES LABELS "unit;fast")
