@@ -6,7 +6,8 @@
 # "stopped guard=courant step=1 ... checkpoint_step=0", no table row of the bad step, and the
 # step-0 checkpoint kept and readable (a restart with the same guards stops at the same step
 # with the same value).  The same scene at dt 0.01 finishes two steps without a guard report,
-# and a Courant threshold below its value with courant_action = warn warns once and finishes.
+# and a Courant threshold below its value with courant_action = warn warns once and finishes; a
+# restart of that run keeps the warning in run_status.txt and does not repeat it.
 # Usage: guard_stop.sh PFCELL SOURCE_DIR OUT_DIR
 set -u
 pf=$1 src=$2 work=$3/guard_stop
@@ -53,6 +54,15 @@ check "warn: run_status.txt finished, then the warning" \
   '[ "$(sed -n 1p "$work/warn/run_status.txt")" = "finished step=2 t=0.02 checkpoint_step=2" ] &&
    sed -n 2p "$work/warn/run_status.txt" | grep -q "^warning guard=courant step=1 t=0.01 value=.* threshold=0.01$" &&
    [ "$(wc -l < "$work/warn/run_status.txt")" -eq 2 ]'
+
+"$pf" run "${args[@]}" numerics.dt=0.01 numerics.t_end=0.03 guards.courant=0.01 guards.courant_action=warn \
+  --restart "$work/warn/checkpoint.h5" --out "$work/warn" --quiet 2> "$work/warn2.stderr"
+rc=$?
+check "warn, restarted: exit status $rc, expected 0; the warning is not repeated" \
+  '[ $rc -eq 0 ] && ! grep -q "warning" "$work/warn2.stderr"'
+check "warn, restarted: run_status.txt keeps the warning of step 1" \
+  '[ "$(sed -n 1p "$work/warn/run_status.txt")" = "finished step=3 t=0.03 checkpoint_step=3" ] &&
+   sed -n 2p "$work/warn/run_status.txt" | grep -q "^warning guard=courant step=1 "'
 
 echo "guard_stop: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]

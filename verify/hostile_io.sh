@@ -4,7 +4,7 @@
 #   - truncated, emptied and foreign copies of it given to --restart must be refused: exit
 #     status 1, a message naming the file as not a readable checkpoint, no crash; so must most
 #     copies with one byte flipped (the checksum of the state), and any flipped copy that a
-#     restart accepts must continue exactly as the pristine one (the flip hit nothing it reads);
+#     restart accepts must continue as the pristine one in every column of the table;
 #   - a full disk (the checkpoint's temporary file, then timeseries.dat's, a link to /dev/full)
 #     must give exit status 1 with "No space left on device", leave the previous checkpoint
 #     and table byte for byte as they were, record "error" in run_status.txt, and the kept
@@ -38,8 +38,9 @@ copy ref
 check "the reference continuation finishes" '[ $? -eq 0 ]'
 rows() { grep -v '^#' "$1" | awk '{NF--; print}'; } # without the wall-clock step_seconds
 # refused DIR WHAT [harmless]: --restart from DIR/checkpoint.h5 is refused with a clear message;
-# with harmless, a restart that goes ahead must continue exactly as the reference (the damage
-# missed everything the restart reads)
+# with harmless, a restart that goes ahead must continue as the reference in every column but
+# the wall clock (without the checksum, 6 of the 7 flips below go ahead, most of them unseen in
+# the table: a flip in p, mu or u is recomputed away)
 refused() {
   local d=$work/$1
   "$pf" run "${args[@]}" numerics.t_end=0.03 --restart "$d/checkpoint.h5" --out "$d/run" --quiet 2> "$d/stderr"
