@@ -248,7 +248,8 @@ static int cmd_run(int argc, char **argv, int check_only)
     if (gs.checkpoint_step >= 0)
       snprintf(ck, sizeof ck, "the checkpoint of step %ld (%s/checkpoint.h5) is kept", gs.checkpoint_step, out);
     fprintf(stderr, "pfcell: stopped by guard %s at step %ld, t = %g: %s; the results are not trustworthy (a "
-                    "smaller numerics.dt usually helps). No output of step %ld was written; %s; status in %s/run_status.txt\n",
+                    "smaller numerics.dt usually helps). No output of step %ld was written; %s; status in "
+                    "%s/run_status.txt\n",
             guard_name(gs.stop.kind), gs.stop.step, gs.stop.t, what, gs.stop.step, ck, out);
     return PFCELL_EXIT_GUARD;
   }

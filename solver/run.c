@@ -216,8 +216,9 @@ int run_checkpoint_read(sim *S, const char *path)
            "%s is not a readable pfcell checkpoint: its state has %d entries, expected %d", path, n, ST_N);
   if ((st = fields_read(path, &t, &F)) != PF_OK) goto unreadable;
   uint64_t sum = checkpoint_sum(F, state);
-  PF_CHECK(n == ST_SUM_HI || ((double)(sum >> 32) == state[ST_SUM_HI] && (double)(sum & 0xffffffffu) == state[ST_SUM_LO]),
-           PF_ERR_IO, "%s is not a readable pfcell checkpoint: its checksum does not match its contents (corrupted)",
+  int same = n == ST_SUM_HI ||
+             ((double)(sum >> 32) == state[ST_SUM_HI] && (double)(sum & 0xffffffffu) == state[ST_SUM_LO]);
+  PF_CHECK(same, PF_ERR_IO, "%s is not a readable pfcell checkpoint: its checksum does not match its contents (corrupted)",
            path);
   PF_CHECK(isfinite(state[ST_T]) && state[ST_STEP] >= 0 && state[ST_V0] > 0 && isfinite(state[ST_M0]), PF_ERR_IO,
            "%s is not a readable pfcell checkpoint: its state (t %g, step %g, V0 %g, m0 %g) is not a run's", path,
@@ -359,7 +360,8 @@ static int guard_step(const sim *S, const run_options *opt, guard_state *gs, run
   PF_TRY(guard_check(S, gs, ev, &nev, gv));
   for (int i = 0; i < nev; i++) {
     if (opt->on_guard) opt->on_guard(&ev[i], ckpt_step, opt->on_guard_ctx);
-    if (ev[i].action == SCENE_GUARD_WARN && lg->nwarn < GUARD_N) event_line(&ev[i], "warning", lg->warn[lg->nwarn++], 256);
+    if (ev[i].action == SCENE_GUARD_WARN && lg->nwarn < GUARD_N)
+      event_line(&ev[i], "warning", lg->warn[lg->nwarn++], sizeof lg->warn[0]);
   }
   if (nev && ev[0].action == SCENE_GUARD_STOP) {
     *halt = 1;
