@@ -163,7 +163,7 @@ static const key_info KEYS[] = {
   CHOICE("guards", "topology_action", guards.topology_action, W_GUARD_AUTO, SCENE_GUARD_AUTO,
          "what the topology guards (cells: number of components of phi > 1/2 other than cell.count; "
          "axis: a component off the axis) do; auto: stop with one cell, warn with two"),
-  POS("guards", "c_negative", guards.c_negative, 1e-3,
+  POS("guards", "c_negative", guards.c_negative, 1e-6,
       "the concentration guard trips when min c < -c_negative on the nodes with 0.05 < phi < 0.95 "
       "(surface = active only)"),
   CHOICE("guards", "c_negative_action", guards.c_negative_action, W_GUARD, SCENE_GUARD_WARN,
