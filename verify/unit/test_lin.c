@@ -323,23 +323,12 @@ START_TEST(test_chol_indefinite)
 }
 END_TEST
 
-/* The FP traps are armed in this process (Debug), so the tests above ran under them. */
-START_TEST(test_fp_traps_armed)
-{
-#ifdef PF_DEBUG
-  ck_assert(fegetexcept() & FE_DIVBYZERO);
-  ck_assert(fegetexcept() & FE_INVALID);
-#endif
-}
-END_TEST
-
 Suite *suite_lin(void)
 {
   Suite *s = suite_create("lin");
   TCase *tl = tcase_create("lu"), *tc = tcase_create("chol");
   tcase_set_timeout(tl, UNIT_TIMEOUT);
   tcase_set_timeout(tc, UNIT_TIMEOUT);
-  tcase_add_test(tl, test_fp_traps_armed);
   tcase_add_test(tl, test_lu_reuse);
   tcase_add_loop_test(tl, test_lu_singular, 0, 2);
   tcase_add_test(tl, test_lu_recover_singular);

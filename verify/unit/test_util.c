@@ -1,6 +1,9 @@
 /* pf_util: recorded messages with file:line and call frames, PF_CHECK / PF_TRY propagation,
- * status names, the allocation hooks and the Debug NaN fill. */
+ * status names, the allocation hooks, the Debug NaN fill and floating-point traps. */
+#define _GNU_SOURCE /* fegetexcept */
+#include <fenv.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -86,6 +89,32 @@ START_TEST(test_nan_fill)
 }
 END_TEST
 
+/* pf_debug_init (called by main before the tests) traps FE_DIVBYZERO, FE_INVALID and
+ * FE_OVERFLOW in Debug builds and is a no-op otherwise.  Both halves are asserted: in Debug 1/0
+ * must raise SIGFPE (the test is registered to expect it; Check forks each test, so only this
+ * child dies; with CK_FORK=no it would end the run); in Release no trap is armed, a second call
+ * arms none, and 1/0 gives inf with the FE_DIVBYZERO flag. */
+START_TEST(test_fp_trap)
+{
+  volatile double zero = 0.0, one = 1.0, r;
+#ifdef PF_DEBUG
+  int armed = fegetexcept();
+  ck_assert_msg((armed & FE_DIVBYZERO) && (armed & FE_INVALID) && (armed & FE_OVERFLOW), "traps 0x%x", armed);
+  r = one / zero;
+  ck_abort_msg("1/0 = %g did not trap in a Debug build", r);
+#else
+  ck_assert_msg(fegetexcept() == 0, "traps 0x%x armed in a Release build", fegetexcept());
+  pf_debug_init();
+  ck_assert_msg(fegetexcept() == 0, "pf_debug_init armed traps 0x%x in a Release build", fegetexcept());
+  feclearexcept(FE_ALL_EXCEPT);
+  r = one / zero;
+  ck_assert(isinf(r) && r > 0);
+  ck_assert(fetestexcept(FE_DIVBYZERO));
+  feclearexcept(FE_ALL_EXCEPT);
+#endif
+}
+END_TEST
+
 Suite *suite_util(void)
 {
   Suite *s = suite_create("util");
@@ -95,6 +124,11 @@ Suite *suite_util(void)
   tcase_add_test(tc, test_status_names);
   tcase_add_test(tc, test_alloc_hook);
   tcase_add_test(tc, test_nan_fill);
+#ifdef PF_DEBUG
+  tcase_add_test_raise_signal(tc, test_fp_trap, SIGFPE);
+#else
+  tcase_add_test(tc, test_fp_trap);
+#endif
   suite_add_tcase(s, tc);
   return s;
 }
