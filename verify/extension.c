@@ -59,7 +59,7 @@ static double phi_fn(const double *x, void *ctx)
 static double uz_fn(const double *x, void *ctx) { (void)ctx; return sin(x[0]) + 0.5 * x[1] * x[1]; }
 static double ur_fn(const double *x, void *ctx) { (void)ctx; return 0.5 * x[1] * cos(x[0]); }
 
-typedef struct { double eps, h; int ndof; double ev, edn; } row;
+typedef struct { double eps, h; int ndof, npts; double ev, edn; } row;
 
 static double uzw_fn(const double *x, void *ctx) { (void)ctx; return 1 - x[1] * x[1]; }
 static double zero_fn(const double *x, void *ctx) { (void)x; (void)ctx; return 0; }
@@ -117,18 +117,21 @@ static void prob_free(prob *p)
   free(p->phi); free(p->uz); free(p->ur); free(p->vz); free(p->vr);
 }
 
-/* Wall study: min and max of v_z/u_z over the phi = 1/2 contour where |z| < 0.7 (the cylinder). */
-static void solve_wall(double eps, ext_wall wall, double *rmin, double *rmax, int *ndof)
+/* Wall study: min and max of v_z/u_z over the *npts midpoints of the phi = 1/2 contour where
+ * |z| < 0.7 (the cylinder). */
+static void solve_wall(double eps, ext_wall wall, double *rmin, double *rmax, int *ndof, int *npts)
 {
   shape s = {2, eps};
   prob p;
   prob_setup(&s, 3, uzw_fn, zero_fn, wall, &p);
   *rmin = INFINITY;
   *rmax = -INFINITY;
+  *npts = 0;
   for (int i = 0; i < p.c->n; i++) {
     const double *sg = p.c->seg + 4 * i;
     double x[2] = {0.5 * (sg[0] + sg[2]), 0.5 * (sg[1] + sg[3])}, a;
     if (fabs(x[0]) >= 0.7) continue;
+    ++*npts;
     locate_eval(p.L, FE_P2, p.vz, x, &a);
     double r = a / uzw_fn(x, NULL);
     *rmin = fmin(*rmin, r);
@@ -179,6 +182,7 @@ static void solve(const shape *s, row *r)
   r->eps = s->eps;
   r->h = s->eps / 4;
   r->ndof = p.n2;
+  r->npts = c->n;
   r->ev = ev;
   r->edn = sqrt(s2 / vol);
   prob_free(&p);
@@ -209,6 +213,11 @@ int main(int argc, char **argv)
       printf("%-6s eps=%.3f h_int=%.4f ndof=%7d  max|v-u| on Gamma=%.3e (%.2f)  rms|n.grad v|=%.3e (%.2f)\n", name,
              r[k].eps, r[k].h, r[k].ndof, r[k].ev, rv, r[k].edn, rd);
       fflush(stdout);
+      /* max |v - u| over no points would be 0: at least one per 2 h_int of the sphere's arc 0.6 pi
+       * (the cigar's is longer) */
+      int npmin = (int)(0.6 * 3.14159 / (2 * r[k].h));
+      vc_expect(r[k].npts >= npmin, "%s eps=%.2f: %d contour points, expected at least %d", name, r[k].eps, r[k].npts,
+                npmin);
     }
     fprintf(t.f, "\n\n");
     /* asserted from eps = 0.04 to 0.02; below, at fixed h_int / eps = 1/4, both errors level off
@@ -238,12 +247,17 @@ int main(int argc, char **argv)
       double sf = weps[k] / sqrt(2.0) * log(sqrt(2.0) / (df * weps[k]));
       double F = 2 / (weps[k] * weps[k]) * exp(-sqrt(2.0) * d / weps[k]) + (sf < d ? df / (d - sf) : 0);
       double rmin, rmax, pred = 1 / (1 + F);
-      int nd;
-      solve_wall(weps[k], (ext_wall)w, &rmin, &rmax, &nd);
+      int nd, np;
+      solve_wall(weps[k], (ext_wall)w, &rmin, &rmax, &nd, &np);
       fprintf(t.f, "%s %.3f %d %.4e %.4e %.4e\n", wname[w], weps[k], nd, rmin, rmax, pred);
-      printf("wall=%-6s eps=%.3f ndof=%7d  v_z/u_z on the cylinder in [%.4f, %.4f]  (noslip theory %.4f)\n", wname[w],
-             weps[k], nd, rmin, rmax, pred);
+      printf("wall=%-6s eps=%.3f ndof=%7d  v_z/u_z at %d points of the cylinder in [%.4f, %.4f]  (noslip theory %.4f)\n",
+             wname[w], weps[k], nd, np, rmin, rmax, pred);
       fflush(stdout);
+      /* the bounds below hold vacuously without points: at least one per 2 h_int of the side's
+       * length 1.4 (segments of the P2 contour are at most about h_int long) */
+      int npmin = (int)(1.4 / (2 * weps[k] / 4));
+      vc_expect(np >= npmin, "%s eps=%.2f: %d contour points on the cylinder, expected at least %d", wname[w], weps[k], np,
+                npmin);
       if (w == EXT_WALL_NOSLIP)
         vc_expect(rmin > pred / 1.5 && rmax < pred * 1.5,
                   "noslip eps=%.2f: v_z/u_z in [%.4f, %.4f] on the cylinder, expected within a factor 1.5 of 1/(1+F) = %.4f",
