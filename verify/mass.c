@@ -40,10 +40,11 @@ static double mrel(const sim *S)
 }
 
 /* Run nsteps; rows into the table; returns the largest |m/m0 - 1| and the last value; *recur
- * (if not NULL): the largest |e_n - f e_{n-1}| over the steps without a remesh, e = m/m0 - 1,
- * f = 1 - alpha for the restoring correction and 1 otherwise. */
+ * (if not NULL): the largest |e_n - f e_{n-1}| over the *nkeep steps without a remesh (the rest,
+ * nsteps - *nkeep, remeshed), e = m/m0 - 1, f = 1 - alpha for the restoring correction and 1
+ * otherwise. */
 static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_scale, FILE *f, double *last,
-                  double *recur)
+                  double *recur, int *nkeep)
 {
   double factor = 1 - (sc->model.mass_correction == SCENE_MASSCORR_RESTORING ? sc->model.alpha : 0), res = 0;
   sim *S = NULL;
@@ -51,13 +52,14 @@ static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_
   S->fixed_mesh = fixed;
   S->m0 *= m0_scale;
   double emax = 0, e = mrel(S);
+  int keep = 0;
   fprintf(f, "%s %.3f 0 0 %.6e\n", name, sc->model.alpha, e);
   for (int k = 1; k <= nsteps; k++) {
     int nr = S->nremesh;
     double eprev = e;
     vc_die_on(sim_step(S), name);
     e = mrel(S);
-    if (S->nremesh == nr) res = fmax(res, fabs(e - factor * eprev));
+    if (S->nremesh == nr) res = fmax(res, fabs(e - factor * eprev)), keep++;
     if (m0_scale == 1.0) emax = fmax(emax, fabs(e));
     fprintf(f, "%s %.3f %d %.4f %.6e\n", name, sc->model.alpha, k, S->t, e);
   }
@@ -67,6 +69,7 @@ static double run(const char *name, scene *sc, int fixed, int nsteps, double m0_
   fflush(stdout);
   *last = e;
   if (recur) *recur = res;
+  if (nkeep) *nkeep = keep;
   sim_destroy(&S);
   return emax;
 }
@@ -86,7 +89,7 @@ int main(int argc, char **argv)
 
   coarse(&sc);
   sc.model.alpha = 0;
-  double e_fixed = run("fixed_full_alpha0", &sc, 1, n_fixed, 1.0, t.f, &last, NULL);
+  double e_fixed = run("fixed_full_alpha0", &sc, 1, n_fixed, 1.0, t.f, &last, NULL, NULL);
   vc_expect(e_fixed < 1e-11, "fixed mesh, alpha = 0: max |m/m0 - 1| = %.3e over %d steps, expected round-off (< 1e-11)",
             e_fixed, n_fixed);
 
@@ -95,12 +98,20 @@ int main(int argc, char **argv)
    * e -> (1 - alpha) e: asserted step by step (a final-value comparison depends on where the
    * last remesh falls).  The paper's form amplifies. */
   double r_none, r_rest;
+  int k_none, k_rest;
   coarse(&sc);
   sc.model.alpha = 0;
-  d_none = run("adaptive_alpha0", &sc, 0, n_adapt, 1.0, t.f, &l_none, &r_none);
+  d_none = run("adaptive_alpha0", &sc, 0, n_adapt, 1.0, t.f, &l_none, &r_none, &k_none);
   coarse(&sc);
   sc.model.alpha = 0.25;
-  d_rest = run("adaptive_restoring", &sc, 0, n_adapt, 1.0, t.f, &l_rest, &r_rest);
+  d_rest = run("adaptive_restoring", &sc, 0, n_adapt, 1.0, t.f, &l_rest, &r_rest, &k_rest);
+  /* the recurrences below hold vacuously if every step remeshes, and say nothing about the
+   * remesh if none does: with adapt_interval = 5 at most a fifth of the steps remesh */
+  for (int c = 0; c < 2; c++) {
+    int keep = c ? k_rest : k_none;
+    vc_expect(keep >= n_adapt / 2 && keep < n_adapt, "%s: %d of %d steps without a remesh, expected at least %d and "
+              "at least one remesh", c ? "restoring" : "alpha = 0", keep, n_adapt, n_adapt / 2);
+  }
   vc_expect(r_none < 1e-12, "alpha = 0: |e_n - e_(n-1)| = %.3e on a step without remesh, expected round-off (< 1e-12)",
             r_none);
   vc_expect(r_rest < 1e-12, "restoring, alpha = 0.25: |e_n - 0.75 e_(n-1)| = %.3e on a step without remesh, expected "
@@ -108,7 +119,7 @@ int main(int argc, char **argv)
   coarse(&sc);
   sc.model.alpha = 0.25;
   sc.model.mass_correction = SCENE_MASSCORR_PAPER;
-  d_paper = run("adaptive_paper", &sc, 0, n_adapt, 1.0, t.f, &l_paper, NULL);
+  d_paper = run("adaptive_paper", &sc, 0, n_adapt, 1.0, t.f, &l_paper, NULL, NULL);
   vc_expect(fabs(l_paper) >= fabs(l_none), "paper's correction: final error %.3e below the uncorrected %.3e "
             "(it should amplify)", fabs(l_paper), fabs(l_none));
   (void)d_none;
@@ -126,7 +137,7 @@ int main(int argc, char **argv)
     sc.model.alpha = alphas[k];
     char name[64];
     snprintf(name, sizeof name, "range_alpha_%.1f", alphas[k]);
-    run(name, &sc, 1, 12, 1.0 / 1.01, t.f, &last, NULL);
+    run(name, &sc, 1, 12, 1.0 / 1.01, t.f, &last, NULL, NULL);
     /* m/m0' - 1 with m0' = m0 / 1.01: starts at 0.01, then (1 - alpha)^n 0.01 */
     double expect = 0.01 * pow(fabs(1 - alphas[k]), 12);
     vc_expect(fabs(fabs(last) - expect) <= 1e-6 + 1e-6 * expect,
