@@ -97,10 +97,14 @@ int main(int argc, char **argv)
   static const char *const sw[] = {"--quick", NULL};
   vc_opts o = {"reports/verify", 0, 0};
   pf_debug_init();
-  vc_parse(argc, argv, &o, sw, "[--quick] [--out DIR]");
+  vc_parse(argc, argv, &o, sw, "[--quick] [--levels 2|3] [--out DIR]");
   double t_end = (o.flags & 1) ? 0.5 : 4.0;
   double hs[] = {0.02, 0.014, 0.01};
-  int nh = (o.flags & 1) ? 1 : 3;
+  int nh = (o.flags & 1) ? 1 : o.levels ? o.levels : 3;
+  if (nh > 3) {
+    fprintf(stderr, "droplet: --levels %d: at most 3 (h_int 0.02, 0.014, 0.01)\n", nh);
+    return 2;
+  }
   row r[4];
   vc_table t;
   if (vc_table_open(&t, o.out, (o.flags & 1) ? "droplet_quick.dat" : "droplet.dat") != 0) return 2;
@@ -126,8 +130,10 @@ int main(int argc, char **argv)
      * largest |u| does not vanish: a flow along the wall film persists (see the header) */
     vc_expect(r[L].lrate_end < 0.05 * r[L].lrate_peak, "not at rest: |dL/dt| %.3e at the end, %.3e at the peak",
               r[L].lrate_end, r[L].lrate_peak);
-    double d1 = fabs(r[1].len - r[0].len), d2 = fabs(r[2].len - r[1].len);
-    vc_expect(d2 < d1, "equilibrium length does not converge: changes %.2e then %.2e", d1, d2);
+    /* needs the three levels; --levels 2 (the first two, about 40% of the cost) reports the change only */
+    double d1 = fabs(r[1].len - r[0].len), d2 = nh > 2 ? fabs(r[2].len - r[1].len) : NAN;
+    if (nh > 2) vc_expect(d2 < d1, "equilibrium length does not converge: changes %.2e then %.2e", d1, d2);
+    else printf("droplet: --levels 2: length change %.2e from h_int 0.02 to 0.014; convergence not asserted\n", d1);
   }
   return vc_finish("droplet");
 }
