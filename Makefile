@@ -1,8 +1,12 @@
 # Convenience front end to the CMake build (all real rules live in CMakeLists.txt).
 #   make run          install missing packages, build, run the default job (see README)
-#   make test         install missing packages, build, unit tests + fast verification (CTest)
-#   make verify       verification studies; rewrites the tables in reports/verify/
+#   make test         install missing packages, build, unit tests + fast verification (CTest);
+#                     each fast study's tables are compared with reports/verify/fast/
+#   make verify       verification studies, tables in $(BUILD)/verify-tables compared with
+#                     reports/verify/ (tolerances: reports/verify/tolerances.ini)
 #   make verify-full  the fine (slow) studies as well
+#   make test-bless, verify-bless, verify-full-bless
+#                     run the same studies and copy their tables over the references (deliberate)
 #   make bench        benchmarks; rewrites reports/bench/
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
 BUILD    ?= build
@@ -11,7 +15,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps build run test verify verify-full bench sanitize clean
+.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench sanitize clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -41,6 +45,16 @@ verify: build
 
 verify-full: build
 	cd $(BUILD) && ctest -L 'verify|full' --output-on-failure
+
+# the compare tests (<study>_ref) copy instead of compare; a study failing its own checks is not blessed
+test-bless: build
+	cd $(BUILD) && REFCMP_BLESS=1 ctest -L fast --output-on-failure -j$(JOBS)
+
+verify-bless: build
+	cd $(BUILD) && REFCMP_BLESS=1 ctest -L verify --output-on-failure
+
+verify-full-bless: build
+	cd $(BUILD) && REFCMP_BLESS=1 ctest -L 'verify|full' --output-on-failure
 
 bench: build
 	$(CMAKE) --build $(BUILD) --target bench

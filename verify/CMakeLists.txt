@@ -1,5 +1,5 @@
 # Verification layer.  Labels: unit (Check tests), fast (quick studies in `make test`),
-# verify (the studies writing reports/verify/*.dat), full (fine studies, `make verify-full`).
+# verify (the studies behind reports/verify/*.dat, `make verify`), full (fine studies, `make verify-full`).
 add_library(pfverify STATIC taylor.c vcommon.c)
 target_include_directories(pfverify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfverify PUBLIC pfcell_core)
@@ -9,55 +9,86 @@ foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass 
   target_link_libraries(${prog} PRIVATE pfverify)
 endforeach()
 
-set(REPORT_DIR ${CMAKE_SOURCE_DIR}/reports/verify)
-add_test(NAME stokes_mms_fast COMMAND stokes_mms --levels 5 --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME stokes_surface_mms_fast COMMAND stokes_mms --surface --thick --levels 5 --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME stokes_poiseuille COMMAND stokes_poiseuille --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME mesh_tanh_fast COMMAND mesh_tanh --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME ch_mms_fast COMMAND ch_mms --levels 4 --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME laplace_fast COMMAND laplace --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME marangoni_fast COMMAND marangoni --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-set_tests_properties(marangoni_fast PROPERTIES LABELS "fast")
-add_test(NAME restart COMMAND restart --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME mass_fast COMMAND mass --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME extension_fast COMMAND extension --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME surface_diffusion_fast COMMAND surface_diffusion --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME coupling_fast COMMAND coupling --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME droplet_fast COMMAND droplet --quick --out ${CMAKE_BINARY_DIR}/verify-fast)
-add_test(NAME signal_restart COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_restart.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
-set_tests_properties(stokes_mms_fast stokes_surface_mms_fast stokes_poiseuille mesh_tanh_fast ch_mms_fast laplace_fast restart signal_restart mass_fast extension_fast surface_diffusion_fast coupling_fast droplet_fast PROPERTIES LABELS "fast")
-add_test(NAME stokes_mms COMMAND stokes_mms --levels 6 --out ${REPORT_DIR})
-add_test(NAME stokes_surface_mms COMMAND stokes_mms --surface --levels 6 --out ${REPORT_DIR})
-add_test(NAME stokes_poiseuille_report COMMAND stokes_poiseuille --out ${REPORT_DIR})
-add_test(NAME mesh_tanh COMMAND mesh_tanh --out ${REPORT_DIR})
-add_test(NAME ch_mms COMMAND ch_mms --levels 5 --out ${REPORT_DIR})
-add_test(NAME ch_mms_axi COMMAND ch_mms --axisymmetric --levels 5 --out ${REPORT_DIR})
-add_test(NAME laplace COMMAND laplace --out ${REPORT_DIR})
-add_test(NAME marangoni COMMAND marangoni --out ${REPORT_DIR})
-set_tests_properties(marangoni PROPERTIES LABELS "verify")
-# eps = 0.08 (quick); the full run: W_eff against eps and the diffuse threshold at eps = 0.02
-add_test(NAME threshold COMMAND threshold --quick --out ${REPORT_DIR})
-set_tests_properties(threshold PROPERTIES LABELS "verify")
-add_test(NAME threshold_full COMMAND threshold --out ${REPORT_DIR})
-set_tests_properties(threshold_full PROPERTIES LABELS "full")
-# the free drop (model B): Pe_c against (5a + 2)/a^2; quick eps = 0.04, full eps = 0.04 and 0.02
-add_test(NAME threshold_free COMMAND threshold --free --quick --out ${REPORT_DIR})
-set_tests_properties(threshold_free PROPERTIES LABELS "verify")
-add_test(NAME threshold_free_full COMMAND threshold --free --out ${REPORT_DIR})
-set_tests_properties(threshold_free_full PROPERTIES LABELS "full")
-add_test(NAME mass COMMAND mass --out ${REPORT_DIR})
-add_test(NAME extension COMMAND extension --out ${REPORT_DIR})
-add_test(NAME surface_diffusion COMMAND surface_diffusion --out ${REPORT_DIR})
-add_test(NAME coupling COMMAND coupling --out ${REPORT_DIR})
-set_tests_properties(stokes_mms stokes_surface_mms stokes_poiseuille_report mesh_tanh ch_mms ch_mms_axi laplace mass extension surface_diffusion coupling PROPERTIES LABELS "verify")
+# Every study writes its tables to the build tree and a following test <name>_ref compares them
+# with the committed references (refcmp, tolerances in reports/verify/tolerances.ini): the fast
+# studies (make test) with reports/verify/fast/, the others with reports/verify/.  Nothing
+# rewrites a reference except make verify-bless / test-bless / verify-full-bless (REFCMP_BLESS=1).
+add_executable(refcmp refcmp.c)
+target_link_libraries(refcmp PRIVATE PkgConfig::INIH)
+set(REF_DIR ${CMAKE_SOURCE_DIR}/reports/verify)
+set(TOLERANCES ${REF_DIR}/tolerances.ini)
+set(OUT_FAST ${CMAKE_BINARY_DIR}/verify-fast)
+set(OUT_VERIFY ${CMAKE_BINARY_DIR}/verify-tables)
 
-# the long runs: make verify-full
-add_test(NAME droplet COMMAND droplet --out ${REPORT_DIR})
-set_tests_properties(droplet PROPERTIES LABELS "full")
+# pf_study(NAME LABEL OUT REF [TABLES t...] COMMAND ...): the study, run with --out OUT unless
+# NOOUT, and, when it names TABLES, NAME_ref comparing OUT/t with REF/t after it.
+function(pf_study)
+  cmake_parse_arguments(S "NOOUT" "NAME;LABEL;OUT;REF" "TABLES;COMMAND" ${ARGN})
+  if(S_NOOUT)
+    add_test(NAME ${S_NAME} COMMAND ${S_COMMAND})
+  else()
+    add_test(NAME ${S_NAME} COMMAND ${S_COMMAND} --out ${S_OUT})
+  endif()
+  set_tests_properties(${S_NAME} PROPERTIES LABELS "${S_LABEL}")
+  if(S_TABLES)
+    set_tests_properties(${S_NAME} PROPERTIES FIXTURES_SETUP ${S_NAME}.tables)
+    add_test(NAME ${S_NAME}_ref COMMAND refcmp ${TOLERANCES} ${S_REF} ${S_OUT} ${S_TABLES})
+    set_tests_properties(${S_NAME}_ref PROPERTIES LABELS "${S_LABEL}" FIXTURES_REQUIRED ${S_NAME}.tables)
+  endif()
+endfunction()
+
+# fast: make test
+set(F LABEL fast OUT ${OUT_FAST} REF ${REF_DIR}/fast)
+pf_study(NAME stokes_mms_fast ${F} TABLES stokes_mms.dat COMMAND stokes_mms --levels 5)
+pf_study(NAME stokes_surface_mms_fast ${F} TABLES stokes_surface_mms_sphere.dat stokes_surface_mms.dat
+  COMMAND stokes_mms --surface --thick --levels 5)
+# the same run as stokes_poiseuille_report: one reference
+pf_study(NAME stokes_poiseuille LABEL fast OUT ${OUT_FAST} REF ${REF_DIR} TABLES poiseuille.dat COMMAND stokes_poiseuille)
+pf_study(NAME mesh_tanh_fast ${F} TABLES mesh_tanh.dat COMMAND mesh_tanh --quick)
+pf_study(NAME ch_mms_fast ${F} TABLES ch_mms.dat ch_mms_time.dat COMMAND ch_mms --levels 4)
+pf_study(NAME laplace_fast ${F} TABLES laplace.dat COMMAND laplace --quick)
+pf_study(NAME marangoni_fast ${F} TABLES marangoni.dat COMMAND marangoni --quick)
+pf_study(NAME restart ${F} COMMAND restart)
+pf_study(NAME mass_fast ${F} TABLES mass.dat COMMAND mass --quick)
+pf_study(NAME extension_fast ${F} TABLES extension.dat extension_wall.dat COMMAND extension --quick)
+pf_study(NAME surface_diffusion_fast ${F} TABLES surface_diffusion.dat COMMAND surface_diffusion --quick)
+pf_study(NAME coupling_fast ${F} TABLES coupling.dat COMMAND coupling --quick)
+pf_study(NAME droplet_fast ${F} TABLES droplet_quick.dat COMMAND droplet --quick)
+pf_study(NAME signal_restart ${F} NOOUT
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_restart.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_FAST})
+# the film-mobility checks on the committed table (the runs are make verify-full)
+pf_study(NAME film_mobility_table ${F} NOOUT
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh --check ${CMAKE_SOURCE_DIR} ${REF_DIR})
+
+# verify: make verify
+set(V LABEL verify OUT ${OUT_VERIFY} REF ${REF_DIR})
+pf_study(NAME stokes_mms ${V} TABLES stokes_mms.dat COMMAND stokes_mms --levels 6)
+pf_study(NAME stokes_surface_mms ${V} TABLES stokes_surface_mms_sphere.dat stokes_surface_mms.dat
+  COMMAND stokes_mms --surface --levels 6)
+pf_study(NAME stokes_poiseuille_report ${V} TABLES poiseuille.dat COMMAND stokes_poiseuille)
+pf_study(NAME mesh_tanh ${V} TABLES mesh_tanh.dat COMMAND mesh_tanh)
+pf_study(NAME ch_mms ${V} TABLES ch_mms.dat ch_mms_time.dat COMMAND ch_mms --levels 5)
+pf_study(NAME ch_mms_axi ${V} TABLES ch_mms_axi.dat ch_mms_time_axi.dat COMMAND ch_mms --axisymmetric --levels 5)
+pf_study(NAME laplace ${V} TABLES laplace.dat COMMAND laplace)
+pf_study(NAME marangoni ${V} TABLES marangoni.dat COMMAND marangoni)
+# eps = 0.08 (quick); the full run: W_eff against eps and the diffuse threshold at eps = 0.02
+pf_study(NAME threshold ${V} TABLES threshold_quick.dat COMMAND threshold --quick)
+# the free drop (model B): Pe_c against (5a + 2)/a^2; quick eps = 0.04, full eps = 0.04 and 0.02
+pf_study(NAME threshold_free ${V} TABLES threshold_free_quick.dat COMMAND threshold --free --quick)
+pf_study(NAME mass ${V} TABLES mass.dat COMMAND mass)
+pf_study(NAME extension ${V} TABLES extension.dat extension_wall.dat COMMAND extension)
+pf_study(NAME surface_diffusion ${V} TABLES surface_diffusion.dat COMMAND surface_diffusion)
+pf_study(NAME coupling ${V} TABLES coupling.dat coupling_stability.dat COMMAND coupling)
+
+# full: make verify-full (the long runs)
+set(L LABEL full OUT ${OUT_VERIFY} REF ${REF_DIR})
+pf_study(NAME threshold_full ${L} TABLES threshold.dat COMMAND threshold)
+pf_study(NAME threshold_free_full ${L} TABLES threshold_free.dat COMMAND threshold --free)
+pf_study(NAME droplet ${L} TABLES droplet.dat COMMAND droplet)
 # the side's Marangoni mobility against the wall film at eps 0.04, 0.02, 0.01 (30 one-step runs)
-add_test(NAME film_mobility COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh $<TARGET_FILE:pfcell>
-  ${CMAKE_SOURCE_DIR} ${REPORT_DIR} ${CMAKE_BINARY_DIR}/film_mobility_runs)
-set_tests_properties(film_mobility PROPERTIES LABELS "full")
+pf_study(NAME film_mobility ${L} NOOUT TABLES film_mobility.dat
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_VERIFY}
+  ${CMAKE_BINARY_DIR}/film_mobility_runs)
 
 if(CHECK_FOUND)
   file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.c)
