@@ -94,13 +94,13 @@ static void run(double h_int, double beta, double t_end, row *r)
 
 int main(int argc, char **argv)
 {
-  static const char *const sw[] = {"--quick", NULL};
+  static const char *const sw[] = {"--quick", "--coarse", NULL};
   vc_opts o = {"reports/verify", 0, 0};
   pf_debug_init();
-  vc_parse(argc, argv, &o, sw, "[--quick] [--levels 2|3] [--out DIR]");
+  vc_parse(argc, argv, &o, sw, "[--quick | --coarse | --levels 2|3] [--out DIR]");
   double t_end = (o.flags & 1) ? 0.5 : 4.0;
   double hs[] = {0.02, 0.014, 0.01};
-  int nh = (o.flags & 1) ? 1 : o.levels ? o.levels : 3;
+  int nh = (o.flags & 3) ? 1 : o.levels ? o.levels : 3; /* --coarse: h_int 0.02 to t = 4 */
   if (nh > 3) {
     fprintf(stderr, "droplet: --levels %d: at most 3 (h_int 0.02, 0.014, 0.01)\n", nh);
     return 2;
@@ -130,10 +130,11 @@ int main(int argc, char **argv)
      * largest |u| does not vanish: a flow along the wall film persists (see the header) */
     vc_expect(r[L].lrate_end < 0.05 * r[L].lrate_peak, "not at rest: |dL/dt| %.3e at the end, %.3e at the peak",
               r[L].lrate_end, r[L].lrate_peak);
-    /* needs the three levels; --levels 2 (the first two, about 40% of the cost) reports the change only */
-    double d1 = fabs(r[1].len - r[0].len), d2 = nh > 2 ? fabs(r[2].len - r[1].len) : NAN;
+    /* needs the three levels; --levels 2 (the first two, about 40% of the cost) reports the change
+     * only, --coarse (one level, about 20%) nothing */
+    double d1 = nh > 1 ? fabs(r[1].len - r[0].len) : NAN, d2 = nh > 2 ? fabs(r[2].len - r[1].len) : NAN;
     if (nh > 2) vc_expect(d2 < d1, "equilibrium length does not converge: changes %.2e then %.2e", d1, d2);
-    else printf("droplet: --levels 2: length change %.2e from h_int 0.02 to 0.014; convergence not asserted\n", d1);
+    else printf("droplet: %d level(s): length change %.2e; convergence not asserted\n", nh, d1);
   }
   return vc_finish("droplet");
 }
