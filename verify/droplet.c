@@ -9,19 +9,25 @@
  * 0.014 and 0.01) persists at t = 4 in the wall film (rho 0.94, phi 0.04 to 0.09, z = +-0.9,
  * outward), where phi = 0 on the wall squeezes the tanh profile and mu is far from its bulk
  * value; Cahn-Hilliard relaxes that region only at the rate set by M = 1e-3 (a known
- * limitation of the wall condition).  These numbers (and the committed droplet.dat) are from
- * session 2, with the overdetermined wall condition (boundary.wall_phi = overdetermined); the
- * default is now the variational Dirichlet condition (solver/cahn_hilliard.h).  Session 4 reran
- * the first level with it (h_int 0.02, beta 0.01, 68,636 unknowns): min V/V0 0.99924, V/V0 at t = 4
- * 0.99991, length 3.278 (not 3.502: the cell is no longer squeezed), max|u| 0.103 at the peak and
- * 5.2e-3 at t = 4, |dL/dt| 2.9e-3 at t = 4 = 7.0% of its peak, so the 5% at-rest check would fail
- * at t = 4: the wall film drains slowly and the droplet is still widening.  The finer levels
- * were not rerun (stopped for lack of time); the committed table is still session 2's.
- * eps = 0.04, h_int = 0.02, 0.014, 0.01 to t = 4 (tens of minutes: make verify-full).  A first run at
+ * limitation of the wall condition).  These numbers are from session 2, with the overdetermined
+ * wall condition (boundary.wall_phi = overdetermined); the default is now the variational
+ * Dirichlet condition (solver/cahn_hilliard.h).  With it (rerun 2026-12-16, --coarse, table
+ * reports/verify/droplet_coarse.dat; the same first row as session 4's rerun): h_int 0.02,
+ * beta 0.01, 68,636 unknowns: min V/V0 0.99924, V/V0 at t = 4 0.99991, length 3.278 (not 3.502:
+ * the cell is no longer squeezed), max|u| 0.103 at the peak and 5.2e-3 at t = 4, |dL/dt| 2.9e-3
+ * at t = 4 = 7.0% of its peak, so the 5% at-rest check fails at t = 4: the wall film drains
+ * slowly and the droplet is still widening; beta = 0: 68,154 unknowns, V/V0 down to 0.98533
+ * (1.5%, against 0.076% with beta), length 3.249.
+ * eps = 0.04, h_int = 0.02, 0.014, 0.01 to t = 4 (make verify-full; about 110 minutes of one
+ * core, estimated from the 1.9 s per step at h_int 0.02 and the unknowns of the finer levels;
+ * not rerun with the variational wall condition: reports/verify/droplet.dat is session 2's);
+ * --levels 2 runs the first two meshes, --coarse the first only, with and without beta (31
+ * minutes of CPU).  A first run at
  * eps = 0.08, h_int = 0.04 lost 2.4% of the volume in the initial transient (recovering to 0.998
  * by t = 4) and elongated from 3.24 to 3.89: the wall film scales with eps and squeezes the cell.
- * --quick (make test): h_int = 0.02 only, to t = 0.5, with and without beta (table droplet_quick.dat).
- * Table reports/verify/droplet.dat:
+ * --quick (make test): h_int = 0.02 only, to t = 0.5, with and without beta (table
+ * reports/verify/fast/droplet_quick.dat).
+ * Tables droplet.dat, droplet_coarse.dat, droplet_quick.dat:
  *   h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end dLdt_peak dLdt_end */
 #include <math.h>
 #include <stdio.h>
@@ -107,7 +113,8 @@ int main(int argc, char **argv)
   }
   row r[4];
   vc_table t;
-  if (vc_table_open(&t, o.out, (o.flags & 1) ? "droplet_quick.dat" : "droplet.dat") != 0) return 2;
+  const char *name = (o.flags & 1) ? "droplet_quick.dat" : (o.flags & 2) ? "droplet_coarse.dat" : "droplet.dat";
+  if (vc_table_open(&t, o.out, name) != 0) return 2;
   fprintf(t.f, "# passive droplet relaxing in the channel, eps = 0.04 (verify/droplet.c)\n");
   fprintf(t.f, "# h_int beta ndof t_end V_rel_min V_rel_end umax_peak umax_end length_end dLdt_peak dLdt_end\n");
   for (int k = 0; k < nh; k++) {
@@ -134,7 +141,8 @@ int main(int argc, char **argv)
      * only, --coarse (one level, about 20%) nothing */
     double d1 = nh > 1 ? fabs(r[1].len - r[0].len) : NAN, d2 = nh > 2 ? fabs(r[2].len - r[1].len) : NAN;
     if (nh > 2) vc_expect(d2 < d1, "equilibrium length does not converge: changes %.2e then %.2e", d1, d2);
-    else printf("droplet: %d level(s): length change %.2e; convergence not asserted\n", nh, d1);
+    else if (nh == 2) printf("droplet: two levels: length change %.2e; convergence not asserted\n", d1);
+    else printf("droplet: one level: convergence not asserted\n");
   }
   return vc_finish("droplet");
 }
