@@ -8,6 +8,7 @@
 #   make test-bless, verify-bless, verify-full-bless
 #                     run the same studies and copy their tables over the references (deliberate)
 #   make bench        benchmarks; rewrites reports/bench/
+#   make bench-step   the Fig. 2 step, today's method against a candidate (bench/step.sh; -full: to t = 2)
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
 BUILD    ?= build
 ASAN     ?= build-asan
@@ -15,7 +16,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench sanitize clean
+.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full sanitize clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -58,6 +59,9 @@ verify-full-bless: build
 
 bench: build
 	$(CMAKE) --build $(BUILD) --target bench
+
+bench-step bench-step-full: build
+	$(CMAKE) --build $(BUILD) --target $@
 
 sanitize: deps
 	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DPFCELL_SANITIZE=ON
