@@ -47,6 +47,16 @@ static guard_values measure(const sim *S)
   return g;
 }
 
+/* The number of guard events a fresh run would report on S. */
+static int fresh_events(sim *S)
+{
+  guard_state gs = {{0}};
+  guard_event ev[GUARD_N];
+  int nev = -1;
+  ck_assert_int_eq(guard_check(S, &gs, ev, &nev, NULL), PF_OK);
+  return nev;
+}
+
 START_TEST(test_guard_initial_clean)
 {
   sim *S = make(1);
@@ -57,11 +67,7 @@ START_TEST(test_guard_initial_clean)
   ck_assert_double_eq(g.value[GUARD_CELLS], 1);
   ck_assert_double_eq(g.value[GUARD_AXIS], 0);
   ck_assert_double_eq(g.value[GUARD_C_NEGATIVE], 0);
-  guard_state gs = {{0}};
-  guard_event ev[GUARD_N];
-  int nev = -1;
-  ck_assert_int_eq(guard_check(S, &gs, ev, &nev, NULL), PF_OK);
-  ck_assert_int_eq(nev, 0);
+  ck_assert_int_eq(fresh_events(S), 0);
   sim_destroy(&S);
 }
 END_TEST
@@ -146,11 +152,7 @@ START_TEST(test_guard_volume_threshold)
   S->V0 = V0 / 1.051;
   ck_assert(guard_trips(GUARD_VOLUME, measure(S).value[GUARD_VOLUME], 0.05));
   S->sc.guards.volume_action = SCENE_GUARD_OFF;
-  guard_state gs = {{0}};
-  guard_event ev[GUARD_N];
-  int nev = -1;
-  ck_assert_int_eq(guard_check(S, &gs, ev, &nev, NULL), PF_OK);
-  ck_assert_int_eq(nev, 0);
+  ck_assert_int_eq(fresh_events(S), 0);
   sim_destroy(&S);
 }
 END_TEST
