@@ -7,6 +7,11 @@
 #include "pf_util.h"
 #include "unit.h"
 
+/* Under AddressSanitizer, let SIGFPE kill the forked test (the Debug trap test expects the
+ * signal) instead of ASan turning it into a report and exit status 1; read only by ASan. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void) { return "handle_sigfpe=0"; }
+
 int main(void)
 {
   Suite *(*const suites[])(void) = {suite_util, suite_quad, suite_fe, suite_mesh, suite_sp,
