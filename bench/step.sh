@@ -31,8 +31,10 @@ NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
 
+# the Courant guard warns instead of stopping: the coarse rung at dt 0.02 passes 2 (decisions 15),
+# and the benchmark measures cost and error, the stability map classifies
 start=(init.concentration=mode init.amplitude=0.9 "numerics.t_end=$T" output.table_interval=0.01
-       "output.field_interval=$T" output.checkpoint_interval=0.5)
+       "output.field_interval=$T" output.checkpoint_interval=0.5 guards.courant_action=warn)
 
 # run NAME overrides...: one pfcell run (skipped when finished, continued when interrupted)
 run() {
