@@ -88,26 +88,31 @@ void ch_destroy(ch **c)
   *c = NULL;
 }
 
-void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
-                double corr, double *K, double *F)
+void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *po2, const double *vz,
+                const double *vr, double corr, double *K, double *F)
 {
+  /* BDF1: phi_t ~ (phi - po) / dt, W' linearised at po; BDF2: phi_t ~ (3 phi - 4 po + po2) / (2 dt),
+   * W' linearised at the extrapolation 2 po - po2 */
+  double a0 = po2 ? 1.5 : 1.0;
   memset(K, 0, sizeof(double) * NL * NL);
   memset(F, 0, sizeof(double) * NL);
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], wm = P->planar_mu ? E->wp[q] : E->w[q];
     double pq = fe_eval(E, FE_P2, po, q), g[2], v[2] = {0, 0}, f[2] = {0, 0};
+    double p2q = po2 ? fe_eval(E, FE_P2, po2, q) : pq, hist = po2 ? 2 * pq - 0.5 * p2q : pq;
+    double pl = po2 ? 2 * pq - p2q : pq;
     fe_eval_grad(E, FE_P2, po, q, g);
     if (vz) v[0] = fe_eval(E, FE_P2, vz, q), v[1] = fe_eval(E, FE_P2, vr, q);
     if (P->source) P->source(E->x[q], f, P->source_ctx);
-    double d2 = ch_d2W(pq), rhs_phi = pq / P->dt + corr * hypot(g[0], g[1]) + f[0];
-    double rhs_mu = (ch_dW(pq) - d2 * pq) / P->eps + f[1];
+    double d2 = ch_d2W(pl), rhs_phi = hist / P->dt + corr * hypot(g[0], g[1]) + f[0];
+    double rhs_mu = (ch_dW(pl) - d2 * pl) / P->eps + f[1];
     for (int i = 0; i < 6; i++) {
       const double *gi = E->dp2[q][i];
       double vi = E->p2[q][i];
       for (int j = 0; j < 6; j++) {
         const double *gj = E->dp2[q][j];
         double vj = E->p2[q][j], gg = gi[0] * gj[0] + gi[1] * gj[1];
-        K[i * NL + j] += wm * (vj / P->dt + v[0] * gj[0] + v[1] * gj[1]) * vi;
+        K[i * NL + j] += wm * (a0 * vj / P->dt + v[0] * gj[0] + v[1] * gj[1]) * vi;
         K[i * NL + 6 + j] += wm * P->M * gg;
         K[(6 + i) * NL + 6 + j] += w * vj * vi;
         K[(6 + i) * NL + j] -= w * (P->eps * gg + d2 * vj * vi / P->eps);
@@ -118,14 +123,14 @@ void ch_element(const ch_params *P, const fe_elem *E, const double *po, const do
   }
 }
 
-int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, const double *vr, double *phi,
-            double *mu)
+int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *phi_old2, const double *vz,
+            const double *vr, double *phi, double *mu)
 {
   int st = PF_OK;
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
   int n2 = fe_ndof(m, FE_P2), d[6], g[NL];
-  double K[NL * NL], F[NL], po[6], lz[6], lr[6];
+  double K[NL * NL], F[NL], po[6], po2[6], lz[6], lr[6];
   fe_elem E;
   double t0 = pf_time(), corr = ch_volume_correction(P);
   PF_CHECK(P->dt > 0 && P->eps > 0 && P->M >= 0, PF_ERR_ARG, "ch_step: dt = %g, eps = %g, M = %g", P->dt, P->eps, P->M);
@@ -136,9 +141,10 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, 
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++) {
       po[i] = phi_old[d[i]];
+      if (phi_old2) po2[i] = phi_old2[d[i]];
       if (vz) lz[i] = vz[d[i]], lr[i] = vr[d[i]];
     }
-    ch_element(P, &E, po, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
+    ch_element(P, &E, po, phi_old2 ? po2 : NULL, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
     asm_add(c->L->sys, t, K);
     asm_local_dofs(c->L->sys, t, g);
     for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];

@@ -56,18 +56,22 @@ typedef struct ch ch;
 void ch_params_default(ch_params *P);
 int ch_create(const mesh *m, lin_ordering ord, ch **out);
 void ch_destroy(ch **c);
-/* One step from phi_old with advecting velocity (vz, vr) (both NULL: none). */
-int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *vz, const double *vr, double *phi,
-            double *mu);
+/* One step from phi_old with advecting velocity (vz, vr) (both NULL: none).  phi_old2 NULL: the
+ * backward Euler step above; otherwise phi^{n-2}, and the step is BDF2 (the two-step scheme of
+ * docs/time-stepping.md): phi_t ~ (3 phi^n - 4 phi^{n-1} + phi^{n-2}) / (2 dt), with W' linearised
+ * at phi* = 2 phi^{n-1} - phi^{n-2} instead of phi^{n-1}. */
+int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *phi_old2, const double *vz,
+            const double *vr, double *phi, double *mu);
 const lin_stats *ch_lin_stats(const ch *c);
 /* The last solve: iterations, factorisation, seconds (asm.h). */
 const asm_solve_info *ch_last_solve(const ch *c);
 double ch_assemble_seconds(const ch *c);
 
 /* Building blocks for the coupled step: the 12 x 12 element matrix and load [phi 0..5 | mu 6..11]
- * (local phi^{n-1} values po, local advecting velocity or NULL, corr = ch_volume_correction). */
-void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *vz, const double *vr,
-                double corr, double *K, double *F);
+ * (local phi^{n-1} values po, phi^{n-2} values po2 or NULL (BDF2 or backward Euler, ch_step),
+ * local advecting velocity or NULL, corr = ch_volume_correction). */
+void ch_element(const ch_params *P, const fe_elem *E, const double *po, const double *po2, const double *vz,
+                const double *vr, double corr, double *K, double *F);
 double ch_volume_correction(const ch_params *P);
 /* Impose P->wall on an assembled system whose phi unknowns start at off and mu unknowns at
  * off + n2 (n2 P2 nodes): the wall nodes of m get phi = wall_value, replacing their mu rows

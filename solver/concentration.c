@@ -52,14 +52,16 @@ static double gradnorm_star(const fe_elem *E, const double *pl, int k, double cu
   return ng > cut ? ng : 0.0;
 }
 
-int conc_step(conc *c, const conc_params *P, const double *phi_old, const double *phi, const double *c_old,
-              const double *vz, const double *vr, double *c_new)
+int conc_step(conc *c, const conc_params *P, const double *phi_old2, const double *phi_old, const double *phi,
+              const double *c_old2, const double *c_old, const double *vz, const double *vr, double *c_new)
 {
   int st = PF_OK;
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
   int n = c->L->sys->n, d[6];
-  double K[36], F[6], po[6], pn[6], cl[6], zl[6], rl[6];
+  double K[36], F[6], po[6], pn[6], cl[6], p2[6], c2[6], zl[6], rl[6];
+  int bdf2 = phi_old2 && c_old2;
+  double a0 = bdf2 ? 1.5 : 1.0; /* BDF2: (3 q^n - 4 q^{n-1} + q^{n-2}) / (2 dt), q = |grad phi|* c */
   fe_elem E;
   PF_CHECK(P->dt > 0, PF_ERR_ARG, "conc_step: dt = %g", P->dt);
   /* area A^n = int |grad phi^n|* rho for the correction */
@@ -75,6 +77,7 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
     if (P->correction == CONC_CORR_RESTORING) s = P->alpha * (P->m0 - P->m_prev) / (2 * PF_PI * A);
     else s = P->alpha * (P->m_prev - P->m0);
   }
+  s *= a0; /* BDF2: the correction removes the same mass per step as in backward Euler (concentration.h) */
   asm_zero(c->L->sys);
   memset(c->L->b, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
@@ -82,6 +85,7 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++) {
       po[i] = phi_old[d[i]], pn[i] = phi[d[i]], cl[i] = c_old[d[i]];
+      if (bdf2) p2[i] = phi_old2[d[i]], c2[i] = c_old2[d[i]];
       zl[i] = vz ? vz[d[i]] : 0;
       rl[i] = vr ? vr[d[i]] : 0;
     }
@@ -90,14 +94,16 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old, const double
     for (int k = 0; k < E.nq; k++) {
       double w = E.w[k], gn = gradnorm_star(&E, pn, k, P->grad_cut), go = gradnorm_star(&E, po, k, P->grad_cut);
       double D = fmax(gn, P->d_floor), v[2] = {fe_eval(&E, FE_P2, zl, k), fe_eval(&E, FE_P2, rl, k)};
-      double rhs = (go * fe_eval(&E, FE_P2, cl, k) + s * gn) / P->dt;
+      double hist = go * fe_eval(&E, FE_P2, cl, k);
+      if (bdf2) hist = 2 * hist - 0.5 * gradnorm_star(&E, p2, k, P->grad_cut) * fe_eval(&E, FE_P2, c2, k);
+      double rhs = (hist + s * gn) / P->dt;
       for (int i = 0; i < 6; i++) {
         const double *gi = E.dp2[k][i];
         double vgi = v[0] * gi[0] + v[1] * gi[1];
         for (int j = 0; j < 6; j++) {
           const double *gj = E.dp2[k][j];
           double cj = E.p2[k][j];
-          K[i * 6 + j] += w * (gn * cj * E.p2[k][i] / P->dt - gn * cj * vgi + D * (gi[0] * gj[0] + gi[1] * gj[1]));
+          K[i * 6 + j] += w * (a0 * gn * cj * E.p2[k][i] / P->dt - gn * cj * vgi + D * (gi[0] * gj[0] + gi[1] * gj[1]));
         }
         F[i] += w * rhs * E.p2[k][i];
       }

@@ -38,9 +38,13 @@ typedef struct conc conc;
 void conc_params_default(conc_params *P);
 int conc_create(const mesh *m, lin_ordering ord, conc **out);
 void conc_destroy(conc **c);
-/* c^n from c^{n-1} on phi^{n-1}, phi^n, advected by v^n (vz, vr may be NULL: no advection). */
-int conc_step(conc *c, const conc_params *P, const double *phi_old, const double *phi, const double *c_old,
-              const double *vz, const double *vr, double *c_new);
+/* c^n from c^{n-1} on phi^{n-1}, phi^n, advected by v^n (vz, vr may be NULL: no advection).
+ * phi_old2, c_old2 (step n-2) NULL: the backward Euler step above; otherwise BDF2,
+ *   (3 |grad phi^n|* c^n - 4 |grad phi^{n-1}|* c^{n-1} + |grad phi^{n-2}|* c^{n-2}) / (2 dt),
+ * with the correction source scaled by 3/2 so that it removes the same fraction of a mass error
+ * per step; with s = 0, m^n = (4 m^{n-1} - m^{n-2}) / 3 keeps a conserved mass exactly. */
+int conc_step(conc *c, const conc_params *P, const double *phi_old2, const double *phi_old, const double *phi,
+              const double *c_old2, const double *c_old, const double *vz, const double *vr, double *c_new);
 const lin_stats *conc_lin_stats(const conc *c);
 /* The last solve: iterations, factorisation, seconds (asm.h). */
 const asm_solve_info *conc_last_solve(const conc *c);

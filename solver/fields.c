@@ -8,7 +8,8 @@
 #include "locate.h"
 #include "pf_util.h"
 
-static const char *NAMES[FIELD_NP2] = {"phi", "mu", "u_z", "u_rho", "v_z", "v_rho", "c"};
+static const char *NAMES[FIELD_NP2] = {"phi", "mu", "u_z", "u_rho", "v_z", "v_rho", "c",
+                                       "phi_prev", "c_prev", "v_z_prev", "v_rho_prev"};
 const char *fields_name(int k) { return k >= 0 && k < FIELD_NP2 ? NAMES[k] : "p"; }
 
 /* The arrays of F, without the mesh. */
@@ -77,6 +78,7 @@ int fields_transfer(fields *F, const mesh *macro, const adapt_params *p, double 
   PF_TRY(alloc_arrays(G.m, &G));
   for (int k = 0; k < FIELD_NP2; k++) locate_map_apply(map, F->m, FE_P2, F->f[k], G.f[k]);
   locate_map_apply(map, F->m, FE_P1, F->p, G.p);
+  G.hist = F->hist;
   /* G becomes F; the old mesh and arrays go with G */
   fields old = *F;
   *F = G;
@@ -93,25 +95,25 @@ done:
   return st;
 }
 
-int fields_append(const fields *F, double t, io_h5 *w)
+/* The first n P2 fields and p as the next step of w. */
+static int append_fields(const fields *F, int n, double t, io_h5 *w)
 {
   const char *names[FIELD_NP2 + 1];
   fe_order orders[FIELD_NP2 + 1];
   const double *data[FIELD_NP2 + 1];
-  for (int k = 0; k <= FIELD_NP2; k++) {
-    names[k] = fields_name(k);
-    orders[k] = k < FIELD_NP2 ? FE_P2 : FE_P1;
-    data[k] = k < FIELD_NP2 ? F->f[k] : F->p;
-  }
-  return io_h5_write_step(w, t, F->m, FIELD_NP2 + 1, names, orders, data);
+  for (int k = 0; k < n; k++) names[k] = fields_name(k), orders[k] = FE_P2, data[k] = F->f[k];
+  names[n] = fields_name(FIELD_NP2), orders[n] = FE_P1, data[n] = F->p;
+  return io_h5_write_step(w, t, F->m, n + 1, names, orders, data);
 }
+
+int fields_append(const fields *F, double t, io_h5 *w) { return append_fields(F, FIELD_NOUT, t, w); }
 
 int fields_write(const fields *F, double t, const char *h5path, const char *xdmfpath)
 {
   int st = PF_OK;
   io_h5 *w = NULL;
   PF_TRY(io_h5_create(h5path, xdmfpath, &w));
-  PF_TRY(fields_append(F, t, w));
+  PF_TRY(append_fields(F, FIELD_NOUT + 2 * F->hist, t, w));
   PF_TRY(io_h5_close(&w));
 done:
   io_h5_close(&w);
@@ -127,8 +129,16 @@ int fields_read(const char *h5path, double *t, fields **out)
   PF_TRY(io_h5_read_mesh(h5path, 0, t, &m));
   PF_TRY(fields_create(m, &F));
   m = NULL;
-  for (int k = 0; k < FIELD_NP2; k++) PF_TRY(io_h5_read_field(h5path, 0, fields_name(k), F->m, FE_P2, F->f[k]));
+  for (int k = 0; k < FIELD_NOUT; k++) PF_TRY(io_h5_read_field(h5path, 0, fields_name(k), F->m, FE_P2, F->f[k]));
   PF_TRY(io_h5_read_field(h5path, 0, "p", F->m, FE_P1, F->p));
+  for (int k = FIELD_NOUT; k < FIELD_NP2; k += 2) {
+    int has = 0;
+    PF_TRY(io_h5_has_field(h5path, 0, fields_name(k), &has));
+    if (!has) break;
+    PF_TRY(io_h5_read_field(h5path, 0, fields_name(k), F->m, FE_P2, F->f[k]));
+    PF_TRY(io_h5_read_field(h5path, 0, fields_name(k + 1), F->m, FE_P2, F->f[k + 1]));
+    F->hist++;
+  }
   *out = F;
   F = NULL;
 done:

@@ -774,6 +774,25 @@ static htri_t path_exists(hid_t f, const char *p)
   return e > 0 ? H5Lexists(f, buf, H5P_DEFAULT) : e;
 }
 
+int io_h5_has_field(const char *h5path, int step, const char *name, int *has)
+{
+  int st = PF_OK;
+  char dset[128];
+  hid_t f = H5_NONE;
+  h5_quiet q = quiet_begin();
+  PF_CHECK(h5path && name && has && step >= 0 && step < IO_H5_MAXSTEP, PF_ERR_ARG, "io_h5_has_field: bad argument");
+  PF_CHECK(valid_name(name), PF_ERR_ARG, "io_h5_has_field: bad field name \"%s\"", name);
+  snprintf(dset, sizeof dset, "/step_%06d/%s", step, name);
+  PF_TRY(open_ro(h5path, &f));
+  htri_t e = path_exists(f, dset);
+  PF_CHECK(e >= 0, PF_ERR_IO, "io_h5: cannot look up %s:%s", h5path, dset);
+  *has = e > 0;
+done:
+  if (f >= 0) H5Fclose(f);
+  quiet_end(q);
+  return st;
+}
+
 int io_h5_write_array(const char *h5path, const char *dset, int rows, int cols, const double *data)
 {
   int st = PF_OK;

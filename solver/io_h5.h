@@ -52,6 +52,8 @@ int io_h5_read_mesh(const char *h5path, int step, double *time, mesh **out);
  * connectivity, so they are right even if m numbers its edges differently from the writer.
  * k = FE_P1 takes the vertex values (the P1 interpolant of a P2 field). */
 int io_h5_read_field(const char *h5path, int step, const char *name, const mesh *m, fe_order k, double *u);
+/* *has = 1 if step `step` of h5path holds field `name`, else 0. */
+int io_h5_has_field(const char *h5path, int step, const char *name, int *has);
 /* Any 1-D or 2-D numeric dataset, e.g. "/step_000002/tri6", converted to double: rows x cols
  * (cols = 1 for 1-D) row-major values in *out, to be freed with free(). */
 int io_h5_read_array(const char *h5path, const char *dset, int *rows, int *cols, double **out);

@@ -51,6 +51,7 @@ static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
+static const char *const W_TIME[] = {"euler", "bdf2", NULL};
 static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
 static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
 
@@ -148,6 +149,9 @@ static const key_info KEYS[] = {
   CHOICE("numerics", "solver", numerics.solver, W_SOLVER, SCENE_SOLVER_DIRECT,
          "linear systems of a step: direct: a new factorisation every step; reuse: FGMRES preconditioned "
          "by the last factorisation, a new one only when that needs more than krylov_max_its iterations"),
+  CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
+         "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
+         "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),
   POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
   INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
       "solver = reuse: iterations before the step factorises anew"),
@@ -693,6 +697,9 @@ static int validate_mesh(const scene *s)
   if (!(s->numerics.h_int <= eps))
     FAIL_AT(KEY("numerics", "h_int"), " is too coarse for eps = %g: need h_int <= eps (%s)", eps,
             also(s, KEY("model", "eps"), a, sizeof a));
+  if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->model.coupling == SCENE_COUPLING_MONOLITHIC)
+    FAIL_AT(KEY("numerics", "time_scheme"), " = bdf2 needs the split step (%s)",
+            also(s, KEY("model", "coupling"), a, sizeof a));
 done:
   return st;
 }

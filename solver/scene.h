@@ -52,10 +52,11 @@ typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_ini
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
+typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 68        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 69        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -101,6 +102,7 @@ typedef struct {
     double adapt_margin;
     scene_ordering ordering;
     scene_solver solver;
+    scene_time_scheme time_scheme;
     double krylov_tol;
     int krylov_max_its;
   } numerics;

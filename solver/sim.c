@@ -121,7 +121,7 @@ static int frozen_mu(sim *S)
   P.M = 0;
   P.beta = 0;
   PF_ALLOC(tmp, fe_ndof(S->F->m, FE_P2));
-  PF_TRY(ch_step(S->chs, &P, S->F->f[FIELD_PHI], NULL, NULL, tmp, S->F->f[FIELD_MU]));
+  PF_TRY(ch_step(S->chs, &P, S->F->f[FIELD_PHI], NULL, NULL, NULL, tmp, S->F->f[FIELD_MU]));
 done:
   free(tmp);
   return st;

@@ -36,16 +36,18 @@ done:
   return st;
 }
 
-/* The surface force of step 2 on phi^{n-1}, c^{n-1} and mu^n. */
-static sforce_ctx surface_force(const sim *S, const double *phi_old, int capillary)
+/* The surface force of step 2 on the geometry phi (phi^{n-1}; bdf2: phi^n), the concentration c
+ * (c^{n-1}; bdf2: extrapolated) and mu^n. */
+static sforce_ctx surface_force(const sim *S, const double *phi, const double *c, int capillary)
 {
   const scene *sc = &S->sc;
-  return sforce_context(S->F->m, phi_old, S->F->f[FIELD_MU], S->F->f[FIELD_C], sc->model.Pe, sc->model.grad_cut,
+  return sforce_context(S->F->m, phi, S->F->f[FIELD_MU], c, sc->model.Pe, sc->model.grad_cut,
                         sc->model.surface == SCENE_SURFACE_ACTIVE, capillary);
 }
 
-/* 1. (phi^n, mu^n) from phi^{n-1}, advected by v^{n-1} (frozen interface: unchanged). */
-static int cahn_hilliard(sim *S, const double *phi_old)
+/* 1. (phi^n, mu^n) from phi^{n-1} (and phi^{n-2}: BDF2, else phi_old2 NULL), advected by
+ * (vz, vr) (frozen interface: unchanged). */
+static int cahn_hilliard(sim *S, const double *phi_old, const double *phi_old2, const double *vz, const double *vr)
 {
   if (S->sc.model.interface != SCENE_INTERFACE_CH) return PF_OK;
   fields *F = S->F;
@@ -53,26 +55,26 @@ static int cahn_hilliard(sim *S, const double *phi_old)
   params_ch(&S->sc, S->V0, &P);
   P.V = contour_volume(F->m, phi_old, 0.5);
   int adv = stokes_on(S);
-  int st = ch_step(S->chs, &P, phi_old, adv ? F->f[FIELD_VZ] : NULL, adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_PHI],
-                   F->f[FIELD_MU]);
+  int st = ch_step(S->chs, &P, phi_old, phi_old2, adv ? vz : NULL, adv ? vr : NULL, F->f[FIELD_PHI], F->f[FIELD_MU]);
   count_solve(S, ch_last_solve(S->chs));
   return st;
 }
 
-/* 2. (u^n, p^n) on phi^{n-1} with the surface force of c^{n-1}, mu^n. */
-static int stokes_flow(sim *S, const double *phi_old)
+/* 2. (u^n, p^n) on the geometry phi with the surface force of c and mu^n (split: phi^{n-1},
+ * c^{n-1}). */
+static int stokes_flow(sim *S, const double *phi, const double *c)
 {
   int st = PF_OK;
   if (!stokes_on(S)) return PF_OK;
   fields *F = S->F;
   stokes_params P;
   params_stokes(&S->sc, &P);
-  sforce_ctx fc = surface_force(S, phi_old, 1);
+  sforce_ctx fc = surface_force(S, phi, c, 1);
   if (S->sc.model.surface != SCENE_SURFACE_OFF) {
     P.force = sforce_eval;
     P.force_ctx = &fc;
   }
-  PF_TRY(stokes_assemble(S->st, &P, phi_old));
+  PF_TRY(stokes_assemble(S->st, &P, phi));
   PF_TRY(stokes_solve(S->st, F->f[FIELD_UZ], F->f[FIELD_UR], F->p));
   count_solve(S, stokes_last_solve(S->st));
   const stokes_timing *tm = stokes_timings(S->st);
@@ -92,7 +94,7 @@ static int coupled_flow(sim *S, const double *phi_old)
   CP.V = contour_volume(S->F->m, phi_old, 0.5);
   stokes_params SP;
   params_stokes(sc, &SP);
-  sforce_ctx fc = surface_force(S, phi_old, 0); /* Marangoni only: the capillary force is implicit */
+  sforce_ctx fc = surface_force(S, phi_old, S->F->f[FIELD_C], 0); /* Marangoni only: the capillary force is implicit */
   int active = sc->model.surface == SCENE_SURFACE_ACTIVE;
   if (active) {
     SP.force = sforce_eval;
@@ -119,8 +121,9 @@ static int extend(sim *S)
   return ext_solve(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
 }
 
-/* 4. c^n on phi^{n-1}, phi^n, advected by v^n (surface active only). */
-static int concentration(sim *S, const double *phi_old)
+/* 4. c^n on phi^{n-1}, phi^n, advected by v^n (surface active only); BDF2 with phi^{n-2}, c^{n-2}
+ * when phi_old2 is not NULL. */
+static int concentration(sim *S, const double *phi_old, const double *phi_old2, const double *c_old2)
 {
   if (!S->cc) return PF_OK;
   fields *F = S->F;
@@ -128,25 +131,81 @@ static int concentration(sim *S, const double *phi_old)
   params_conc(&S->sc, S->m0, &P);
   P.m_prev = fe_surface_mass(F->m, phi_old, F->f[FIELD_C], S->sc.model.grad_cut);
   int adv = stokes_on(S);
-  int st = conc_step(S->cc, &P, phi_old, F->f[FIELD_PHI], F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
+  int st = conc_step(S->cc, &P, phi_old2, phi_old, F->f[FIELD_PHI], c_old2, F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
                      adv ? F->f[FIELD_VR] : NULL, F->f[FIELD_C]);
   count_solve(S, conc_last_solve(S->cc));
   return st;
 }
 
-int step_split(sim *S)
+/* The split step of the paper's appendix (numerics.time_scheme = euler). */
+static int split_euler(sim *S)
 {
   int st = PF_OK;
   double *phi_old = NULL;
+  fields *F = S->F;
   TIMED(ch, phi_previous(S, &phi_old));
-  TIMED(ch, cahn_hilliard(S, phi_old));
-  PF_TRY(stokes_flow(S, phi_old));
+  TIMED(ch, cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]));
+  PF_TRY(stokes_flow(S, phi_old, F->f[FIELD_C]));
   TIMED(extension, extend(S));
-  TIMED(concentration, concentration(S, phi_old));
+  TIMED(concentration, concentration(S, phi_old, NULL, NULL));
 done:
   free(phi_old);
   return st;
 }
+
+/* 2 a - b into out (n values). */
+static void extrapolate(int n, const double *a, const double *b, double *out)
+{
+  for (int i = 0; i < n; i++) out[i] = 2 * a[i] - b[i];
+}
+
+/* The two-step split (numerics.time_scheme = bdf2, docs/time-stepping.md), from the state of step
+ * n-1 and the history of step n-2 (F->hist, fields.h).  Without history (the first step) it is
+ * one backward Euler step with the same order of sub-steps; with phi and c but no solved velocity
+ * of step n-2 (the second step: the initial velocity is not a solved one) v^{n-1} advects phi:
+ *   1. phi^n, mu^n by BDF2, advected by v* = 2 v^{n-1} - v^{n-2};
+ *   2. u^n on phi^n with mu^n and c* = 2 c^{n-1} - c^{n-2};
+ *   3. v^n from phi^n, u^n;
+ *   4. c^n by BDF2 on phi^{n-2}, phi^{n-1}, phi^n, advected by v^n;
+ * then the state of step n-1 becomes the history. */
+static int split_bdf2(sim *S)
+{
+  int st = PF_OK;
+  fields *F = S->F;
+  int n2 = fe_ndof(F->m, FE_P2), h = F->hist;
+  double *old[4] = {NULL}, *vx[2] = {NULL}, *cx = NULL;
+  const int keep[4] = {FIELD_PHI, FIELD_C, FIELD_VZ, FIELD_VR}, prev[4] = {FIELD_PHI_PREV, FIELD_C_PREV,
+                                                                           FIELD_VZ_PREV, FIELD_VR_PREV};
+  double t0 = pf_time();
+  for (int k = 0; k < 4; k++) {
+    PF_ALLOC(old[k], n2);
+    memcpy(old[k], F->f[keep[k]], sizeof(double) * (size_t)n2);
+  }
+  PF_ALLOC(vx[0], n2);
+  PF_ALLOC(vx[1], n2);
+  PF_ALLOC(cx, n2);
+  for (int d = 0; d < 2; d++) {
+    if (h >= 2) extrapolate(n2, old[2 + d], F->f[prev[2 + d]], vx[d]);
+    else memcpy(vx[d], old[2 + d], sizeof(double) * (size_t)n2);
+  }
+  if (h) extrapolate(n2, old[1], F->f[FIELD_C_PREV], cx);
+  else memcpy(cx, old[1], sizeof(double) * (size_t)n2);
+  S->tm.ch += pf_time() - t0;
+  TIMED(ch, cahn_hilliard(S, old[0], h ? F->f[FIELD_PHI_PREV] : NULL, vx[0], vx[1]));
+  PF_TRY(stokes_flow(S, F->f[FIELD_PHI], cx));
+  TIMED(extension, extend(S));
+  TIMED(concentration, concentration(S, old[0], h ? F->f[FIELD_PHI_PREV] : NULL, h ? F->f[FIELD_C_PREV] : NULL));
+  for (int k = 0; k < 4; k++) memcpy(F->f[prev[k]], old[k], sizeof(double) * (size_t)n2);
+  F->hist = h < 2 ? h + 1 : 2;
+done:
+  for (int k = 0; k < 4; k++) free(old[k]);
+  free(vx[0]);
+  free(vx[1]);
+  free(cx);
+  return st;
+}
+
+int step_split(sim *S) { return S->sc.numerics.time_scheme == SCENE_TIME_BDF2 ? split_bdf2(S) : split_euler(S); }
 
 int step_monolithic(sim *S)
 {
@@ -155,7 +214,7 @@ int step_monolithic(sim *S)
   TIMED(ch, phi_previous(S, &phi_old));
   TIMED(ch, coupled_flow(S, phi_old));
   TIMED(extension, extend(S));
-  TIMED(concentration, concentration(S, phi_old));
+  TIMED(concentration, concentration(S, phi_old, NULL, NULL));
 done:
   free(phi_old);
   return st;

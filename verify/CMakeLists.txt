@@ -45,7 +45,7 @@ pf_study(NAME stokes_surface_mms_fast ${F} TABLES stokes_surface_mms_sphere.dat 
 # the same run as stokes_poiseuille_report: one reference
 pf_study(NAME stokes_poiseuille LABEL fast OUT ${OUT_FAST} REF ${REF_DIR} TABLES poiseuille.dat COMMAND stokes_poiseuille)
 pf_study(NAME mesh_tanh_fast ${F} TABLES mesh_tanh.dat COMMAND mesh_tanh --quick)
-pf_study(NAME ch_mms_fast ${F} TABLES ch_mms.dat ch_mms_time.dat COMMAND ch_mms --levels 4)
+pf_study(NAME ch_mms_fast ${F} TABLES ch_mms.dat ch_mms_time.dat ch_mms_time_bdf2.dat COMMAND ch_mms --levels 4)
 pf_study(NAME laplace_fast ${F} TABLES laplace.dat COMMAND laplace --quick)
 pf_study(NAME marangoni_fast ${F} TABLES marangoni.dat COMMAND marangoni --quick)
 pf_study(NAME restart ${F} COMMAND restart)
@@ -67,8 +67,8 @@ pf_study(NAME stokes_surface_mms ${V} TABLES stokes_surface_mms_sphere.dat stoke
   COMMAND stokes_mms --surface --levels 6)
 pf_study(NAME stokes_poiseuille_report ${V} TABLES poiseuille.dat COMMAND stokes_poiseuille)
 pf_study(NAME mesh_tanh ${V} TABLES mesh_tanh.dat COMMAND mesh_tanh)
-pf_study(NAME ch_mms ${V} TABLES ch_mms.dat ch_mms_time.dat COMMAND ch_mms --levels 5)
-pf_study(NAME ch_mms_axi ${V} TABLES ch_mms_axi.dat ch_mms_time_axi.dat COMMAND ch_mms --axisymmetric --levels 5)
+pf_study(NAME ch_mms ${V} TABLES ch_mms.dat ch_mms_time.dat ch_mms_time_bdf2.dat COMMAND ch_mms --levels 5)
+pf_study(NAME ch_mms_axi ${V} TABLES ch_mms_axi.dat ch_mms_time_axi.dat ch_mms_time_bdf2_axi.dat COMMAND ch_mms --axisymmetric --levels 5)
 pf_study(NAME laplace ${V} TABLES laplace.dat COMMAND laplace)
 pf_study(NAME marangoni ${V} TABLES marangoni.dat COMMAND marangoni)
 # eps = 0.08 (quick); the full run: W_eff against eps and the diffuse threshold at eps = 0.02

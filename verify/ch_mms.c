@@ -14,7 +14,9 @@
  * step of the stationary problem (W' is linearised about the previous iterate), repeated from
  * the interpolant until the change is below 1e-12; 5 levels of perturbed structured meshes; expected L2 orders 3 (phi and mu).
  * Time: g = cos(3 t) (not linear in t, which backward Euler would integrate exactly), fixed mesh, dt = 0.1 / 2^k to t = 0.4; backward Euler with the linearised
- * double well: order 1.  Table reports/verify/ch_mms.dat (space) and ch_mms_time.dat. */
+ * double well: order 1 (level 3 mesh); BDF2 with the extrapolated linearisation, started by one
+ * backward Euler step: order 2 (level 4 mesh, so the spatial error stays below the temporal one).
+ * Tables reports/verify/ch_mms.dat (space), ch_mms_time.dat and ch_mms_time_bdf2.dat. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -28,7 +30,7 @@
 #include "vcommon.h"
 
 typedef struct {
-  int planar, timedep;
+  int planar, timedep, bdf2;
   double t, eps, M;
 } chm;
 
@@ -97,7 +99,7 @@ static void run(chm *c, int level, double dt, double t_end, result *res)
   vc_perturb_structured(m, nr, 2.0 / nz, 0);
   int n2 = fe_ndof(m, FE_P2);
   double *phi = malloc(sizeof(double) * n2), *po = malloc(sizeof(double) * n2), *mu = malloc(sizeof(double) * n2);
-  double *vz = malloc(sizeof(double) * n2), *vr = malloc(sizeof(double) * n2);
+  double *vz = malloc(sizeof(double) * n2), *vr = malloc(sizeof(double) * n2), *po2 = malloc(sizeof(double) * n2);
   fe_interpolate(m, FE_P2, fv_z, NULL, vz);
   fe_interpolate(m, FE_P2, fv_r, NULL, vr);
   c->t = 0;
@@ -116,9 +118,11 @@ static void run(chm *c, int level, double dt, double t_end, result *res)
   int nsteps = c->timedep ? (int)lround(t_end / dt) : 30;
   for (int k = 1; k <= nsteps; k++) {
     if (c->timedep) c->t = k * dt;
-    vc_die_on(ch_step(S, &P, po, vz, vr, phi, mu), "ch_step");
+    /* BDF2 from the second step on (the first is backward Euler) */
+    vc_die_on(ch_step(S, &P, po, c->bdf2 && k > 1 ? po2 : NULL, vz, vr, phi, mu), "ch_step");
     double dmax = 0;
     for (int i = 0; i < n2; i++) dmax = fmax(dmax, fabs(phi[i] - po[i]));
+    memcpy(po2, po, sizeof(double) * n2);
     memcpy(po, phi, sizeof(double) * n2);
     if (!c->timedep && dmax < 1e-12) break;
     if (!c->timedep && k == nsteps) fprintf(stderr, "ch_mms: level %d: no steady state after %d steps (last change %.2e)\n", level, k, dmax);
@@ -130,7 +134,7 @@ static void run(chm *c, int level, double dt, double t_end, result *res)
   res->ndof = 2 * n2;
   ch_destroy(&S);
   mesh_destroy(&m);
-  free(phi); free(po); free(mu); free(vz); free(vr);
+  free(phi); free(po); free(po2); free(mu); free(vz); free(vr);
 }
 
 int main(int argc, char **argv)
@@ -139,7 +143,7 @@ int main(int argc, char **argv)
   vc_opts o = {"reports/verify", 5, 0};
   pf_debug_init();
   vc_parse(argc, argv, &o, sw, "[--axisymmetric] [--levels N] [--out DIR]");
-  chm c = {!(o.flags & 1), 0, 0, 0.2, 0.1};
+  chm c = {!(o.flags & 1), 0, 0, 0, 0.2, 0.1};
   const char *op = c.planar ? "planar" : "axisymmetric";
   result r[12];
   vc_table t;
@@ -161,21 +165,25 @@ int main(int argc, char **argv)
   vc_expect(fabs(rp - 3) <= 0.2, "%s: phi L2 order %.3f, expected 3 +- 0.2", op, rp);
   vc_expect(fabs(rm - 3) <= 0.2, "%s: mu L2 order %.3f, expected 3 +- 0.2", op, rm);
 
-  /* time */
+  /* time: backward Euler (order 1), then BDF2 (order 2; numerics.time_scheme = bdf2) */
   c.timedep = 1;
-  snprintf(name, sizeof name, "ch_mms_time%s.dat", c.planar ? "" : "_axi");
-  if (vc_table_open(&t, o.out, name) != 0) return 2;
-  fprintf(t.f, "# Cahn-Hilliard MMS in time (%s), level 3 mesh, t_end = 0.4\n# dt err_phi_L2 err_mu_L2 rate_phi rate_mu\n", op);
-  result rt[5];
-  for (int k = 0; k < 4; k++) {
-    run(&c, 3, 0.1 / (1 << k), 0.4, &rt[k]);
-    double a = k ? vc_rate(rt[k - 1].ephi, rt[k].ephi, rt[k - 1].dt, rt[k].dt) : NAN;
-    double b = k ? vc_rate(rt[k - 1].emu, rt[k].emu, rt[k - 1].dt, rt[k].dt) : NAN;
-    fprintf(t.f, "%.5e %.4e %.4e %.3f %.3f\n", rt[k].dt, rt[k].ephi, rt[k].emu, a, b);
-    printf("time  %s dt=%.5f  |phi|L2=%.3e (%.2f)  |mu|L2=%.3e (%.2f)\n", op, rt[k].dt, rt[k].ephi, a, rt[k].emu, b);
+  for (c.bdf2 = 0; c.bdf2 <= 1; c.bdf2++) {
+    const char *sch = c.bdf2 ? "BDF2" : "backward Euler";
+    snprintf(name, sizeof name, "ch_mms_time%s%s.dat", c.bdf2 ? "_bdf2" : "", c.planar ? "" : "_axi");
+    if (vc_table_open(&t, o.out, name) != 0) return 2;
+    fprintf(t.f, "# Cahn-Hilliard MMS in time (%s, %s), level %d mesh, t_end = 0.4\n# dt err_phi_L2 err_mu_L2 rate_phi rate_mu\n",
+            op, sch, c.bdf2 ? 4 : 3);
+    result rt[5];
+    for (int k = 0; k < 4; k++) {
+      run(&c, c.bdf2 ? 4 : 3, 0.1 / (1 << k), 0.4, &rt[k]);
+      double a = k ? vc_rate(rt[k - 1].ephi, rt[k].ephi, rt[k - 1].dt, rt[k].dt) : NAN;
+      double b = k ? vc_rate(rt[k - 1].emu, rt[k].emu, rt[k - 1].dt, rt[k].dt) : NAN;
+      fprintf(t.f, "%.5e %.4e %.4e %.3f %.3f\n", rt[k].dt, rt[k].ephi, rt[k].emu, a, b);
+      printf("time  %s %s dt=%.5f  |phi|L2=%.3e (%.2f)  |mu|L2=%.3e (%.2f)\n", op, sch, rt[k].dt, rt[k].ephi, a, rt[k].emu, b);
+    }
+    if (vc_table_close(&t) != 0) return 2;
+    double rtp = vc_rate(rt[2].ephi, rt[3].ephi, rt[2].dt, rt[3].dt), want = c.bdf2 ? 2 : 1;
+    vc_expect(fabs(rtp - want) <= 0.15, "%s, %s: phi order in dt %.3f, expected %g +- 0.15", op, sch, rtp, want);
   }
-  if (vc_table_close(&t) != 0) return 2;
-  double rtp = vc_rate(rt[2].ephi, rt[3].ephi, rt[2].dt, rt[3].dt);
-  vc_expect(fabs(rtp - 1) <= 0.15, "%s: phi order in dt %.3f, expected 1 +- 0.15", op, rtp);
   return vc_finish("ch_mms");
 }

@@ -1,7 +1,8 @@
 /* Surface-mass conservation of the concentration scheme (solver/concentration.h).
  *
  * 1. Fixed mesh, alpha = 0, the full model (active surface, extension, Cahn-Hilliard, Stokes):
- *    m(t) = 2 pi int |grad phi|* c rho must stay at m(0) to round-off (test function 1).
+ *    m(t) = 2 pi int |grad phi|* c rho must stay at m(0) to round-off (test function 1), with
+ *    backward Euler and with BDF2 (numerics.time_scheme = bdf2: m^n = (4 m^{n-1} - m^{n-2}) / 3).
  * 2. Adaptive remeshing, alpha = 0: each remesh changes m a little (nodal transfer); the drift
  *    accumulates.  Restoring correction, alpha = 0.25: the error is removed geometrically,
  *    m^n - m0 = (1 - alpha)(m^{n-1} - m0), so it stays of the order of one remesh's change.
@@ -93,6 +94,11 @@ int main(int argc, char **argv)
   double e_fixed = run("fixed_full_alpha0", &sc, 1, n_fixed, 1.0, t.f, &last, NULL, NULL);
   vc_expect(e_fixed < 1e-11, "fixed mesh, alpha = 0: max |m/m0 - 1| = %.3e over %d steps, expected round-off (< 1e-11)",
             e_fixed, n_fixed);
+  sc.numerics.time_scheme = SCENE_TIME_BDF2;
+  e_fixed = run("fixed_full_alpha0_bdf2", &sc, 1, n_fixed, 1.0, t.f, &last, NULL, NULL);
+  vc_expect(e_fixed < 1e-11, "fixed mesh, alpha = 0, bdf2: max |m/m0 - 1| = %.3e over %d steps, expected round-off "
+            "(< 1e-11)", e_fixed, n_fixed);
+  sc.numerics.time_scheme = SCENE_TIME_EULER;
 
   double d_none, d_rest, d_paper, l_none, l_rest, l_paper;
   /* Between remeshes the scheme conserves m exactly (alpha = 0) and the restoring form maps

@@ -4,7 +4,10 @@
  * bit for bit.  The remesh interval is 2 so the runs remesh across the restart.  The split run's
  * timing.dat must hold one row per process segment (steps 0..4 and 4..8) whose phase times fit
  * within the segment's total.  Then a restart with a changed scene key must be refused before it
- * writes anything, and one that changes only t_end and an output interval must go on. */
+ * writes anything, and one that changes only t_end and an output interval must go on.
+ * The two-step scheme (numerics.time_scheme = bdf2) keeps its history in the checkpoint: the
+ * same droplet with bdf2, stopped after 1 step (history of phi and c only) and after 3, must
+ * continue to the same time series as its uninterrupted run. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -54,6 +57,30 @@ static char *rows(const char *path)
   }
   fclose(f);
   return out;
+}
+
+/* sc run whole into OUT/NAME_whole and stopped after `first` steps and restarted into
+ * OUT/NAME_split: the time series must agree (all but the step_seconds column). */
+static void same_after_restart(const scene *sc, const char *out, const char *name, int first)
+{
+  char a[1024], b[1024], ck[1100], ta[1100], tb[1100];
+  int stopped = 0;
+  snprintf(a, sizeof a, "%s/%s_whole", out, name);
+  snprintf(b, sizeof b, "%s/%s_split", out, name);
+  run_options whole = {a, NULL, NULL, 0, NULL, NULL, NULL, NULL};
+  vc_die_on(run_scene(sc, &whole, &stopped), "whole run");
+  run_options part = {b, NULL, NULL, first, NULL, NULL, NULL, NULL};
+  vc_die_on(run_scene(sc, &part, &stopped), "first part");
+  snprintf(ck, sizeof ck, "%s/checkpoint.h5", b);
+  run_options rest = {b, ck, NULL, 0, NULL, NULL, NULL, NULL};
+  vc_die_on(run_scene(sc, &rest, &stopped), "restarted part");
+  snprintf(ta, sizeof ta, "%s/timeseries.dat", a);
+  snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
+  char *ra = rows(ta), *rb = rows(tb);
+  vc_expect(strcmp(ra, rb) == 0, "%s, restarted after %d steps: time series differ:\n--- whole\n%s--- restarted\n%s",
+            name, first, ra, rb);
+  free(ra);
+  free(rb);
 }
 
 int main(int argc, char **argv)
@@ -159,6 +186,11 @@ int main(int argc, char **argv)
   run_options more = {b, ck, NULL, 1, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(&later, &more, &stopped), "restart with a later t_end");
   vc_expect(stopped == 1, "the continued run stops after its one step");
+  /* bdf2: the history across a restart (and the remeshes every 2 steps) */
+  scene s2 = sc;
+  s2.numerics.time_scheme = SCENE_TIME_BDF2;
+  same_after_restart(&s2, o.out, "restart_bdf2_1", 1);
+  same_after_restart(&s2, o.out, "restart_bdf2_3", 3);
   mesh_destroy(&ma);
   mesh_destroy(&mb);
   free(ra);

@@ -71,7 +71,7 @@ static void run_wall(int wall, int nstep, double *drift, double *wallmax)
   ch *S = NULL;
   ck_assert_int_eq(ch_create(m, LIN_ORDER_DEFAULT, &S), PF_OK);
   for (int k = 0; k < nstep; k++) {
-    ck_assert_int_eq(ch_step(S, &P, po, NULL, NULL, phi, mu), PF_OK);
+    ck_assert_int_eq(ch_step(S, &P, po, NULL, NULL, NULL, phi, mu), PF_OK);
     memcpy(po, phi, sizeof(double) * n2);
   }
   *drift = fabs(planar_mass(m, phi) - m0) / m0;
