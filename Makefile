@@ -9,6 +9,7 @@
 #                     run the same studies and copy their tables over the references (deliberate)
 #   make bench        benchmarks; rewrites reports/bench/
 #   make bench-step   the Fig. 2 step, today's method against a candidate (bench/step.sh; -full: to t = 2)
+#   make bench-stability  the stability map of the Fig. 2 step, dt against h_int (bench/stability.sh)
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
 BUILD    ?= build
 ASAN     ?= build-asan
@@ -16,7 +17,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full sanitize clean
+.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -32,11 +33,12 @@ $(BUILD)/CMakeCache.txt:
 build: $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j$(JOBS)
 
+# the main job: Fig. 2's cell from the polarised start to t = 2 (data/scenes/polarised.ini, about
+# 3 minutes), its picture out/polarised/run.png; single-threaded BLAS, as every pfcell run here
 run: deps build
-	./$(BUILD)/pfcell run data/scenes/default.ini numerics.t_end=0.05 --out $(OUT)/default
-	./$(BUILD)/pfcell demo --out $(OUT)/demo
-	gnuplot -e "dir='$(OUT)/demo'" reproduce/demo_stokes.gp && rm -f $(OUT)/demo/phi_contour.tmp
-	@echo "picture: $(OUT)/demo/demo.png"
+	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ./$(BUILD)/pfcell run data/scenes/polarised.ini --out $(OUT)/polarised
+	gnuplot -e "dir='$(OUT)/polarised'" reproduce/run.gp
+	@echo "picture: $(OUT)/polarised/run.png"
 
 test: deps build
 	cd $(BUILD) && ctest -L fast --output-on-failure -j$(JOBS)
@@ -60,7 +62,7 @@ verify-full-bless: build
 bench: build
 	$(CMAKE) --build $(BUILD) --target bench
 
-bench-step bench-step-full: build
+bench-step bench-step-full bench-stability: build
 	$(CMAKE) --build $(BUILD) --target $@
 
 sanitize: deps

@@ -30,6 +30,8 @@ NEW_METHOD=${NEW_METHOD:-numerics.solver=reuse}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
+# single-threaded BLAS, as the ensembles run (one process per core); OpenBLAS takes every core otherwise
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
 
 # the Courant guard warns instead of stopping: the coarse rung at dt 0.02 passes 2 (decisions 15),
 # and the benchmark measures cost and error, the stability map classifies
@@ -58,9 +60,9 @@ EPS[coarse]=0.04; DT[coarse]=0.02
 EPS[default]=0.02; DT[default]=0.01
 for r in coarse default; do
   e=${EPS[$r]} dt=${DT[$r]}
-  run "${r}_today" model.eps=$e numerics.h_int=$(half $e) numerics.dt=$dt numerics.solver=direct
+  run "${r}_today" "model.eps=$e" "numerics.h_int=$(half "$e")" "numerics.dt=$dt" numerics.solver=direct
   # shellcheck disable=SC2086
-  run "${r}_new" model.eps=$e numerics.h_int=$(awk -v a=$e -v k=$NEW_H_RATIO 'BEGIN {print a * k}') numerics.dt=$dt $NEW_METHOD
+  run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
 done
 run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.005 numerics.solver=direct
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 numerics.solver=direct
@@ -105,7 +107,7 @@ ref_default=$root/reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025/timeseries.da
 tmp=$out/step.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
-  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps; machine: $(nproc) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')"
+  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
   echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
   echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
   echo "# V_drift, m_drift: largest |V/V0 - 1| and |m/m0 - 1|; fact, its: factorisations and Krylov iterations per step"

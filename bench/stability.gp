@@ -1,0 +1,25 @@
+# Stability map (bench/stability.sh): gnuplot -e "dat='reports/bench/stability.dat'; png='...png'" stability.gp
+# One panel per eps: dt against h_int, log-log; filled: reached t = 0.5, open crosses: stopped by
+# a guard; euler and bdf2 side by side (bdf2 shifted right by 6% so the two do not overlap).
+if (!exists("dat")) dat = 'reports/bench/stability.dat'
+if (!exists("png")) png = 'reports/bench/stability.png'
+set terminal pngcairo size 1200,550 font ",11"
+set output png
+set multiplot layout 1,2 title "Stability of the Fig. 2 step from the polarised start (to t = 0.5)"
+set logscale xy
+set xlabel "h_int" noenhanced
+set ylabel "dt"
+set xrange [0.007:0.06]
+set yrange [0.0015:0.06]
+set key top left
+set grid
+do for [e in "0.04 0.02"] {
+  set title sprintf("eps = %s", e)
+  sel(s, st) = (strcol(1) eq e && strcol(4) eq s && $5 == st) ? $3 : NaN
+  plot dat u 2:(sel("euler", 1)) w p pt 7 ps 1.6 lc rgb "#1f77b4" title "euler, stable", \
+       dat u 2:(sel("euler", 0)) w p pt 2 ps 1.6 lw 2 lc rgb "#1f77b4" title "euler, blew up", \
+       dat u ($2 * 1.06):(sel("bdf2", 1)) w p pt 5 ps 1.4 lc rgb "#d62728" title "bdf2, stable", \
+       dat u ($2 * 1.06):(sel("bdf2", 0)) w p pt 3 ps 1.6 lw 2 lc rgb "#d62728" title "bdf2, blew up", \
+       x w l dt 2 lc rgb "gray" title "dt = h_int" noenhanced
+}
+unset multiplot

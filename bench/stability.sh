@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# stability.sh PFCELL: the stability map of the Fig. 2 step, dt against h_int at eps 0.04 and 0.02,
+# for both time schemes (numerics.time_scheme = euler, bdf2), from the polarised start
+# c = 1 + 0.9 cos(theta) to T = 0.5.  Writes reports/bench/stability.dat and stability.png.
+#
+# A run is stable when it reaches T (run_status.txt: finished) and unstable when a guard stops
+# it (solver/guard.h: non-finite values, volume or surface-mass drift, topology, c < 0), which
+# the table records with the step and time; the Courant guard only warns here (it marks a risk,
+# not a blow-up; its largest value is in the table).  For each (eps, h_int, scheme) the scan
+# starts at dt 0.01 and goes up while runs are stable, or down while they are not, so it finds
+# the largest stable dt of the list 0.0025 0.005 0.01 0.02 0.04 with two or three runs.
+# Runs go to $STAB_RUNS (default build/bench-stability); a classified run is not repeated.
+set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+[ $# -ge 1 ] || { echo "usage: $0 PFCELL" >&2; exit 2; }
+pfcell=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
+T=${STAB_T:-0.5}
+runs=${STAB_RUNS:-$root/build/bench-stability}
+out=${BENCH_OUT:-$root/reports/bench}
+export OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}
+mkdir -p "$runs" "$out"
+log() { echo "[bench-stability] $*" >&2; }
+DTS=(0.0025 0.005 0.01 0.02 0.04)
+
+# classify DIR: prints "stable" or "unstable", running the case first unless it has a final status
+classify() {
+  local dir=$1
+  shift
+  local first=""
+  [ -f "$dir/run_status.txt" ] && first=$(head -1 "$dir/run_status.txt")
+  case $first in
+    finished* | stopped*) ;;
+    *)
+      log "$(basename "$dir"): $*"
+      local rc=0
+      "$pfcell" run "$root/data/scenes/fig2.ini" init.concentration=mode init.amplitude=0.9 "numerics.t_end=$T" \
+        output.table_interval=0.01 "output.field_interval=$T" "output.checkpoint_interval=$T" \
+        guards.courant_action=warn "$@" --out "$dir" --quiet > "$dir.log" 2>&1 || rc=$?
+      [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "stability.sh: $dir: pfcell failed (status $rc), see $dir.log" >&2; exit 1; }
+      first=$(head -1 "$dir/run_status.txt")
+      ;;
+  esac
+  case $first in finished*) echo stable ;; *) echo unstable ;; esac
+}
+
+# scan EPS H SCHEME: the runs of one column of the map
+scan() {
+  local e=$1 h=$2 s=$3 i=2 dir state
+  rundir() { echo "$runs/eps${e}_h${h}_${s}_dt${DTS[$1]}"; }
+  state=$(classify "$(rundir $i)" model.eps="$e" numerics.h_int="$h" numerics.dt="${DTS[$i]}" numerics.time_scheme="$s")
+  if [ "$state" = stable ]; then
+    while [ "$state" = stable ] && [ $i -lt $((${#DTS[@]} - 1)) ]; do
+      i=$((i + 1))
+      state=$(classify "$(rundir $i)" model.eps="$e" numerics.h_int="$h" numerics.dt="${DTS[$i]}" numerics.time_scheme="$s")
+    done
+  else
+    while [ "$state" = unstable ] && [ $i -gt 0 ]; do
+      i=$((i - 1))
+      state=$(classify "$(rundir $i)" model.eps="$e" numerics.h_int="$h" numerics.dt="${DTS[$i]}" numerics.time_scheme="$s")
+    done
+  fi
+}
+
+for s in euler bdf2; do
+  scan 0.04 0.04 $s
+  scan 0.04 0.02 $s
+  scan 0.02 0.02 $s
+  scan 0.02 0.01 $s
+done
+
+# one row per run: its scene from the directory name, its status, and what the table says
+tmp=$out/stability.dat.tmp
+{
+  echo "# stability map of the Fig. 2 step from the polarised start to t = $T (bench/stability.sh)"
+  echo "# machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'); one single-threaded run at a time"
+  echo "# stable: 1 reached t = $T, 0 stopped by the guard named (step, t of the stop); courant_max: largest max|v| dt / h_int"
+  echo "# u_end, dc_end: u_cell and c_R - c_L of the last row; s_step: mean seconds per step"
+  echo "# eps h_int dt scheme stable guard stop_step stop_t courant_max u_end dc_end s_step"
+  for d in "$runs"/eps*_h*_*_dt*; do
+    [ -f "$d/run_status.txt" ] || continue
+    b=$(basename "$d")
+    e=${b#eps}; e=${e%%_*}
+    h=${b#*_h}; h=${h%%_*}
+    s=$(echo "$b" | cut -d_ -f3)
+    dt=${b##*_dt}
+    awk -v e="$e" -v h="$h" -v s="$s" -v dt="$dt" -v status="$(head -1 "$d/run_status.txt")" '
+      !/^#/ { c = $15 + 0; if (c > cmax) cmax = c; u = $5; dc = $11 - $10; sec += $NF; n++ }
+      END {
+        stable = status ~ /^finished/; g = "-"; st = "-"; tt = "-"
+        if (!stable) {
+          split(status, w, " ")
+          for (i in w) {
+            if (w[i] ~ /^guard=/) g = substr(w[i], 7)
+            if (w[i] ~ /^step=/) st = substr(w[i], 6)
+            if (w[i] ~ /^t=/) tt = substr(w[i], 3)
+          }
+        }
+        printf "%s %s %s %s %d %s %s %s %.3f %.6f %.5f %.3f\n", e, h, dt, s, stable, g, st, tt, cmax, u, dc, n ? sec / n : 0
+      }' "$d/timeseries.dat"
+  done | sort -k4,4 -k1,1gr -k2,2gr -k3,3g
+} > "$tmp"
+mv "$tmp" "$out/stability.dat"
+log "wrote $out/stability.dat"
+if command -v gnuplot > /dev/null; then
+  gnuplot -e "dat='$out/stability.dat'; png='$out/stability.png'" "$here/stability.gp" && log "wrote $out/stability.png"
+fi
