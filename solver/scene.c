@@ -152,6 +152,10 @@ static const key_info KEYS[] = {
   CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
          "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
          "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),
+  NONNEG("numerics", "start_time", numerics.start_time, 0,
+         "start-up: every step that begins before this time is taken as start_substeps sub-steps"),
+  INT("numerics", "start_substeps", numerics.start_substeps, 1, 64, 1,
+      "start-up: sub-steps per step (of dt / start_substeps) before start_time; euler only"),
   POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
   INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
       "solver = reuse: iterations before the step factorises anew"),
@@ -697,6 +701,8 @@ static int validate_mesh(const scene *s)
   if (!(s->numerics.h_int <= eps))
     FAIL_AT(KEY("numerics", "h_int"), " is too coarse for eps = %g: need h_int <= eps (%s)", eps,
             also(s, KEY("model", "eps"), a, sizeof a));
+  if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->numerics.start_substeps > 1 && s->numerics.start_time > 0)
+    FAIL_AT(KEY("numerics", "start_substeps"), " > 1 needs numerics.time_scheme = euler (bdf2 keeps a constant step)");
   if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->model.coupling == SCENE_COUPLING_MONOLITHIC)
     FAIL_AT(KEY("numerics", "time_scheme"), " = bdf2 needs the split step (%s)",
             also(s, KEY("model", "coupling"), a, sizeof a));

@@ -56,7 +56,7 @@ typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 69        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 71        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -103,6 +103,8 @@ typedef struct {
     scene_ordering ordering;
     scene_solver solver;
     scene_time_scheme time_scheme;
+    double start_time; /* steps beginning before it are split into start_substeps sub-steps */
+    int start_substeps;
     double krylov_tol;
     int krylov_max_its;
   } numerics;

@@ -50,6 +50,7 @@ typedef struct {
   conc *cc;
   coupled *cp; /* coupling = monolithic */
   sim_timing tm;
+  double dt_sub; /* the size of the sub-step being taken (step_advance), 0 outside a step */
 } sim;
 
 /* Observables of docs/model.md at the current state. */

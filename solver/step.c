@@ -19,6 +19,9 @@
 
 static int stokes_on(const sim *S) { return S->sc.model.flow == SCENE_FLOW_STOKES; }
 
+/* The time step of the sub-steps: numerics.dt, or dt / start_substeps in the start-up. */
+static double sub_dt(const sim *S) { return S->dt_sub > 0 ? S->dt_sub : S->sc.numerics.dt; }
+
 /* Factorisations and Krylov iterations of the step (numerics.solver = reuse). */
 static void count_solve(sim *S, const asm_solve_info *li)
 {
@@ -53,6 +56,7 @@ static int cahn_hilliard(sim *S, const double *phi_old, const double *phi_old2, 
   fields *F = S->F;
   ch_params P;
   params_ch(&S->sc, S->V0, &P);
+  P.dt = sub_dt(S);
   P.V = contour_volume(F->m, phi_old, 0.5);
   int adv = stokes_on(S);
   int st = ch_step(S->chs, &P, phi_old, phi_old2, adv ? vz : NULL, adv ? vr : NULL, F->f[FIELD_PHI], F->f[FIELD_MU]);
@@ -78,9 +82,9 @@ static int stokes_flow(sim *S, const double *phi, const double *c)
   PF_TRY(stokes_solve(S->st, F->f[FIELD_UZ], F->f[FIELD_UR], F->p));
   count_solve(S, stokes_last_solve(S->st));
   const stokes_timing *tm = stokes_timings(S->st);
-  S->tm.stokes_assemble = tm->assemble;
-  S->tm.stokes_factor = tm->symbolic + tm->numeric;
-  S->tm.stokes_solve = tm->solve;
+  S->tm.stokes_assemble += tm->assemble;
+  S->tm.stokes_factor += tm->symbolic + tm->numeric;
+  S->tm.stokes_solve += tm->solve;
 done:
   return st;
 }
@@ -91,6 +95,7 @@ static int coupled_flow(sim *S, const double *phi_old)
   const scene *sc = &S->sc;
   ch_params CP;
   params_ch(sc, S->V0, &CP);
+  CP.dt = sub_dt(S);
   CP.V = contour_volume(S->F->m, phi_old, 0.5);
   stokes_params SP;
   params_stokes(sc, &SP);
@@ -129,6 +134,7 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
   fields *F = S->F;
   conc_params P;
   params_conc(&S->sc, S->m0, &P);
+  P.dt = sub_dt(S);
   P.m_prev = fe_surface_mass(F->m, phi_old, F->f[FIELD_C], S->sc.model.grad_cut);
   int adv = stokes_on(S);
   int st = conc_step(S->cc, &P, phi_old2, phi_old, F->f[FIELD_PHI], c_old2, F->f[FIELD_C], adv ? F->f[FIELD_VZ] : NULL,
@@ -240,12 +246,18 @@ int step_advance(sim *S)
 {
   int st = PF_OK;
   double t0 = pf_time();
+  const scene *sc = &S->sc;
+  /* the start-up: steps that begin before numerics.start_time are taken as start_substeps
+   * sub-steps of dt / start_substeps (the strong initial transient; docs/time-stepping.md) */
+  int nsub = S->t < sc->numerics.start_time - 1e-9 * sc->numerics.dt ? sc->numerics.start_substeps : 1;
   memset(&S->tm, 0, sizeof S->tm);
-  PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
+  S->dt_sub = sc->numerics.dt / nsub;
+  for (int k = 0; k < nsub; k++) PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
   S->step++;
-  S->t = S->sc.numerics.dt * (double)S->step;
+  S->t = sc->numerics.dt * (double)S->step;
   PF_TRY(step_remesh(S));
   S->tm.total = pf_time() - t0;
 done:
+  S->dt_sub = 0;
   return st;
 }

@@ -7,6 +7,7 @@
 #include "fe.h"
 #include "scene.h"
 #include "sim.h"
+#include "step.h"
 #include "unit.h"
 
 static sim *make_l(double h_int, double ell, int seed, double length)
@@ -82,6 +83,47 @@ START_TEST(test_node_noise_mesh_dependent)
 }
 END_TEST
 
+/* The start-up (numerics.start_time, start_substeps) takes each early step as sub-steps: on a
+ * fixed mesh, 3 steps of dt 0.02 split in 2 are the 6 steps of dt 0.01, bit for bit (every
+ * field), and after start_time the steps are whole again (the 4th step differs from 2 more
+ * steps of dt 0.01). */
+START_TEST(test_start_substeps)
+{
+  scene sc;
+  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
+  sc.model.eps = 0.16;
+  sc.numerics.h_int = 0.16;
+  sc.domain.length = 6;
+  sc.init.concentration = SCENE_INIT_MODE;
+  sc.init.amplitude = 0.5;
+  scene sub = sc;
+  sc.numerics.dt = 0.01;
+  sub.numerics.dt = 0.02;
+  sub.numerics.start_time = 0.05; /* steps starting at 0, 0.02, 0.04 */
+  sub.numerics.start_substeps = 2;
+  sim *A = NULL, *B = NULL;
+  ck_assert_int_eq(sim_create(&sc, &A), PF_OK);
+  ck_assert_int_eq(sim_create(&sub, &B), PF_OK);
+  A->fixed_mesh = B->fixed_mesh = 1;
+  for (int k = 0; k < 6; k++) ck_assert_int_eq(step_advance(A), PF_OK);
+  for (int k = 0; k < 3; k++) ck_assert_int_eq(step_advance(B), PF_OK);
+  ck_assert(A->t == B->t && B->step == 3);
+  int n2 = fe_ndof(A->F->m, FE_P2);
+  for (int f = 0; f < FIELD_NOUT; f++)
+    for (int i = 0; i < n2; i++)
+      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g", fields_name(f),
+                    i, A->F->f[f][i], B->F->f[f][i]);
+  ck_assert_int_eq(step_advance(A), PF_OK);
+  ck_assert_int_eq(step_advance(A), PF_OK);
+  ck_assert_int_eq(step_advance(B), PF_OK);
+  double d = 0;
+  for (int i = 0; i < n2; i++) d = fmax(d, fabs(A->F->f[FIELD_PHI][i] - B->F->f[FIELD_PHI][i]));
+  ck_assert_msg(d > 0, "after start_time a step of 0.02 equals two of 0.01: still sub-stepped");
+  sim_destroy(&A);
+  sim_destroy(&B);
+}
+END_TEST
+
 Suite *suite_sim(void)
 {
   Suite *s = suite_create("sim");
@@ -91,5 +133,9 @@ Suite *suite_sim(void)
   tcase_add_test(tc, test_lattice_noise_channel_length);
   tcase_add_test(tc, test_node_noise_mesh_dependent);
   suite_add_tcase(s, tc);
+  TCase *ts = tcase_create("step");
+  tcase_set_timeout(ts, 120);
+  tcase_add_test(ts, test_start_substeps);
+  suite_add_tcase(s, ts);
   return s;
 }
