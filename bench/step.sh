@@ -10,9 +10,12 @@
 #   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO (docs/performance.md)
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
-# Accuracy, against a reference of the same rung (the run at dt/4 of today's method, computed
-# here for the coarse rung; for the default rung the committed ladder run at dt 0.0025,
-# reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025): the mean of u_cell over the last half of
+# Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
+# euler at dt/4 is itself 0.7% and 1.8% off at t = 0.2): the coarse rung's is computed here with
+# numerics.time_scheme = bdf2 at dt 0.0025; the default rung's is the committed bdf2 run at
+# dt 0.00125 and h_int 0.02 (reports/fig2/ladder_polar/bdf2_eps0.02_h0.02_dt0.00125, to t = 0.5;
+# its mesh is 1e-3 from h_int 0.01) where it reaches T, else the ladder's euler run at dt 0.0025
+# (eps0.02_h0.01_dt0.0025, to t = 2); the header names the one used.  Measures: the mean of u_cell over the last half of
 # [0, T] (rows at multiples of 0.1, as in the ladder's tables), c_R - c_L at T, and the largest |V/V0 - 1| and |m/m0 - 1| of the run.
 # Runs go to $BENCH_RUNS (default build/bench-step); a finished run (its last table row at T)
 # is not repeated, so an interrupted benchmark continues.
@@ -64,7 +67,7 @@ for r in coarse default; do
   # shellcheck disable=SC2086
   run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
 done
-run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.005 numerics.solver=direct
+run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 numerics.solver=direct numerics.time_scheme=bdf2
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 numerics.solver=direct
 # shellcheck disable=SC2086
 run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
@@ -103,13 +106,17 @@ row() {
     }' DIR="$d" "$d/timing.dat"
 }
 
-ref_default=$root/reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025/timeseries.dat
+ref_default=$root/reports/fig2/ladder_polar/bdf2_eps0.02_h0.02_dt0.00125/timeseries.dat
+if ! awk -v T="$T" '!/^#/ {t = $2} END {exit !(t >= T - 1e-9)}' "$ref_default" 2> /dev/null; then
+  ref_default=$root/reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025/timeseries.dat
+fi
 tmp=$out/step.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
   echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
   echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
   echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
+  echo "# references: coarse: bdf2 at dt 0.0025 (run here); default and scale: ${ref_default#"$root"/}"
   echo "# V_drift, m_drift: largest |V/V0 - 1| and |m/m0 - 1|; fact, its: factorisations and Krylov iterations per step"
   echo "# scene method h_int dt ndof steps s_step ch assemble factor solve extension concentration adapt output s_per_time fact its u_mean u_ref err_u dc dc_ref err_dc V_drift m_drift"
   row coarse_today coarse today "$runs/coarse_ref/timeseries.dat"
