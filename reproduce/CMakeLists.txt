@@ -10,21 +10,35 @@ add_custom_target(reproduce-fig1
   COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig1'" ${CMAKE_CURRENT_SOURCE_DIR}/fig1.gp
   DEPENDS fig1 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2: two seeds of data/scenes/fig2.ini (about 2 hours per case on 2 cores; --resume continues
-# from the checkpoints)
+# Ensembles (reproduce/ensemble.h): manifests, the runner (local -j N, Slurm job arrays), summaries
+add_library(pfensemble STATIC ensemble_lib.c)
+target_include_directories(pfensemble PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pfensemble PUBLIC pfcell_core)
+add_executable(ensemble ensemble.c)
+target_compile_definitions(ensemble PRIVATE _DEFAULT_SOURCE)
+target_link_libraries(ensemble PRIVATE pfensemble)
+
+# fig2_reproduce(TARGET DIR ARGS...): the driver writes DIR/manifest.txt, the runner runs it on
+# every core (resumable: finished cases are skipped, interrupted ones continue from their
+# checkpoints), the driver writes DIR/summary.dat, gnuplot draws the PNGs.  Paths stay relative
+# to the source tree, so the manifest names no machine path.
+function(fig2_reproduce target dir)
+  add_custom_target(${target}
+    COMMAND fig2 --manifest ${dir}/manifest.txt --out ${dir} ${ARGN}
+    COMMAND ensemble ${dir}/manifest.txt
+    COMMAND fig2 --summary --out ${dir} ${ARGN}
+    COMMAND ${GNUPLOT} -e "dir='${dir}'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
+    DEPENDS fig2 ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+endfunction()
+
+# Fig. 2: two seeds of data/scenes/fig2.ini (about 2 hours per case, the two side by side)
 add_executable(fig2 fig2.c)
-target_link_libraries(fig2 PRIVATE pfcell_core)
-add_custom_target(reproduce-fig2
-  COMMAND fig2 --resume --out ${FIG_DIR}/fig2
-  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
-  DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+target_link_libraries(fig2 PRIVATE pfensemble)
+fig2_reproduce(reproduce-fig2 reports/fig2)
 
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
-add_custom_target(reproduce-fig2-coarse
-  COMMAND fig2 --scene data/scenes/fig2-coarse.ini --resume --out ${FIG_DIR}/fig2-coarse
-  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-coarse'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
-  DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+fig2_reproduce(reproduce-fig2-coarse reports/fig2-coarse --scene data/scenes/fig2-coarse.ini)
 
 # The fluid column of the Fig. 2 channel runs (reproduce/fig2_column.c; used by fig2_ladder.sh)
 add_executable(fig2_column fig2_column.c)
@@ -32,10 +46,7 @@ target_link_libraries(fig2_column PRIVATE pfcell_core)
 
 # Fig. 2 with noise of correlation length 0.5 (fig2.ini otherwise; the paper does not give the
 # noise's correlation length): more 1-mode content, an earlier onset; about 2 hours per case
-add_custom_target(reproduce-fig2-noise0.5
-  COMMAND fig2 --resume --out ${FIG_DIR}/fig2-noise0.5 init.noise_length=0.5
-  COMMAND ${GNUPLOT} -e "dir='${FIG_DIR}/fig2-noise0.5'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
-  DEPENDS fig2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+fig2_reproduce(reproduce-fig2-noise0.5 reports/fig2-noise0.5 init.noise_length=0.5)
 
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
 # default rung with other channel ends and lengths (about 5 core-hours; LADDER_START=noise in the

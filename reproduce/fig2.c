@@ -2,7 +2,15 @@
  * channel (Pe 25, c = 1 plus seeded noise of width 0.1), for two seeds (cases I and II).
  *
  *   fig2 [--scene FILE] [--out DIR] [--seeds A,B] [--case I|II] [--resume] [--quiet] [section.key=value ...]
+ *   fig2 --manifest FILE [--scene FILE] [--out DIR] [--seeds A,B] [section.key=value ...]
+ *   fig2 run SCENE [section.key=value ...] --out DIR [--restart DIR/checkpoint.h5] [--quiet]
+ *   fig2 --summary [--scene FILE] [--out DIR] [--seeds A,B] [section.key=value ...]
  *
+ * make reproduce-fig2 goes through the ensemble runner (reproduce/ensemble.c): --manifest writes
+ * the two cases as a manifest (engine fig2; lines caseI/caseII, SCENE, DIR/caseX, init.seed=S and
+ * the overrides), the runner runs each as `fig2 run ...` (one case, the command line of pfcell
+ * run, with this driver's snapshots), and --summary writes DIR/summary.dat afterwards.  Without
+ * these the driver runs the cases itself, one after the other.
  * --case runs one case only (two processes can then run the cases side by side); the summary
  * is written when both cases have reached t_end.
  * Each case is a whole pfcell run (solver/run.h) in DIR/caseI, DIR/caseII: timeseries.dat,
@@ -28,6 +36,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "ensemble.h"
 #include "fe.h"
 #include "locate.h"
 #include "pf_util.h"
@@ -159,83 +168,120 @@ static int run_finished(const char *dir)
 static int usage(void)
 {
   fprintf(stderr, "usage: fig2 [--scene FILE] [--out DIR] [--seeds A,B] [--case I|II] [--resume] [--quiet] "
-                  "[section.key=value ...]\n");
+                  "[section.key=value ...]\n"
+                  "       fig2 --manifest FILE [--scene FILE] [--out DIR] [--seeds A,B] [section.key=value ...]\n"
+                  "       fig2 --summary [--scene FILE] [--out DIR] [--seeds A,B] [section.key=value ...]\n"
+                  "       fig2 run SCENE [section.key=value ...] --out DIR [--restart DIR/checkpoint.h5] [--quiet]\n");
   return 2;
 }
 
-int main(int argc, char **argv)
+/* One case: the run in dir (from restart if not NULL) with the snapshot and profile times of
+ * its t_end.  Returns 0 finished, 3 stopped by a guard, 130 interrupted, 1 error. */
+static int run_case(const scene *sc, const char *dir, const char *restart, int quiet)
 {
-  const char *scene_path = "data/scenes/fig2.ini", *out = "reports/fig2";
-  const char *over[64];
-  int nover = 0, resume = 0, quiet = 0, only = -1;
-  unsigned long seeds[2] = {1, 2};
-  for (int i = 1; i < argc; i++) {
-    if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) scene_path = argv[++i];
-    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
-    else if (strcmp(argv[i], "--seeds") == 0 && i + 1 < argc) {
-      if (sscanf(argv[++i], "%lu,%lu", &seeds[0], &seeds[1]) != 2) return usage();
-    } else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc) {
-      i++;
-      if (strcmp(argv[i], "I") == 0) only = 0;
-      else if (strcmp(argv[i], "II") == 0) only = 1;
-      else return usage();
-    } else if (strcmp(argv[i], "--resume") == 0) resume = 1;
-    else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
-    else if (strchr(argv[i], '=') && argv[i][0] != '-' && nover < 64) over[nover++] = argv[i];
-    else return usage();
-  }
-  if (mkdir(out, 0777) != 0 && errno != EEXIST) {
-    fprintf(stderr, "fig2: cannot create %s\n", out);
+  fig2_ctx c = {.dir = dir, .quiet = quiet};
+  const double pt[] = {0.5, 1.36, 3, 6, 10};
+  for (int i = 0; i < 5; i++)
+    if (pt[i] < sc->numerics.t_end - 1e-9) {
+      c.snap[c.ntimes] = pt[i] == 1.36;
+      c.times[c.ntimes++] = pt[i];
+    }
+  c.snap[c.ntimes] = 1;
+  c.times[c.ntimes++] = sc->numerics.t_end;
+  c.every = lround(0.1 / sc->numerics.dt) > 0 ? lround(0.1 / sc->numerics.dt) : 1;
+  run_options o = {.out = dir, .restart = restart, .stop = &stop_flag, .progress = progress, .progress_ctx = &c};
+  int stopped = 0;
+  if (run_scene(sc, &o, &stopped) != PF_OK) {
+    fprintf(stderr, "fig2: %s\n", pf_error_message());
     return 1;
   }
-  signal(SIGINT, on_signal);
-  signal(SIGTERM, on_signal);
-  static const char *names[2] = {"caseI", "caseII"};
+  if (stopped == RUN_GUARD_STOP) {
+    fprintf(stderr, "fig2: %s was stopped by a guard (%s/run_status.txt): it failed, no summary or figure\n", dir, dir);
+    return 3;
+  }
+  if (stopped) {
+    fprintf(stderr, "fig2: stopped; checkpoint in %s, continue with --resume\n", dir);
+    return 130;
+  }
+  return 0;
+}
+
+/* fig2 run SCENE [key=value ...] --out DIR [--restart CK] [--quiet]: one case, the command line
+ * of `pfcell run` (the engine of reproduce/ensemble) */
+static int engine(int argc, char **argv)
+{
+  const char *out = NULL, *restart = NULL;
+  int quiet = 0;
+  scene sc;
+  if (argc < 3 || scene_load(argv[2], &sc) != PF_OK) goto fail;
+  for (int i = 3; i < argc; i++) {
+    if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
+    else if (strcmp(argv[i], "--restart") == 0 && i + 1 < argc) restart = argv[++i];
+    else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
+    else if (strchr(argv[i], '=') && argv[i][0] != '-') {
+      if (scene_override(&sc, argv[i]) != PF_OK) goto fail;
+    } else return usage();
+  }
+  if (!out) return usage();
+  if (scene_validate(&sc) != PF_OK) goto fail;
+  return run_case(&sc, out, restart, quiet);
+fail:
+  if (argc < 3) return usage();
+  fprintf(stderr, "fig2: %s\n", pf_error_message());
+  return 1;
+}
+
+typedef struct {
+  const char *scene_path, *out, *over[64];
+  int nover;
+  unsigned long seeds[2];
+} fig2_args;
+
+static const char *const names[2] = {"caseI", "caseII"};
+
+/* the scene of case k: the scene file, its seed, the overrides */
+static int case_scene(const fig2_args *A, int k, scene *sc)
+{
+  char seed[64];
+  snprintf(seed, sizeof seed, "init.seed=%lu", A->seeds[k]);
+  if (scene_load(A->scene_path, sc) != PF_OK || scene_override(sc, seed) != PF_OK) return 1;
+  for (int i = 0; i < A->nover; i++)
+    if (scene_override(sc, A->over[i]) != PF_OK) return 1;
+  return scene_validate(sc) != PF_OK;
+}
+
+/* the manifest of both cases (reproduce/ensemble.h; engine fig2) */
+static int write_manifest(const fig2_args *A, const char *path)
+{
+  char tmp[PATHLEN + 8], dir[PATHLEN], seed[64];
+  const char *over[66];
+  scene sc;
+  for (int k = 0; k < 2; k++)
+    if (case_scene(A, k, &sc)) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return fprintf(stderr, "fig2: cannot write %s\n", tmp), 1;
+  fprintf(f, "# Fig. 2, both cases (written by fig2 --manifest; run: reproduce/ensemble -j N %s, then fig2 --summary)\n"
+             "# name scene out_dir overrides\nengine fig2\n", path);
+  for (int k = 0; k < 2; k++) {
+    snprintf(seed, sizeof seed, "init.seed=%lu", A->seeds[k]);
+    snprintf(dir, sizeof dir, "%s/%s", A->out, names[k]);
+    over[0] = seed;
+    for (int i = 0; i < A->nover; i++) over[i + 1] = A->over[i];
+    ens_manifest_line(f, names[k], A->scene_path, dir, over, A->nover + 1);
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
+/* DIR/summary.dat from both cases' tables; 0 written, 3 a case failed, 4 a case not at t_end */
+static int write_summary(const fig2_args *A)
+{
   ts_sum sum[2];
   scene sc;
-  for (int k = 0; k < 2; k++) {
-    char dir[PATHLEN - 64], ck[PATHLEN], seed[64];
-    if (scene_load(scene_path, &sc) != PF_OK) goto fail;
-    snprintf(seed, sizeof seed, "init.seed=%lu", seeds[k]);
-    if (scene_override(&sc, seed) != PF_OK) goto fail;
-    for (int i = 0; i < nover; i++)
-      if (scene_override(&sc, over[i]) != PF_OK) goto fail;
-    if (scene_validate(&sc) != PF_OK) goto fail;
-    snprintf(dir, sizeof dir, "%s/%s", out, names[k]);
-    snprintf(ck, sizeof ck, "%s/checkpoint.h5", dir);
-    struct stat sb;
-    int have_ck = resume && stat(ck, &sb) == 0;
-    fig2_ctx c = {.dir = dir, .quiet = quiet};
-    const double pt[] = {0.5, 1.36, 3, 6, 10};
-    for (int i = 0; i < 5; i++)
-      if (pt[i] < sc.numerics.t_end - 1e-9) {
-        c.snap[c.ntimes] = pt[i] == 1.36;
-        c.times[c.ntimes++] = pt[i];
-      }
-    c.snap[c.ntimes] = 1;
-    c.times[c.ntimes++] = sc.numerics.t_end;
-    c.every = lround(0.1 / sc.numerics.dt) > 0 ? lround(0.1 / sc.numerics.dt) : 1;
-    run_options o = {.out = dir, .restart = have_ck ? ck : NULL, .stop = &stop_flag, .progress = progress,
-                     .progress_ctx = &c};
-    int stopped = 0;
-    if (only >= 0 && only != k) continue;
-    if (!quiet)
-      fprintf(stderr, "fig2: %s, seed %lu%s -> %s\n", names[k], seeds[k], have_ck ? " (resumed)" : "", dir);
-    if (run_scene(&sc, &o, &stopped) != PF_OK) goto fail;
-    if (stopped == RUN_GUARD_STOP) {
-      fprintf(stderr, "fig2: %s was stopped by a guard (%s/run_status.txt): it failed, no summary or figure\n",
-              names[k], dir);
-      return 3;
-    }
-    if (stopped) {
-      fprintf(stderr, "fig2: stopped; checkpoint in %s, continue with --resume\n", dir);
-      return 130;
-    }
-  }
-  /* the summary needs both cases at t_end (with --case the other may still be running) */
+  if (case_scene(A, 0, &sc)) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
   for (int k = 0; k < 2; k++) {
     char dir[PATHLEN - 64];
-    snprintf(dir, sizeof dir, "%s/%s", out, names[k]);
+    snprintf(dir, sizeof dir, "%s/%s", A->out, names[k]);
     if (!run_finished(dir)) {
       fprintf(stderr, "fig2: %s/run_status.txt does not say finished (stopped by a guard, failed or running); no "
               "summary\n", dir);
@@ -243,28 +289,76 @@ int main(int argc, char **argv)
     }
     if (summarise(dir, &sum[k]) || sum[k].t_end < sc.numerics.t_end - 0.5 * sc.numerics.dt) {
       fprintf(stderr, "fig2: %s has not reached t_end = %g yet; no summary\n", dir, sc.numerics.t_end);
-      return 0;
+      return 4;
     }
   }
   char path[PATHLEN], tmp[PATHLEN + 8];
-  snprintf(path, sizeof path, "%s/summary.dat", out);
+  snprintf(path, sizeof path, "%s/summary.dat", A->out);
   FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
   if (!f) {
     fprintf(stderr, "fig2: cannot write %s\n", tmp);
     return 1;
   }
   fprintf(f, "# Fig. 2 runs (%s, t_end = %g, dt = %g, eps = %g, h_int = %g); direction: sign of u_cell at the end\n",
-          scene_path, sc.numerics.t_end, sc.numerics.dt, sc.model.eps, sc.numerics.h_int);
+          A->scene_path, sc.numerics.t_end, sc.numerics.dt, sc.model.eps, sc.numerics.h_int);
   fprintf(f, "# case seed direction u_cell_end z_mid_end max_abs_V_rel_minus_1 max_abs_m_rel_minus_1 wall_s (sum of step times, from the table rows)\n");
   for (int k = 0; k < 2; k++)
-    fprintf(f, "%s %lu %s %.6e %.6f %.3e %.3e %.0f\n", names[k], seeds[k], sum[k].u_end > 0 ? "right" : "left",
+    fprintf(f, "%s %lu %s %.6e %.6f %.3e %.3e %.0f\n", names[k], A->seeds[k], sum[k].u_end > 0 ? "right" : "left",
             sum[k].u_end, sum[k].zmid_end, sum[k].vdrift, sum[k].mdrift, sum[k].wall);
-  if (pf_atomic_commit(f, tmp, path) != PF_OK) goto fail;
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
   printf("fig2: case I (seed %lu) moves %s at %.4e, case II (seed %lu) moves %s at %.4e; volume drift %.2e, %.2e; "
-         "surface-mass drift %.2e, %.2e\n", seeds[0], sum[0].u_end > 0 ? "right" : "left", sum[0].u_end, seeds[1],
-         sum[1].u_end > 0 ? "right" : "left", sum[1].u_end, sum[0].vdrift, sum[1].vdrift, sum[0].mdrift, sum[1].mdrift);
+         "surface-mass drift %.2e, %.2e\n", A->seeds[0], sum[0].u_end > 0 ? "right" : "left", sum[0].u_end,
+         A->seeds[1], sum[1].u_end > 0 ? "right" : "left", sum[1].u_end, sum[0].vdrift, sum[1].vdrift, sum[0].mdrift,
+         sum[1].mdrift);
   return 0;
-fail:
-  fprintf(stderr, "fig2: %s\n", pf_error_message());
-  return 1;
+}
+
+int main(int argc, char **argv)
+{
+  fig2_args A = {.scene_path = "data/scenes/fig2.ini", .out = "reports/fig2", .seeds = {1, 2}};
+  const char *manifest = NULL;
+  int resume = 0, quiet = 0, only = -1, summary_only = 0;
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  if (argc > 1 && strcmp(argv[1], "run") == 0) return engine(argc, argv);
+  for (int i = 1; i < argc; i++) {
+    if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) A.scene_path = argv[++i];
+    else if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) A.out = argv[++i];
+    else if (strcmp(argv[i], "--manifest") == 0 && i + 1 < argc) manifest = argv[++i];
+    else if (strcmp(argv[i], "--summary") == 0) summary_only = 1;
+    else if (strcmp(argv[i], "--seeds") == 0 && i + 1 < argc) {
+      if (sscanf(argv[++i], "%lu,%lu", &A.seeds[0], &A.seeds[1]) != 2) return usage();
+    } else if (strcmp(argv[i], "--case") == 0 && i + 1 < argc) {
+      i++;
+      if (strcmp(argv[i], "I") == 0) only = 0;
+      else if (strcmp(argv[i], "II") == 0) only = 1;
+      else return usage();
+    } else if (strcmp(argv[i], "--resume") == 0) resume = 1;
+    else if (strcmp(argv[i], "--quiet") == 0) quiet = 1;
+    else if (strchr(argv[i], '=') && argv[i][0] != '-' && A.nover < 64) A.over[A.nover++] = argv[i];
+    else return usage();
+  }
+  if (mkdir(A.out, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, "fig2: cannot create %s\n", A.out);
+    return 1;
+  }
+  if (manifest) return write_manifest(&A, manifest);
+  if (summary_only) return write_summary(&A);
+  for (int k = 0; k < 2; k++) {
+    char dir[PATHLEN - 64], ck[PATHLEN];
+    scene sc;
+    if (only >= 0 && only != k) continue;
+    if (case_scene(&A, k, &sc)) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
+    snprintf(dir, sizeof dir, "%s/%s", A.out, names[k]);
+    snprintf(ck, sizeof ck, "%s/checkpoint.h5", dir);
+    struct stat sb;
+    int have_ck = resume && stat(ck, &sb) == 0;
+    if (!quiet)
+      fprintf(stderr, "fig2: %s, seed %lu%s -> %s\n", names[k], A.seeds[k], have_ck ? " (resumed)" : "", dir);
+    int rc = run_case(&sc, dir, have_ck ? ck : NULL, quiet);
+    if (rc) return rc;
+  }
+  /* the summary needs both cases at t_end (with --case the other may still be running) */
+  int rc = write_summary(&A);
+  return rc == 4 ? 0 : rc;
 }
