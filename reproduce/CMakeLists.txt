@@ -17,6 +17,11 @@ target_link_libraries(pfensemble PUBLIC pfcell_core)
 add_executable(ensemble ensemble.c)
 target_compile_definitions(ensemble PRIVATE _DEFAULT_SOURCE)
 target_link_libraries(ensemble PRIVATE pfensemble)
+# manifest errors, -j 2, SIGINT and resume against an uninterrupted run, scene identity, failed
+# runs, --task, --done, --summary (runs of a few seconds; make test)
+add_test(NAME ensemble COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_ensemble.sh $<TARGET_FILE:ensemble>
+  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(ensemble PROPERTIES LABELS fast)
 
 # fig2_reproduce(TARGET DIR ARGS...): the driver writes DIR/manifest.txt, the runner runs it on
 # every core (resumable: finished cases are skipped, interrupted ones continue from their
