@@ -22,6 +22,12 @@ target_link_libraries(ensemble PRIVATE pfensemble)
 add_test(NAME ensemble COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_ensemble.sh $<TARGET_FILE:ensemble>
   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
 set_tests_properties(ensemble PROPERTIES LABELS fast)
+# the Slurm job array for real: slurmctld + slurmd + munged on localhost in a temporary directory,
+# three short runs against the local runner's (make verify-full; skipped, saying why, without
+# slurm-wlm: bash scripts/install-deps.sh --slurm)
+add_test(NAME ensemble_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm.sh $<TARGET_FILE:ensemble>
+  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-tables)
+set_tests_properties(ensemble_slurm PROPERTIES LABELS full SKIP_RETURN_CODE 77 TIMEOUT 900)
 
 # fig2_reproduce(TARGET DIR ARGS...): the driver writes DIR/manifest.txt, the runner runs it on
 # every core (resumable: finished cases are skipped, interrupted ones continue from their

@@ -10,7 +10,7 @@
 #     directory untouched;
 #   a run a guard stops is reported failed (exit 1) and not rerun;
 #   --task, --done, --summary and its binomial direction statistics.
-# usage: test_ensemble.sh ENSEMBLE SOURCE_DIR WORK_DIR
+# usage: test_ensemble.sh ENSEMBLE SOURCE_DIR WORK_DIR (helpers: test_lib.sh)
 set -euo pipefail
 ens=$1 src=$2 work=$3/ensemble_test
 rm -rf "$work"
@@ -18,8 +18,8 @@ mkdir -p "$work"
 cd "$work"
 fail() { echo "test_ensemble: FAIL: $*" >&2; exit 1; }
 scene=$src/data/scenes/smoke.ini
-tiny="model.eps=0.1 numerics.h_int=0.1 domain.length=5 numerics.dt=0.02 numerics.t_end=0.8"
-tiny="$tiny output.table_interval=0.02 output.checkpoint_interval=0.04 output.field_interval=0.4"
+# shellcheck source=reproduce/test_lib.sh
+. "$src/reproduce/test_lib.sh"
 
 # expect_error FILE WORDS...: ensemble --plan FILE exits 2 with a message holding every WORD
 expect_error() {
@@ -51,12 +51,7 @@ printf '# nothing\n' > empty.txt
 expect_error empty.txt "empty.txt: no runs"
 
 # three runs, two manifests: A uninterrupted, B interrupted and resumed
-for m in A B; do
-  {
-    echo "# test manifest $m"
-    for s in 1 2 3; do echo "r$s $scene $m/r$s init.seed=$s $tiny"; done
-  } > "$m.txt"
-done
+for m in A B; do tiny_runs "$m.txt" "$m" "$scene" 0.8; done
 "$ens" --plan A.txt > plan.txt || fail "--plan of a good manifest"
 [ "$(grep -c ': fresh (' plan.txt)" = 3 ] || fail "--plan: $(cat plan.txt)"
 t0=$(date +%s.%N)
@@ -71,15 +66,8 @@ grep -q '^ensemble: 3 done, 0 running, 0 failed, 0 left' A.log || fail "runner A
 grep -q 'ensemble: starts r1' A/r1/ensemble.log || fail "no A/r1/ensemble.log"
 echo "test_ensemble: runner -j 2, three runs: $(awk -v a="$t0" -v b="$t1" 'BEGIN {print b - a}') s"
 
-rc=0
 "$ens" -j 2 --progress 100 B.txt > B1.log &
-pid=$!
-for _ in $(seq 600); do
-  [ -f B/r1/timeseries.dat ] && [ "$(grep -vc '^#' B/r1/timeseries.dat)" -ge 8 ] && break
-  sleep 0.05
-done
-kill -INT "$pid"
-wait "$pid" || rc=$?
+interrupt_at_rows $! B/r1/timeseries.dat 8
 [ "$rc" = 130 ] || fail "interrupted runner: exit status $rc, expected 130: $(cat B1.log)"
 grep -q 'asking 2 running engines to checkpoint' B1.log || fail "SIGINT not forwarded: $(cat B1.log)"
 interrupted=0
@@ -116,17 +104,18 @@ sed 's/^\(r2 .*\)$/\1 model.Pe=20/' B.txt > B_changed.txt
 rc=0
 "$ens" B_changed.txt > C.log 2> C.err || rc=$?
 [ "$rc" = 2 ] || fail "changed scene: exit status $rc, expected 2"
-grep -q 'B_changed.txt:3: run r2 refused: B/r2/scene.ini has scene [0-9a-f]*, .*model.Pe = 25 against 20' C.err \
+grep -q 'B_changed.txt:2: run r2 refused: B/r2/scene.ini has scene [0-9a-f]*, .*model.Pe = 25 against 20' C.err \
   || fail "refusal message: $(cat C.err)"
 grep -q 'starts\|resumes' C.log && fail "a run started despite the refusal"
 [ "$before" = "$(md5sum B/r*/timeseries.dat B/r*/checkpoint.h5)" ] || fail "the refused run changed a file"
 
 # a run that a guard stops (Courant threshold 1e-6) fails and is not rerun
-echo "g $scene G/g $tiny guards.courant=0.000001" > G.txt
+tiny_runs G.txt G "$scene" 0.8
+sed -i '1!d; s/$/ guards.courant=0.000001/' G.txt
 rc=0
 "$ens" G.txt > G1.log || rc=$?
 [ "$rc" = 1 ] || fail "guard-stopped run: exit status $rc, expected 1"
-grep -q 'g: failed, exit status 3' G1.log || fail "guard stop not reported: $(cat G1.log)"
+grep -q 'r1: failed, exit status 3' G1.log || fail "guard stop not reported: $(cat G1.log)"
 rc=0
 "$ens" G.txt > G2.log || rc=$?
 [ "$rc" = 1 ] || fail "failed run rerun: exit status $rc"
