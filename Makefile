@@ -10,13 +10,15 @@
 #   make bench        benchmarks; rewrites reports/bench/
 #   make bench-step   the Fig. 2 step, today's method against a candidate (bench/step.sh; -full: to t = 2)
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
+#   make nightly      the fast tests and a short case of every figure against data/reference/
+#                     (reproduce/nightly.sh; one line per check); nightly-bless rewrites them
 BUILD    ?= build
 ASAN     ?= build-asan
 JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full sanitize clean
+.PHONY: all deps deps-slurm build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full sanitize nightly nightly-bless clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -25,6 +27,10 @@ all: build
 
 deps:
 	@bash scripts/install-deps.sh
+
+# slurm-wlm and munge, for the Slurm test of the ensemble runner (make verify-full only)
+deps-slurm:
+	@bash scripts/install-deps.sh --slurm
 
 $(BUILD)/CMakeCache.txt:
 	$(CMAKE) -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release
@@ -44,7 +50,7 @@ test: deps build
 verify: build
 	cd $(BUILD) && ctest -L verify --output-on-failure
 
-verify-full: build
+verify-full: deps-slurm build
 	cd $(BUILD) && ctest -L 'verify|full' --output-on-failure
 
 # the compare tests (<study>_ref) copy instead of compare; a study failing its own checks is not blessed
@@ -67,6 +73,12 @@ sanitize: deps
 	$(CMAKE) -S . -B $(ASAN) -DCMAKE_BUILD_TYPE=Debug -DPFCELL_SANITIZE=ON
 	$(CMAKE) --build $(ASAN) -j$(JOBS)
 	cd $(ASAN) && ctest -L unit --output-on-failure
+
+nightly: deps build
+	bash reproduce/nightly.sh $(BUILD)
+
+nightly-bless: build
+	NIGHTLY_BLESS=1 bash reproduce/nightly.sh $(BUILD)
 
 clean:
 	rm -rf $(BUILD) $(ASAN)

@@ -68,3 +68,17 @@ add_custom_target(reproduce-fig2-ladder
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig2_ladder.sh $<TARGET_FILE:pfcell> ${FIG_DIR}/fig2 ${GNUPLOT}
           $<TARGET_FILE:fig2_column>
   DEPENDS pfcell fig2_column WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
+# make nightly (reproduce/nightly.sh): a short, cheap case of every figure (label nightly), each
+# compared entry by entry with data/reference/ (tolerances: data/reference/tolerances.ini), one
+# line per entry (REFCMP_ALL); make nightly-bless rewrites the references.  Add a figure's quick
+# case here as each figure lands.
+set(TOLERANCES ${CMAKE_SOURCE_DIR}/data/reference/tolerances.ini)
+set(NIGHTLY LABEL nightly REF ${CMAKE_SOURCE_DIR}/data/reference NOOUT)
+# Fig. 2: both seeds of fig2-coarse.ini to t = 0.2 (10 steps) through manifest and runner (-j 2)
+pf_study(NAME nightly_fig2 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig2
+  TABLES fig2_coarse_short.dat fig2_coarse_short_caseI.dat fig2_coarse_short_caseII.dat
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly_fig2.sh $<TARGET_FILE:fig2> $<TARGET_FILE:ensemble>
+  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/nightly/fig2)
+set_tests_properties(nightly_fig2 PROPERTIES PROCESSORS 2)
+set_tests_properties(nightly_fig2_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)

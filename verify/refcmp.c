@@ -21,7 +21,9 @@
  * column or a misspelt key fails instead of silently not comparing.  Words compare as text;
  * nan matches nan only, inf matches inf of the same sign.
  * Prints one line per entry outside its tolerance (table, row, column, value, reference,
- * difference, tolerance) and exits 1 if any, 2 on a missing file, table or section. */
+ * difference, tolerance), with REFCMP_ALL=1 one line per compared entry with pass or FAIL (the
+ * nightly's checks), then one line per table ending in pass or FAIL; exits 1 if any entry is
+ * outside, 2 on a missing file, table or section. */
 #include <errno.h>
 #include <fnmatch.h>
 #include <ini.h>
@@ -209,7 +211,7 @@ static int check_names(const char *tolfile, tol_set *s, const table *R)
 }
 
 /* compare one table; returns the number of entries outside tolerance, or -1 */
-static int compare(const char *tolfile, const char *name, const char *refpath, const char *outpath)
+static int compare(const char *tolfile, const char *name, const char *refpath, const char *outpath, int all)
 {
   tol_set s = {name, {{"", 0, 0, 0, 0}}, 0, 0, 0};
   int st = ini_parse(tolfile, on_entry, &s);
@@ -239,16 +241,20 @@ static int compare(const char *tolfile, const char *name, const char *refpath, c
       const tol *t = lookup(&s, col);
       double d;
       nent += t->kind != TOL_IGNORE;
-      if (entry_ok(fo[j], fr[j], t, &d)) continue;
+      int ok = entry_ok(fo[j], fr[j], t, &d);
       char tt[64];
       tol_text(t, tt, sizeof tt);
+      if (all && t->kind != TOL_IGNORE)
+        printf("check %s row %d column %s: value %s, reference %s, tolerance %s: %s\n", name, i + 1, col, fo[j], fr[j],
+               tt, ok ? "pass" : "FAIL");
+      if (ok) continue;
       if (++bad <= MAXPRINT)
         printf("refcmp: %s row %d (line %d) column %s: %s, reference %s, difference %.3g, tolerance %s\n", name, i + 1,
                O.lineno[i], col, fo[j], fr[j], d, tt);
     }
   }
   if (bad > MAXPRINT) printf("refcmp: %s: ... %d more\n", name, bad - MAXPRINT);
-  printf("refcmp: %s: %d rows, %d entries compared, %d differences\n", name, R.n, nent, bad);
+  printf("refcmp: %s: %d rows, %d entries compared, %d differences: %s\n", name, R.n, nent, bad, bad ? "FAIL" : "pass");
   table_free(&R), table_free(&O);
   return bad;
 }
@@ -290,7 +296,8 @@ int main(int argc, char **argv)
       }
       continue;
     }
-    int bad = compare(argv[1], argv[k], ref, out);
+    const char *all = getenv("REFCMP_ALL");
+    int bad = compare(argv[1], argv[k], ref, out, all && strcmp(all, "1") == 0);
     if (bad < 0) errors++;
     else failed += bad > 0;
   }
