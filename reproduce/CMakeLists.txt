@@ -31,13 +31,15 @@ set_tests_properties(ensemble_slurm PROPERTIES LABELS full SKIP_RETURN_CODE 77 T
 
 # fig2_reproduce(TARGET DIR ARGS...): the driver writes DIR/manifest.txt, the runner runs it on
 # every core (resumable: finished cases are skipped, interrupted ones continue from their
-# checkpoints), the driver writes DIR/summary.dat, gnuplot draws the PNGs.  Paths stay relative
-# to the source tree, so the manifest names no machine path.
+# checkpoints), the driver writes DIR/summary.dat, the runner's summary DIR/runs.dat (speeds at
+# the snapshot times) and DIR/directions.dat, gnuplot draws the PNGs.  Paths stay relative to
+# the source tree, so the manifest names no machine path.
 function(fig2_reproduce target dir)
   add_custom_target(${target}
     COMMAND fig2 --manifest ${dir}/manifest.txt --out ${dir} ${ARGN}
     COMMAND ensemble ${dir}/manifest.txt
     COMMAND fig2 --summary --out ${dir} ${ARGN}
+    COMMAND ensemble --summary ${dir}/manifest.txt --times 1.36,15 --out ${dir}/runs.dat --stats ${dir}/directions.dat
     COMMAND ${GNUPLOT} -e "dir='${dir}'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
     DEPENDS fig2 ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 endfunction()

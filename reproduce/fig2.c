@@ -260,7 +260,7 @@ static int write_manifest(const fig2_args *A, const char *path)
     if (case_scene(A, k, &sc)) return fprintf(stderr, "fig2: %s\n", pf_error_message()), 1;
   FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
   if (!f) return fprintf(stderr, "fig2: cannot write %s\n", tmp), 1;
-  fprintf(f, "# Fig. 2, both cases (written by fig2 --manifest; run: reproduce/ensemble -j N %s, then fig2 --summary)\n"
+  fprintf(f, "# Fig. 2, both cases (written by fig2 --manifest; run: ensemble -j N %s, then fig2 --summary)\n"
              "# name scene out_dir overrides\nengine fig2\n", path);
   for (int k = 0; k < 2; k++) {
     snprintf(seed, sizeof seed, "init.seed=%lu", A->seeds[k]);

@@ -13,15 +13,17 @@ t0=$(date +%s)
 labels='fast|nightly'
 if [ "${NIGHTLY_BLESS:-0}" = 1 ]; then labels=nightly; export REFCMP_BLESS=1; fi
 rc=0
-ctest -L "$labels" -j 2 --timeout 3000 --output-log nightly.log > nightly_ctest.txt || rc=$?
-echo "nightly: checks (log: $PWD/nightly.log)"
-grep -E '^(check |refcmp: )' nightly.log || true
+ctest -L "$labels" -j 2 --timeout 3000 > nightly_ctest.txt || rc=$?
+log=Testing/Temporary/LastTest.log # every test's output, passed or not
+echo "nightly: checks (every test's output: $PWD/$log)"
+grep -E '^(check |refcmp: )' "$log" || true
 echo "nightly: tests and their wall times"
 grep -E '^ *[0-9]+/[0-9]+ Test +#' nightly_ctest.txt | sed 's/^ *[0-9]*\/[0-9]* //'
-fails=$(grep -c ': FAIL$' nightly.log || true)
-echo "nightly: $(grep -c '^check ' nightly.log || true) figure checks, $fails table or entry failures;" \
+fails=$(grep -c ': FAIL$' "$log" || true)
+echo "nightly: $(grep -c '^check ' "$log" || true) figure checks, $fails table or entry failures;" \
   "$(grep -E 'tests passed|tests failed' nightly_ctest.txt | tail -1); $(($(date +%s) - t0)) s"
 if [ "$rc" != 0 ]; then
-  grep -E '^(check .*FAIL|refcmp: .*(FAIL|difference [^ ]*,))' nightly.log | sed 's/^/nightly: FAILED: /' || true
+  grep -E '^(check .*FAIL|refcmp: .*(FAIL|difference [^ ]*,))' "$log" | sed 's/^/nightly: FAILED: /' || true
+  grep -E 'Failed|Not Run|Timeout' nightly_ctest.txt | sed 's/^/nightly: FAILED: /' || true
   exit 1
 fi
