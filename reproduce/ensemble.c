@@ -139,7 +139,7 @@ static int plan(const ens_manifest *M, ens_state *st, int quiet)
 typedef struct { pid_t pid; int idx; double start; } child;
 
 /* seconds left: the running runs' own seconds per step, the others' at the mean of the measured
- * runs, scheduled in manifest order on j slots.  Negative when nothing is measured yet. */
+ * runs, scheduled in manifest order on j slots.  -1 when nothing is measured yet. */
 static double eta(const ens_manifest *M, const ens_state *st, const int *queue, int qhead, int nq,
                   const child *ch, int nch, int j)
 {
@@ -174,6 +174,7 @@ static void progress_line(int done, int running, int failed, int left, double e)
 {
   char t[64] = "unknown (no step timed yet)";
   if (e >= 0) snprintf(t, sizeof t, "%.0f s", e);
+  if (e == -2) snprintf(t, sizeof t, "none: stopped, run the manifest again to continue");
   printf("ensemble: %d done, %d running, %d failed, %d left; ETA %s\n", done, running, failed, left, t);
   fflush(stdout);
 }
@@ -182,6 +183,7 @@ static int run_local(const ens_manifest *M, int j, double every)
 {
   ens_state *st = calloc((size_t)M->n, sizeof *st);
   int *queue = calloc((size_t)M->n, sizeof *queue), nq = 0, qhead = 0, done = 0, failed = 0, nch = 0, fwd = 0;
+  int stopped = 0; /* interrupted in this call: left to do */
   child *ch = calloc((size_t)j, sizeof *ch);
   char eng[PATH_MAX + 64];
   if (!st || !queue || !ch) return fprintf(stderr, "ensemble: out of memory\n"), 1;
@@ -237,6 +239,7 @@ static int run_local(const ens_manifest *M, int j, double every)
         printf("ensemble: %s: finished (%.1f s)\n", r->name, wall);
       } else if ((code == 130 || code == 143) && stop_flag) {
         printf("ensemble: %s: interrupted after %.1f s, checkpoint written (%s)\n", r->name, wall, why);
+        stopped++;
       } else {
         failed++;
         printf("ensemble: %s: failed, exit status %d after %.1f s (%s); its output: %s/ensemble.log\n", r->name, code,
@@ -255,12 +258,11 @@ static int run_local(const ens_manifest *M, int j, double every)
     }
     double now = pf_time();
     if (changed || now - last >= every) {
-      progress_line(done, nch, failed, nq - qhead, eta(M, st, queue, qhead, nq, ch, nch, j));
+      progress_line(done, nch, failed, nq - qhead + stopped, eta(M, st, queue, qhead, nq, ch, nch, j));
       last = now;
     }
   }
-  int left = M->n - done - failed;
-  progress_line(done, 0, failed, left, left ? -1 : 0);
+  if (stop_flag) progress_line(done, 0, failed, M->n - done - failed, -2);
   free(st), free(queue), free(ch);
   return stop_flag ? 130 : failed ? 1 : 0;
 }

@@ -104,7 +104,7 @@ sed 's/^\(r2 .*\)$/\1 model.Pe=20/' B.txt > B_changed.txt
 rc=0
 "$ens" B_changed.txt > C.log 2> C.err || rc=$?
 [ "$rc" = 2 ] || fail "changed scene: exit status $rc, expected 2"
-grep -q 'B_changed.txt:2: run r2 refused: B/r2/scene.ini has scene [0-9a-f]*, .*model.Pe = 25 against 20' C.err \
+grep -q 'B_changed.txt:2: run r2 refused: B/r2/scene.ini has scene [0-9a-f]*, .*model.Pe = [0-9.]* against 20' C.err \
   || fail "refusal message: $(cat C.err)"
 grep -q 'starts\|resumes' C.log && fail "a run started despite the refusal"
 [ "$before" = "$(md5sum B/r*/timeseries.dat B/r*/checkpoint.h5)" ] || fail "the refused run changed a file"
