@@ -4,7 +4,7 @@
 # driver's summary and the ensemble summary.  Tables for refcmp against data/reference/:
 #   fig2_coarse_short.dat          ensemble --summary rows (direction, u_cell at t = 0.1 and 0.2,
 #                                  c_right - c_left, mid-point, drifts)
-#   fig2_coarse_short_caseI.dat, fig2_coarse_short_caseII.dat   the runs' timeseries.dat
+#   fig2_coarse_short_caseI.dat, fig2_coarse_short_caseII.dat   the runs' timeseries.dat but step_seconds
 # usage: nightly_fig2.sh FIG2 ENSEMBLE SOURCE_DIR OUT_DIR   (run from anywhere; OUT_DIR is emptied)
 set -euo pipefail
 fig2=$1 ens=$2 src=$(cd "$3" && pwd) out=$4
@@ -16,4 +16,9 @@ args=(--out . --scene "$src/data/scenes/fig2-coarse.ini" numerics.t_end=0.2)
 "$ens" -j 2 --progress 30 manifest.txt
 "$fig2" --summary "${args[@]}"
 "$ens" --summary manifest.txt --times 0.1,0.2 --out fig2_coarse_short.dat --stats fig2_coarse_short_directions.dat
-for c in I II; do cp "case$c/timeseries.dat" "fig2_coarse_short_case$c.dat"; done
+# the time series without their last column, step_seconds (a timing: a blessed reference would
+# change with every run)
+for c in I II; do
+  awk '/^# step / { sub(/ step_seconds$/, "") } !/^#/ && NF { NF-- } { print }' "case$c/timeseries.dat" \
+    > "fig2_coarse_short_case$c.dat"
+done
