@@ -84,8 +84,8 @@ pf_study(NAME coupling ${V} TABLES coupling.dat coupling_stability.dat COMMAND c
 set(L LABEL full OUT ${OUT_VERIFY} REF ${REF_DIR})
 pf_study(NAME threshold_full ${L} TABLES threshold.dat COMMAND threshold)
 pf_study(NAME threshold_free_full ${L} TABLES threshold_free.dat COMMAND threshold --free)
-# droplet.dat is session 2's (the overdetermined wall condition), stale until the three levels
-# (about 110 minutes of one core) are rerun and blessed; droplet_coarse (h_int 0.02 only) is current
+# droplet: the three levels h_int 0.02, 0.014, 0.01 (about 110 minutes of one core);
+# droplet_coarse: h_int 0.02 only (its rows are droplet.dat's first and last)
 pf_study(NAME droplet ${L} TABLES droplet.dat COMMAND droplet)
 pf_study(NAME droplet_coarse ${L} TABLES droplet_coarse.dat COMMAND droplet --coarse)
 # the side's Marangoni mobility against the wall film at eps 0.04, 0.02, 0.01 (30 one-step runs)
