@@ -40,7 +40,7 @@ build: $(BUILD)/CMakeCache.txt
 	$(CMAKE) --build $(BUILD) -j$(JOBS)
 
 # the main job: Fig. 2's cell from the polarised start to t = 2 (data/scenes/polarised.ini, about
-# 3 minutes), its picture out/polarised/run.png; single-threaded BLAS, as every pfcell run here
+# 4 minutes), its picture out/polarised/run.png; single-threaded BLAS, as every pfcell run here
 run: deps build
 	OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 ./$(BUILD)/pfcell run data/scenes/polarised.ini --out $(OUT)/polarised
 	gnuplot -e "dir='$(OUT)/polarised'" reproduce/run.gp
