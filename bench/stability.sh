@@ -6,7 +6,9 @@
 # A run is stable when it reaches T (run_status.txt: finished) and unstable when a guard stops
 # it (solver/guard.h: non-finite values, volume or surface-mass drift, topology, c < 0), which
 # the table records with the step and time; the Courant guard only warns here (it marks a risk,
-# not a blow-up; its largest value is in the table).  For each (eps, h_int, scheme) the scan
+# not a blow-up; its largest value is in the table, and a run that reaches T with a Courant number
+# above 2, which the default guard would have stopped, is drawn apart: such runs can be far off,
+# e.g. moving the wrong way).  For each (eps, h_int, scheme) the scan
 # starts at dt 0.01 and goes up while runs are stable, or down while they are not, so it finds
 # the largest stable dt of the list 0.0025 0.005 0.01 0.02 0.04 with two or three runs.
 # Runs go to $STAB_RUNS (default build/bench-stability); a classified run is not repeated.
@@ -75,6 +77,7 @@ tmp=$out/stability.dat.tmp
   echo "# stability map of the Fig. 2 step from the polarised start to t = $T (bench/stability.sh)"
   echo "# machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'); one single-threaded run at a time"
   echo "# stable: 1 reached t = $T, 0 stopped by the guard named (step, t of the stop); courant_max: largest max|v| dt / h_int"
+  echo "# (the Courant guard only warned: above 2, its default threshold, a run that reached T would have been stopped)"
   echo "# u_end, dc_end: u_cell and c_R - c_L of the last row; s_step: mean seconds per step"
   echo "# eps h_int dt scheme stable guard stop_step stop_t courant_max u_end dc_end s_step"
   for d in "$runs"/eps*_h*_*_dt*; do
