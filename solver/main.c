@@ -14,6 +14,9 @@
 #include <sys/stat.h>
 
 #include <signal.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 #include "fe.h"
 #include "run.h"
@@ -262,9 +265,24 @@ static int cmd_run(int argc, char **argv, int check_only)
   return 0;
 }
 
+/* Keep freed memory in the heap: every factorisation allocates and frees tens of megabytes, and
+ * glibc's defaults hand blocks above 128 kB back to the kernel (mmap/munmap), so the next step
+ * pays the page faults again: 266,000 faults and 0.95 s of system time in 10 steps at 45,000
+ * unknowns, against 95,000 and 0.45 s with these settings (perf stat; results unchanged; peak RSS
+ * 347 MB against 241 MB). */
+static void keep_heap(void)
+{
+#ifdef __GLIBC__
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
+#endif
+}
+
 int main(int argc, char **argv)
 {
   pf_debug_init();
+  keep_heap();
   if (argc < 2 || strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0) {
     usage(argc < 2 ? stderr : stdout);
     return argc < 2 ? 2 : 0;
