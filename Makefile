@@ -11,6 +11,7 @@
 #   make bench-step   the Fig. 2 step, today's method against a candidate (bench/step.sh; -full: to t = 2)
 #   make bench-stability  the stability map of the Fig. 2 step, dt against h_int (bench/stability.sh)
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
+#   make pilots       the guidance pilots of Figs. 3 to 6 (reproduce/pilots.sh; resumable, hours)
 #   make nightly      the fast tests and a short case of every figure against data/reference/
 #                     (reproduce/nightly.sh; one line per check); nightly-bless rewrites them
 BUILD    ?= build
@@ -19,7 +20,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps deps-slurm build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless clean
+.PHONY: all deps deps-slurm build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -68,7 +69,7 @@ verify-full-bless: build
 bench: build
 	$(CMAKE) --build $(BUILD) --target bench
 
-bench-step bench-step-full bench-stability: build
+bench-step bench-step-full bench-stability pilots: build
 	$(CMAKE) --build $(BUILD) --target $@
 
 sanitize: deps

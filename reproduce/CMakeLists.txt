@@ -71,6 +71,13 @@ add_custom_target(reproduce-fig2-ladder
           $<TARGET_FILE:fig2_column>
   DEPENDS pfcell fig2_column WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
+# make pilots (reproduce/pilots.sh): every guidance mode of Figs. 3 to 6 and its mirror from a
+# uniform start to t = 3 at eps 0.02, 0.03, 0.04, plus passive droplets (38 runs, about 8
+# core-hours; resumable), tabulated in reports/pilots/pilots.dat and drawn in pilots.png
+add_custom_target(pilots
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pilots.sh $<TARGET_FILE:ensemble> ${FIG_DIR}/pilots ${GNUPLOT}
+  DEPENDS ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
 # make nightly (reproduce/nightly.sh): a short, cheap case of every figure (label nightly), each
 # compared entry by entry with data/reference/ (tolerances: data/reference/tolerances.ini), one
 # line per entry (REFCMP_ALL); make nightly-bless rewrites the references.  Add a figure's quick

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# pilots.sh ENSEMBLE OUT [GNUPLOT]: the guidance pilots of issue 21 (make pilots).
+#
+# Every guidance mode of Figs. 3 to 6 and its mirror, from a uniform concentration (no noise: the
+# cue alone breaks the symmetry), to t = 3, at three rungs, plus a passive droplet (sigma = 1) per
+# cue at the converged rung:
+#   rungs   r02: eps 0.02, h_int 0.01 (the converged rung of Fig. 2, docs/decisions.md 13)
+#           r03: eps 0.03, h_int 0.015;  r04: eps 0.04, h_int 0.02   (all at dt 0.01: the
+#           stability map, reports/bench/stability.dat, finds dt 0.02 wrong at eps 0.04)
+#   modes   friction   fig3-friction.ini   k 0 -> 1000, mirror 1000 -> 0     snapshot t = 1.65
+#           viscosity  fig3-viscosity.ini  eta_0 0.25 -> 1, mirror 1 -> 0.25  1.65
+#           inflow     fig4-inflow.ini     u_in 0.1, mirror -0.1 (flow to the left)   3
+#           pressure   fig4-pressure.ini   p 5 | 0, mirror 0 | 5                      3
+#           slant      fig5.ini            1 degree wider on the right, mirror -1     0.75
+#           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
+# Writes OUT/manifest.txt, runs it with the ensemble runner (resumable: finished runs are
+# skipped, interrupted ones continue from their checkpoints; -j $PILOT_JOBS, default every core),
+# then OUT/pilots.dat (one row per run) and, with gnuplot, OUT/pilots.png (u_cell against t).
+# PILOT_MODES restricts the modes (default: all six); PILOT_RUN=0 only tabulates existing runs.
+set -euo pipefail
+[ $# -ge 2 ] || { echo "usage: $0 ENSEMBLE OUT [GNUPLOT]" >&2; exit 2; }
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+root=$(cd "$here/.." && pwd)
+ens=$1 out=$2 gp=${3:-}
+modes=${PILOT_MODES:-friction viscosity inflow pressure slant twocell}
+jobs=${PILOT_JOBS:-$(nproc --all)}
+T=3
+cd "$root"
+mkdir -p "$out/runs"
+out_rel=${out#"$root"/}
+
+declare -A SCENE FWD MIR SNAP
+SCENE[friction]=fig3-friction;  FWD[friction]="";  MIR[friction]="model.friction_left=1000 model.friction_right=0"
+SCENE[viscosity]=fig3-viscosity; FWD[viscosity]=""; MIR[viscosity]="model.eta_out_left=1 model.eta_out_right=0.25"
+SCENE[inflow]=fig4-inflow;      FWD[inflow]="";    MIR[inflow]="boundary.u_in=-0.1"
+SCENE[pressure]=fig4-pressure;  FWD[pressure]="";  MIR[pressure]="boundary.p_left=0 boundary.p_right=5"
+SCENE[slant]=fig5;              FWD[slant]="";     MIR[slant]="domain.slant_deg=-1"
+SCENE[twocell]=fig6;            FWD[twocell]="";   MIR[twocell]=""
+SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[slant]=0.75 SNAP[twocell]=0.9
+declare -A EPS HINT
+EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02
+common="init.concentration=uniform numerics.t_end=$T numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
+
+line() { # NAME MODE RUNG OVERRIDES...
+  local name=$1 mode=$2 rung=$3
+  shift 3
+  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
+}
+{
+  echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T"
+  echo "# name scene out_dir overrides"
+  # cheap rungs first, so that a short session already has every mode's direction
+  for rung in r04 r03 r02; do
+    for mode in $modes; do
+      # shellcheck disable=SC2086
+      line "${mode}_fwd_$rung" "$mode" "$rung" ${FWD[$mode]}
+      # shellcheck disable=SC2086
+      [ -n "${MIR[$mode]}" ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
+    done
+  done
+  for mode in $modes; do
+    [ "$mode" = twocell ] && continue
+    line "${mode}_passive_r02" "$mode" r02 model.surface=passive
+  done
+} > "$out/manifest.txt.tmp"
+mv "$out/manifest.txt.tmp" "$out/manifest.txt"
+[ "${PILOT_RUN:-1}" = 0 ] || "$ens" -j "$jobs" "$out/manifest.txt"
+
+# pilots.dat: one row per run that has a table
+tmp=$out/pilots.dat.tmp
+{
+  echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T"
+  echo "# t_snap: the paper's snapshot time of the mode; at t_snap: u_left, u_right (cell-end velocities: the end that"
+  echo "#   contracts faster moves faster towards the centre), dc = c_right - c_left; u_cell at t = 1, 2, 3;"
+  echo "#   direction: sign of u_cell at the last row (t_last); V_drift: largest |V/V0 - 1|;"
+  echo "#   s_step: mean seconds per step (timing.dat), ndof: mean unknowns; nan: no row there"
+  echo "# name mode kind rung eps h_int t_snap u_left u_right dc u_t1 u_t2 u_t3 direction t_last V_drift s_step ndof"
+  while read -r name scene dir rest; do
+    case $name in "#"* | engine) continue ;; esac
+    [ -f "$dir/timeseries.dat" ] || continue
+    mode=${name%%_*} kind=${name#*_} kind=${kind%_*} rung=${name##*_}
+    awk -v name="$name" -v mode="$mode" -v kind="$kind" -v rung="$rung" -v eps="${EPS[$rung]}" \
+        -v hint="${HINT[$rung]}" -v ts="${SNAP[$mode]}" -v timing="$dir/timing.dat" '
+      function at(t, x) { return (t - x < 0.0025 && x - t < 0.0025) }
+      BEGIN { ul = ur = dc = u1 = u2 = u3 = "nan" }
+      !/^#/ {
+        if (at($2, ts)) { ul = $8; ur = $9; dc = $11 - $10 }
+        if (at($2, 1)) u1 = $5; if (at($2, 2)) u2 = $5; if (at($2, 3)) u3 = $5
+        v = $3 - 1; if (v < 0) v = -v; if (v > V) V = v
+        tl = $2; ul_last = $5
+      }
+      END {
+        while ((getline l < timing) > 0) {
+          if (l ~ /^#/) continue
+          split(l, f, " "); steps += f[3]; nd += f[4] * f[3]; tot += f[13]
+        }
+        dir = ul_last > 0 ? "right" : ul_last < 0 ? "left" : "none"
+        printf "%s %s %s %s %g %g %g %s %s %s %s %s %s %s %g %.3e %.3f %.0f\n", name, mode, kind, rung, eps, hint, ts,
+          ul, ur, dc, u1, u2, u3, dir, tl, V, steps ? tot / steps : 0, steps ? nd / steps : 0
+      }' "$dir/timeseries.dat"
+  done < "$out/manifest.txt"
+} > "$tmp"
+mv "$tmp" "$out/pilots.dat"
+echo "pilots: wrote $out/pilots.dat"
+if [ -n "$gp" ] && command -v "$gp" > /dev/null; then
+  "$gp" -e "dir='$out'" "$here/pilots.gp" && echo "pilots: wrote $out/pilots.png"
+fi
