@@ -40,6 +40,10 @@ target_link_libraries(suitesparse INTERFACE ${SS_umfpack_LIB} ${SS_cholmod_LIB} 
 file(GLOB PF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.c)
 list(REMOVE_ITEM PF_CORE_SOURCES ${CMAKE_SOURCE_DIR}/solver/main.c)
 add_library(pfcell_core STATIC ${PF_CORE_SOURCES})
+# OpenMP (libgomp, part of gcc): the split step runs Cahn-Hilliard beside the Stokes matrix on
+# two threads (solver/step.c); OMP_NUM_THREADS=1 (the ensemble runner's setting) runs it serially
+find_package(OpenMP REQUIRED COMPONENTS C)
+target_link_libraries(pfcell_core PUBLIC OpenMP::OpenMP_C)
 target_include_directories(pfcell_core PUBLIC ${CMAKE_SOURCE_DIR}/solver)
 target_compile_definitions(pfcell_core PUBLIC PFCELL_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
 target_link_libraries(pfcell_core PUBLIC suitesparse PkgConfig::GSL ${HDF5_HL_LIB} PkgConfig::HDF5 PkgConfig::INIH m)

@@ -7,7 +7,9 @@
 # (quick) or 2 (full).  Rungs (eps, dt): coarse (0.04, 0.02) and default (0.02, 0.01).
 # Methods, as scene overrides on top of the rung:
 #   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2
-#   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO (docs/performance.md)
+#   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO on $NEW_THREADS threads (OMP_NUM_THREADS:
+#          Cahn-Hilliard beside the Stokes matrix, solver/step.c; bitwise the one-thread result)
+#          (docs/time-stepping.md, notes/2026-12-16-performance.md)
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
@@ -29,7 +31,8 @@ case $variant in quick) T=0.5 ;; full) T=2 ;; *) echo "step.sh: variant must be 
 T=${BENCH_T:-$T} # a shorter end time, only to check the script itself
 runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
-NEW_METHOD=${NEW_METHOD:-numerics.solver=reuse}
+NEW_METHOD=${NEW_METHOD:-numerics.solver=direct}
+NEW_THREADS=${NEW_THREADS:-2}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
@@ -52,7 +55,7 @@ run() {
   local restart=()
   [ -f "$dir/checkpoint.h5" ] && restart=(--restart "$dir/checkpoint.h5")
   log "$name: $*"
-  "$pfcell" run "$root/data/scenes/fig2.ini" "${start[@]}" "$@" --out "$dir" --quiet "${restart[@]}"
+  OMP_NUM_THREADS=${RUN_THREADS:-1} "$pfcell" run "$root/data/scenes/fig2.ini" "${start[@]}" "$@" --out "$dir" --quiet "${restart[@]}"
 }
 
 half() { awk -v a="$1" 'BEGIN {print a / 2}'; }
@@ -65,12 +68,12 @@ for r in coarse default; do
   e=${EPS[$r]} dt=${DT[$r]}
   run "${r}_today" "model.eps=$e" "numerics.h_int=$(half "$e")" "numerics.dt=$dt" numerics.solver=direct
   # shellcheck disable=SC2086
-  run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
+  RUN_THREADS=$NEW_THREADS run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
 done
 run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 numerics.solver=direct numerics.time_scheme=bdf2
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 numerics.solver=direct
 # shellcheck disable=SC2086
-run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
+RUN_THREADS=$NEW_THREADS run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
 
 # row NAME SCENE METHOD REFERENCE_TIMESERIES: one line of step.dat
 row() {
@@ -113,7 +116,7 @@ fi
 tmp=$out/step.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
-  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
+  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
   echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
   echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
   echo "# references: coarse: bdf2 at dt 0.0025 (run here); default and scale: ${ref_default#"$root"/}"

@@ -143,10 +143,25 @@ void asm_add(asm_system *s, int t, const double *K)
 
 int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b)
 {
+  asm_lift L = {0};
+  int st = asm_dirichlet_matrix(s, nd, idx, val, &L);
+  if (st == PF_OK) asm_dirichlet_rhs(&L, b);
+  asm_lift_free(&L);
+  return st;
+}
+
+int asm_dirichlet_matrix(asm_system *s, int nd, const int *idx, const double *val, asm_lift *L)
+{
   int st = PF_OK, n = s->n;
   sp_mat *A = s->A;
   double *fixed = NULL;
   char *isfix = NULL;
+  L->n = 0;
+  L->nd = 0;
+  free(L->idx);
+  free(L->val);
+  L->idx = NULL;
+  L->val = NULL;
   PF_CALLOC(isfix, n);
   PF_CALLOC(fixed, n);
   for (int k = 0; k < nd; k++) {
@@ -154,23 +169,58 @@ int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, doub
     isfix[idx[k]] = 1;
     fixed[idx[k]] = val[k];
   }
-  /* b -= A(:, fixed) * val for the free rows, then clear rows and columns of fixed dofs. */
+  /* the products A(:, fixed) * val for the free rows, then clear rows and columns of fixed dofs */
+  int np = 0;
+  for (int j = 0; j < n; j++)
+    if (isfix[j])
+      for (int p = A->Ap[j]; p < A->Ap[j + 1]; p++) np += !isfix[A->Ai[p]];
+  if (np > L->cap) {
+    free(L->row);
+    free(L->prod);
+    L->row = NULL;
+    L->prod = NULL;
+    L->cap = 0;
+    PF_ALLOC(L->row, np);
+    PF_ALLOC(L->prod, np);
+    L->cap = np;
+  }
   for (int j = 0; j < n; j++) {
     for (int p = A->Ap[j]; p < A->Ap[j + 1]; p++) {
       int i = A->Ai[p];
-      if (isfix[j] && !isfix[i]) b[i] -= A->Ax[p] * fixed[j];
+      if (isfix[j] && !isfix[i]) L->row[L->n] = i, L->prod[L->n++] = A->Ax[p] * fixed[j];
       if (isfix[i] || isfix[j]) A->Ax[p] = (i == j) ? 1.0 : 0.0;
     }
   }
   for (int i = 0; i < n; i++)
     if (isfix[i]) {
       PF_CHECK(sp_find(A, i, i) >= 0, PF_ERR_ARG, "asm_dirichlet: dof %d has no diagonal entry", i);
-      b[i] = fixed[i];
+      L->nd++;
     }
+  PF_ALLOC(L->idx, L->nd > 0 ? L->nd : 1);
+  PF_ALLOC(L->val, L->nd > 0 ? L->nd : 1);
+  L->nd = 0;
+  for (int i = 0; i < n; i++)
+    if (isfix[i]) L->idx[L->nd] = i, L->val[L->nd++] = fixed[i];
 done:
   free(isfix);
   free(fixed);
   return st;
+}
+
+void asm_dirichlet_rhs(const asm_lift *L, double *b)
+{
+  for (int k = 0; k < L->n; k++) b[L->row[k]] -= L->prod[k];
+  for (int k = 0; k < L->nd; k++) b[L->idx[k]] = L->val[k];
+}
+
+void asm_lift_free(asm_lift *L)
+{
+  if (!L) return;
+  free(L->row);
+  free(L->prod);
+  free(L->idx);
+  free(L->val);
+  *L = (asm_lift){0};
 }
 
 int asm_constrain_rows(asm_system *s, int nd, const int *row, const int *col, const double *val, double *b)
@@ -259,11 +309,31 @@ done:
   return st;
 }
 
+int asm_lu_factor(asm_lu *s)
+{
+  int st = PF_OK;
+  double t0 = pf_time();
+  s->fresh = 0;
+  PF_TRY(lin_lu_factor(s->lu, s->sys->A));
+  s->fresh = 1;
+  s->t_fresh = pf_time() - t0;
+done:
+  return st;
+}
+
 int asm_lu_solve(asm_lu *s, const char *what)
 {
   int st = PF_OK;
   double t0 = pf_time();
   s->last = (asm_solve_info){0, 0, 0, 0};
+  if (s->fresh) { /* factorised by asm_lu_factor for this matrix */
+    s->fresh = 0;
+    s->last.factored = 1;
+    s->last.t_factor = s->t_fresh;
+    PF_TRY(lin_lu_solve(s->lu, s->sys->A, s->b, s->x));
+    s->last.t_solve = pf_time() - t0;
+    goto finite;
+  }
   if (s->max_its > 0 && s->misses < 2 && lin_lu_factored(s->lu)) {
     int ok;
     PF_TRY(solve_reusing(s, &ok));
@@ -277,6 +347,7 @@ int asm_lu_solve(asm_lu *s, const char *what)
   PF_TRY(lin_lu_solve(s->lu, s->sys->A, s->b, s->x));
 check:
   s->last.t_solve = pf_time() - t0 - s->last.t_factor;
+finite:
   for (int i = 0; i < s->sys->n; i++)
     PF_CHECK(isfinite(s->x[i]), PF_ERR_NUMERIC, "%s: non-finite solution at unknown %d", what, i);
 done:

@@ -37,6 +37,21 @@ void asm_add(asm_system *s, int t, const double *K);
 /* Impose u[idx[k]] = val[k] by symmetric elimination: b -= A(:, d) val, zero row and column d,
  * A(d, d) = 1, b[d] = val.  Entries stay in the pattern (set to zero). */
 int asm_dirichlet(asm_system *s, int nd, const int *idx, const double *val, double *b);
+/* asm_dirichlet in two halves, for a matrix assembled before its right-hand side: the matrix
+ * half clears the rows and columns and records in L the products A(i, d) val_d it would subtract
+ * from b; the right-hand side half subtracts them in the same order and sets b[d] = val_d, so
+ * the two give bitwise the b of asm_dirichlet. */
+typedef struct {
+  int n, cap;   /* recorded products */
+  int *row;
+  double *prod;
+  int nd;       /* fixed unknowns and their values */
+  int *idx;
+  double *val;
+} asm_lift;
+int asm_dirichlet_matrix(asm_system *s, int nd, const int *idx, const double *val, asm_lift *L);
+void asm_dirichlet_rhs(const asm_lift *L, double *b);
+void asm_lift_free(asm_lift *L);
 /* Replace equation row[k] by u[col[k]] = val[k]: zero the row, A(row, col) = 1, b[row] = val.
  * The unknown col[k] keeps its own row (e.g. a Dirichlet value for phi that takes the place of the
  * mu equation, so the phi equation stays).  (row, col) must be in the pattern; repeats are fine. */
@@ -69,6 +84,8 @@ typedef struct {
   double tol;   /* relative residual of the Krylov solve */
   krylov *K;
   int misses;   /* consecutive reuse attempts that needed a new factorisation */
+  int fresh;    /* asm_lu_factor factorised the current matrix: the next solve uses it */
+  double t_fresh;
   asm_solve_info last;
 } asm_lu;
 
@@ -81,6 +98,9 @@ void asm_lu_destroy(asm_lu **s);
  * max_its iterations.  After two such misses in a row the system stops trying (its matrix moves
  * too fast for the factors of the step before) and factorises at every solve. */
 int asm_lu_solve(asm_lu *s, const char *what);
+/* Factorise the current matrix now (symbolic analysis reused), so that the next asm_lu_solve
+ * only solves: a factorisation that can run before the right-hand side is known. */
+int asm_lu_factor(asm_lu *s);
 void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r);
 
 #endif

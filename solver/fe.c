@@ -36,6 +36,10 @@ const fe_quad *fe_quad_collapsed(int m)
   static int built[9];
   if (m < 1) m = 1;
   if (m > 8) m = 8;
+  /* built once, on first use; the step may assemble on two threads at once (solver/step.c) */
+#ifdef _OPENMP
+#pragma omp critical(fe_quad_rules)
+#endif
   if (!built[m]) {
     build_collapsed(m, &rules[m]);
     built[m] = 1;

@@ -9,6 +9,10 @@
 #include "pf_util.h"
 #include "surface_force.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 /* Run call and add its wall-clock seconds to S->tm.slot. */
 #define TIMED(slot, call)                 \
   do {                                    \
@@ -64,12 +68,23 @@ static int cahn_hilliard(sim *S, const double *phi_old, const double *phi_old2, 
   return st;
 }
 
-/* 2. (u^n, p^n) on the geometry phi with the surface force of c and mu^n (split: phi^{n-1},
- * c^{n-1}). */
-static int stokes_flow(sim *S, const double *phi, const double *c)
+/* 2a. The Stokes matrix on the geometry phi, factorised unless the solver reuses factors: it
+ * does not depend on mu^n or c, so it may run beside step 1 (split_euler). */
+static int stokes_matrix(sim *S, const double *phi, int factor)
 {
   int st = PF_OK;
-  if (!stokes_on(S)) return PF_OK;
+  stokes_params P;
+  params_stokes(&S->sc, &P);
+  PF_TRY(stokes_assemble_matrix(S->st, &P, phi));
+  if (factor && P.reuse.max_its == 0) PF_TRY(stokes_factor(S->st));
+done:
+  return st;
+}
+
+/* 2b. (u^n, p^n) with the surface force of c and mu^n on the geometry phi, on the matrix of 2a. */
+static int stokes_rhs_solve(sim *S, const double *phi, const double *c)
+{
+  int st = PF_OK;
   fields *F = S->F;
   stokes_params P;
   params_stokes(&S->sc, &P);
@@ -78,13 +93,25 @@ static int stokes_flow(sim *S, const double *phi, const double *c)
     P.force = sforce_eval;
     P.force_ctx = &fc;
   }
-  PF_TRY(stokes_assemble(S->st, &P, phi));
+  PF_TRY(stokes_assemble_rhs(S->st, &P));
   PF_TRY(stokes_solve(S->st, F->f[FIELD_UZ], F->f[FIELD_UR], F->p));
   count_solve(S, stokes_last_solve(S->st));
   const stokes_timing *tm = stokes_timings(S->st);
   S->tm.stokes_assemble += tm->assemble;
   S->tm.stokes_factor += tm->symbolic + tm->numeric;
   S->tm.stokes_solve += tm->solve;
+done:
+  return st;
+}
+
+/* 2. (u^n, p^n) on the geometry phi with the surface force of c and mu^n (split: phi^{n-1},
+ * c^{n-1}). */
+static int stokes_flow(sim *S, const double *phi, const double *c)
+{
+  int st = PF_OK;
+  if (!stokes_on(S)) return PF_OK;
+  PF_TRY(stokes_matrix(S, phi, 0));
+  PF_TRY(stokes_rhs_solve(S, phi, c));
 done:
   return st;
 }
@@ -143,6 +170,36 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
   return st;
 }
 
+/* Steps 1 and 2a side by side: the Stokes matrix of the split step lives on phi^{n-1}, so its
+ * assembly and factorisation need nothing from Cahn-Hilliard, whose mu^n only the force of 2b
+ * needs.  With two threads (OpenMP: OMP_NUM_THREADS, default every core) the two run at once;
+ * each runs on one thread in the order of the serial code, so the results are bitwise those of
+ * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
+static int ch_beside_stokes_matrix(sim *S, const double *phi_old)
+{
+  int st_ch = PF_OK, st_st = PF_OK;
+  fields *F = S->F;
+#ifdef _OPENMP
+  int two = omp_get_max_threads() >= 2 && stokes_on(S);
+#pragma omp parallel sections num_threads(2) if (two)
+#endif
+  {
+#ifdef _OPENMP
+#pragma omp section
+#endif
+    {
+      double t0 = pf_time();
+      st_ch = cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]);
+      S->tm.ch += pf_time() - t0;
+    }
+#ifdef _OPENMP
+#pragma omp section
+#endif
+    if (stokes_on(S)) st_st = stokes_matrix(S, phi_old, 1);
+  }
+  return st_ch != PF_OK ? st_ch : st_st;
+}
+
 /* The split step of the paper's appendix (numerics.time_scheme = euler). */
 static int split_euler(sim *S)
 {
@@ -150,8 +207,8 @@ static int split_euler(sim *S)
   double *phi_old = NULL;
   fields *F = S->F;
   TIMED(ch, phi_previous(S, &phi_old));
-  TIMED(ch, cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]));
-  PF_TRY(stokes_flow(S, phi_old, F->f[FIELD_C]));
+  PF_TRY(ch_beside_stokes_matrix(S, phi_old));
+  if (stokes_on(S)) PF_TRY(stokes_rhs_solve(S, phi_old, F->f[FIELD_C]));
   TIMED(extension, extend(S));
   TIMED(concentration, concentration(S, phi_old, NULL, NULL));
 done:

@@ -14,6 +14,8 @@ struct stokes {
   int *dir_idx;
   double *dir_val;
   int ndir, pin_pressure;
+  asm_lift lift; /* the Dirichlet elimination of the last matrix, applied to its right-hand side */
+  double t_matrix;
   stokes_timing tm;
 };
 
@@ -52,6 +54,7 @@ void stokes_destroy(stokes **S)
 {
   if (!S || !*S) return;
   asm_lu_destroy(&(*S)->L);
+  asm_lift_free(&(*S)->lift);
   free((*S)->dir_idx);
   free((*S)->dir_val);
   free(*S);
@@ -244,7 +247,7 @@ int stokes_boundary(const mesh *m, const stokes_params *P, double *b, int *idx, 
     int lab = order[k];
     stokes_bc_type ty = P->bc[lab].type;
     if (ty == STOKES_BC_OPEN || ty == STOKES_BC_PRESSURE || ty == STOKES_BC_PARALLEL || ty == STOKES_BC_TRACTION) {
-      boundary_traction(m, &P->bc[lab], lab, b);
+      if (b) boundary_traction(m, &P->bc[lab], lab, b);
       pressure_fixed = 1;
     }
   }
@@ -279,18 +282,17 @@ void stokes_pressure_zero_mean(const mesh *m, double *p)
   for (int i = 0; i < m->nv; i++) p[i] -= ip / vol;
 }
 
-int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
+int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
 {
   int st = PF_OK;
   asm_lu_set_reuse(S->L, &P->reuse);
   const mesh *m = S->m;
   const fe_quad *q = fe_quad_degree(8);
-  int n = S->L->sys->n, n2 = fe_ndof(m, FE_P2), g[NL];
-  double K[NL * NL], F[NL], phil[6];
+  int n2 = fe_ndof(m, FE_P2);
+  double K[NL * NL], phil[6];
   fe_elem E;
   double t0 = pf_time();
   asm_zero(S->L->sys);
-  memset(S->L->b, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     if (phi) {
@@ -298,18 +300,50 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
       fe_dofs(m, FE_P2, t, d);
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
-    stokes_element(P, m, &E, phi ? phil : NULL, K, F);
+    element_matrix(P, m, &E, phi ? phil : NULL, K);
     asm_add(S->L->sys, t, K);
-    asm_local_dofs(S->L->sys, t, g);
-    for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
   }
-  PF_TRY(stokes_boundary(m, P, S->L->b, S->dir_idx, S->dir_val, &S->ndir));
+  PF_TRY(stokes_boundary(m, P, NULL, S->dir_idx, S->dir_val, &S->ndir));
   S->pin_pressure = S->ndir > 0 && S->dir_idx[S->ndir - 1] == 2 * n2;
-  PF_TRY(asm_dirichlet(S->L->sys, S->ndir, S->dir_idx, S->dir_val, S->L->b));
-  S->tm.assemble = pf_time() - t0;
+  PF_TRY(asm_dirichlet_matrix(S->L->sys, S->ndir, S->dir_idx, S->dir_val, &S->lift));
+  S->t_matrix = pf_time() - t0;
 done:
   return st;
 }
+
+int stokes_assemble_rhs(stokes *S, const stokes_params *P)
+{
+  int st = PF_OK;
+  const mesh *m = S->m;
+  const fe_quad *q = fe_quad_degree(8);
+  int n = S->L->sys->n, g[NL], nd;
+  double F[NL];
+  fe_elem E;
+  double t0 = pf_time();
+  memset(S->L->b, 0, sizeof(double) * (size_t)n);
+  for (int t = 0; P->force && t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    element_rhs(P, &E, F);
+    asm_local_dofs(S->L->sys, t, g);
+    for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
+  }
+  PF_TRY(stokes_boundary(m, P, S->L->b, S->dir_idx, S->dir_val, &nd));
+  asm_dirichlet_rhs(&S->lift, S->L->b);
+  S->tm.assemble = S->t_matrix + pf_time() - t0;
+done:
+  return st;
+}
+
+int stokes_assemble(stokes *S, const stokes_params *P, const double *phi)
+{
+  int st = PF_OK;
+  PF_TRY(stokes_assemble_matrix(S, P, phi));
+  PF_TRY(stokes_assemble_rhs(S, P));
+done:
+  return st;
+}
+
+int stokes_factor(stokes *S) { return asm_lu_factor(S->L); }
 
 int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
 {

@@ -77,6 +77,15 @@ int stokes_create(const mesh *m, lin_ordering ord, stokes **out);
 void stokes_destroy(stokes **S);
 /* Assemble matrix and right-hand side; phi (P2 coefficients) may be NULL (no interface). */
 int stokes_assemble(stokes *S, const stokes_params *P, const double *phi);
+/* stokes_assemble in two halves, bitwise the same system: the matrix (viscosity, friction,
+ * surface viscosity on phi; the Dirichlet rows and columns) and then the right-hand side of
+ * P->force, the tractions and the Dirichlet values, with the same P but for its force, which the
+ * matrix half does not read.  Between them the matrix can be factorised (stokes_factor) while
+ * the force is not known yet (solver/step.c runs it beside Cahn-Hilliard). */
+int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi);
+int stokes_assemble_rhs(stokes *S, const stokes_params *P);
+/* Factorise the assembled matrix now; the next stokes_solve only solves. */
+int stokes_factor(stokes *S);
 /* Factor (symbolic analysis reused while the mesh is unchanged) and solve. */
 int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p);
 const stokes_timing *stokes_timings(const stokes *S);
@@ -93,6 +102,7 @@ int stokes_ndof(const stokes *S);
  * 2 n2 (vertex 0) when no boundary fixes the pressure level (idx, val hold 2 n2 + 1); and the
  * shift of a P1 pressure to zero mean. */
 void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F);
+/* b NULL: the Dirichlet values only. */
 int stokes_boundary(const mesh *m, const stokes_params *P, double *b, int *idx, double *val, int *nd);
 void stokes_pressure_zero_mean(const mesh *m, double *p);
 

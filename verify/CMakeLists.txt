@@ -56,6 +56,9 @@ pf_study(NAME coupling_fast ${F} TABLES coupling.dat COMMAND coupling --quick)
 pf_study(NAME droplet_fast ${F} TABLES droplet_quick.dat COMMAND droplet --quick)
 pf_study(NAME signal_restart ${F} NOOUT
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_restart.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_FAST})
+# two threads (Cahn-Hilliard beside the Stokes matrix) give bitwise the one-thread result
+pf_study(NAME threads ${F} NOOUT
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_FAST})
 # the film-mobility checks on the committed table (the runs are make verify-full)
 pf_study(NAME film_mobility_table ${F} NOOUT
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh --check ${CMAKE_SOURCE_DIR} ${REF_DIR})
