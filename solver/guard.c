@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cells.h"
 #include "contour.h"
 #include "fe.h"
 #include "pf_util.h"
@@ -70,51 +71,6 @@ static void band_values(const sim *S, double *courant, double *cneg)
   *cneg = -cmin;
 }
 
-static int uf_root(int *up, int i)
-{
-  while (up[i] != i) i = up[i] = up[up[i]];
-  return i;
-}
-
-/* Cells: components of the nodes with phi > 1/2 joined within triangles, and how many of them
- * hold a node of an axis edge. */
-static int count_cells(const mesh *m, const double *phi, int *ncell, int *noff)
-{
-  int st = PF_OK, n2 = fe_ndof(m, FE_P2), d[6];
-  int *up = NULL;
-  char *axis = NULL;
-  PF_ALLOC(up, n2);
-  PF_CALLOC(axis, n2);
-  for (int i = 0; i < n2; i++) up[i] = i;
-  for (int t = 0; t < m->nt; t++) {
-    fe_dofs(m, FE_P2, t, d);
-    int first = -1;
-    for (int k = 0; k < 6; k++) {
-      if (!(phi[d[k]] > 0.5)) continue;
-      if (first < 0) first = uf_root(up, d[k]);
-      else up[uf_root(up, d[k])] = first;
-    }
-  }
-  for (int e = 0; e < m->ne; e++)
-    if (m->elabel[e] == MESH_AXIS) {
-      fe_edge_dofs(m, e, d);
-      for (int k = 0; k < 3; k++) axis[d[k]] = 1;
-    }
-  /* bit 1: the node is on the axis; bit 4 (of a root): its cell touches the axis */
-  for (int i = 0; i < n2; i++)
-    if (phi[i] > 0.5 && (axis[i] & 1)) axis[uf_root(up, i)] |= 4;
-  *ncell = *noff = 0;
-  for (int i = 0; i < n2; i++)
-    if (phi[i] > 0.5 && uf_root(up, i) == i) {
-      (*ncell)++;
-      *noff += !(axis[i] & 4);
-    }
-done:
-  free(up);
-  free(axis);
-  return st;
-}
-
 int guard_measure(const sim *S, guard_values *g)
 {
   int st = PF_OK, ncell = 0, noff = 0;
@@ -128,7 +84,7 @@ int guard_measure(const sim *S, guard_values *g)
       active ? fabs(fe_surface_mass(F->m, F->f[FIELD_PHI], F->f[FIELD_C], sc->model.grad_cut) / S->m0 - 1) : 0;
   band_values(S, &g->value[GUARD_COURANT], &g->value[GUARD_C_NEGATIVE]);
   if (!active) g->value[GUARD_C_NEGATIVE] = 0;
-  PF_TRY(count_cells(F->m, F->f[FIELD_PHI], &ncell, &noff));
+  PF_TRY(cells_count(F->m, F->f[FIELD_PHI], &ncell, &noff));
   g->value[GUARD_CELLS] = ncell;
   g->value[GUARD_AXIS] = noff;
   const scene_guard_action topo = sc->guards.topology_action == SCENE_GUARD_AUTO

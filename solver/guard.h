@@ -13,10 +13,10 @@
  *   axis        number of those cells that do not touch the axis   > 0              topology_action
  *   c_negative  -min c over the P2 nodes with 0.05 < phi < 0.95    > c_negative     c_negative_action
  *               (surface active)
- * Cells: the P2 nodes with phi > 1/2, two of them joined when they belong to one triangle
- * (union-find); a cell touches the axis when it holds a node of an axis edge.  So a neck
- * narrower than a triangle separates two cells, and a cell whose axis nodes all fall below 1/2
- * (a ring: its ends have met) is off the axis.
+ * Cells (cells_count, cells.h): the P2 nodes with phi > 1/2, two of them joined when they belong
+ * to one triangle (union-find); a cell touches the axis when it holds a node of an axis edge.  So
+ * a neck narrower than a triangle separates two cells, and a cell whose axis nodes all fall below
+ * 1/2 (a ring: its ends have met) is off the axis.
  * Actions (scene_guard_action): off; warn: report once per run; stop: report and stop the run;
  * auto (topology only): stop when cell.count = 1, warn when it is 2. */
 #ifndef PF_GUARD_H
