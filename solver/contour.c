@@ -324,21 +324,30 @@ static double tri_volume_above(double (*x)[2], const double *f, double level)
   return na == 1 ? small : tri_rho_area(x[0], x[1], x[2]) - small;
 }
 
-double contour_volume(const mesh *m, const double *phi, double level)
+void contour_volume_split(const mesh *m, const double *phi, double level, const int *tri, int n, double *V)
 {
-  double V = 0;
+  for (int k = 0; k < n; k++) V[k] = 0;
   for (int t = 0; t < m->nt; t++) {
+    int k = tri ? tri[t] : 0;
+    if (k < 0 || k >= n) continue;
     double x[6][2], v[6];
     p2_nodes(m, phi, t, x, v);
-    for (int k = 0; k < 4; k++) {
+    for (int j = 0; j < 4; j++) {
       double xs[3][2], fs[3];
       for (int i = 0; i < 3; i++) {
-        xs[i][0] = x[SUB[k][i]][0];
-        xs[i][1] = x[SUB[k][i]][1];
-        fs[i] = v[SUB[k][i]];
+        xs[i][0] = x[SUB[j][i]][0];
+        xs[i][1] = x[SUB[j][i]][1];
+        fs[i] = v[SUB[j][i]];
       }
-      V += tri_volume_above(xs, fs, level);
+      V[k] += tri_volume_above(xs, fs, level);
     }
   }
-  return 2 * PF_PI * V;
+  for (int k = 0; k < n; k++) V[k] *= 2 * PF_PI;
+}
+
+double contour_volume(const mesh *m, const double *phi, double level)
+{
+  double V;
+  contour_volume_split(m, phi, level, NULL, 1, &V);
+  return V;
 }

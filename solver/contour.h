@@ -34,5 +34,9 @@ int contour_polylines(const contour *c, double tol, int *nchain, int **first, do
 /* 3D volume 2 pi int rho dA of the region where the piecewise-linear (sub-triangle)
  * interpolant of phi exceeds level. */
 double contour_volume(const mesh *m, const double *phi, double level);
+/* The same volume split by regions: V[k] over the triangles t with tri[t] = k (0 <= k < n;
+ * other labels are left out); tri NULL: all in V[0].  With every triangle in one region, V[0]
+ * is contour_volume to the bit (the same sums in the same order). */
+void contour_volume_split(const mesh *m, const double *phi, double level, const int *tri, int n, double *V);
 
 #endif

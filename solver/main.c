@@ -182,6 +182,14 @@ static void on_guard(const guard_event *ev, long checkpoint_step, void *ctx)
           ev->kind == GUARD_CELLS || ev->kind == GUARD_AXIS ? "topology" : guard_name(ev->kind));
 }
 
+/* The number of cells changed (run.h): one line on stderr, even with --quiet. */
+static void on_cells(long step, double t, int from, int to, void *ctx)
+{
+  (void)ctx;
+  fprintf(stderr, "pfcell: step %ld, t = %g: the cells %s: %d -> %d cells (components of phi > 1/2); cells.dat "
+                  "numbers them again from the left\n", step, t, to < from ? "merged" : "split", from, to);
+}
+
 /* Load SCENE.ini and apply the section.key=value arguments; the rest stay for the caller. */
 static int load_scene(int argc, char **argv, int first, scene *sc, int *used)
 {
@@ -240,7 +248,7 @@ static int cmd_run(int argc, char **argv, int check_only)
   signal(SIGINT, on_signal);
   signal(SIGTERM, on_signal);
   guard_seen gs = {0};
-  run_options opt = {out, restart, &stop_signal, 0, quiet ? NULL : progress, NULL, on_guard, &gs};
+  run_options opt = {out, restart, &stop_signal, 0, quiet ? NULL : progress, NULL, on_guard, &gs, on_cells, NULL};
   if ((st = run_scene(&sc, &opt, &stopped))) return die(st);
   if (stopped == RUN_GUARD_STOP) {
     char what[256], ck[1200] = "no checkpoint was written before it";

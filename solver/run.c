@@ -8,6 +8,7 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "cells.h"
 #include "contour.h"
 #include "fe.h"
 #include "guard.h"
@@ -254,21 +255,32 @@ static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, 
   fflush(f);
 }
 
-/* Keep the header and the rows up to step `upto` (restart), atomically; reopen for append. */
-static int ts_open(const char *path, long upto, int fresh, FILE **out)
+/* A table row's step: its first number, or the N of an event line "# event step=N ..."; -1 for
+ * the other comment lines (the header, written anew). */
+static long row_step(const char *line)
+{
+  const char *p = line;
+  if (strncmp(line, "# event step=", 13) == 0) p = line + 13;
+  else if (line[0] == '#') return -1;
+  char *end;
+  long step = strtol(p, &end, 10);
+  return end != p && step >= 0 ? step : -1;
+}
+
+/* The header, then (restart) the rows and event lines up to step `upto`, atomically; reopen for
+ * append. */
+static int table_open(const char *path, const char *header, long upto, int fresh, FILE **out)
 {
   int st = PF_OK;
   char tmp[PATHLEN], line[4096];
   FILE *in = NULL, *f = NULL;
   *out = NULL;
   PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
-  fputs(TS_HEADER, f);
+  fputs(header, f);
   if (!fresh && (in = fopen(path, "r"))) {
     while (fgets(line, sizeof line, in)) {
-      if (line[0] == '#') continue;
-      char *end;
-      long step = strtol(line, &end, 10);
-      if (end != line && step <= upto && strchr(line, '\n')) fputs(line, f);
+      long step = row_step(line);
+      if (step >= 0 && step <= upto && strchr(line, '\n')) fputs(line, f);
     }
     fclose(in);
     in = NULL;
@@ -283,6 +295,41 @@ done:
   return st;
 }
 
+/* ---- cells.dat ---- */
+
+static const char *CELLS_HEADER =
+    "# step t cell ncells V V_rel u_cell z_left z_right u_left u_right c_left c_right axis\n"
+    "# one row per cell (components of phi > 1/2, solver/cells.h) and table time, cell 0 the leftmost; V its\n"
+    "# sharp volume, V_rel = V / its initial V (nan while ncells != cell.count), u_cell int phi u_z over its\n"
+    "# region / that V; its ends on the axis (nan without one); axis 1 if it touches the axis.  A change\n"
+    "# of ncells: a line '# event step=N t=T cells A -> B merged|split'\n";
+
+static int cells_rows(FILE *f, const sim *S)
+{
+  int st = PF_OK;
+  cells *C = NULL;
+  sim_cell_obs *o = NULL;
+  PF_TRY(cells_find(S->F->m, S->F->f[FIELD_PHI], &C));
+  PF_ALLOC(o, C->n + 1);
+  PF_TRY(sim_observe_cells(S, C, o));
+  for (int k = 0; k < C->n; k++)
+    fprintf(f, "%ld %.6f %d %d %.10e %.10f %.8e %.8f %.8f %.8e %.8e %.8e %.8e %d\n", S->step, S->t, k, C->n, o[k].V,
+            o[k].V_rel, o[k].u_cell, o[k].z_left, o[k].z_right, o[k].u_left, o[k].u_right, o[k].c_left, o[k].c_right,
+            o[k].axis);
+  fflush(f);
+done:
+  free(o);
+  cells_destroy(&C);
+  return st;
+}
+
+/* The number of cells went from `from` to `to` at this step: an event line, and opt->on_cells. */
+static void cells_event(FILE *f, const sim *S, const run_options *opt, int from, int to)
+{
+  fprintf(f, "# event step=%ld t=%.6f cells %d -> %d %s\n", S->step, S->t, from, to, to < from ? "merged" : "split");
+  fflush(f);
+  if (opt->on_cells) opt->on_cells(S->step, S->t, from, to, opt->on_cells_ctx);
+}
 
 /* ---- run_status.txt ---- */
 
@@ -393,11 +440,12 @@ static void status_error(const char *out, const run_log *lg, int err)
 /* ---- the run ---- */
 
 static int write_tables(const sim *S, const sim_obs *o, const guard_values *g, const char *out, FILE *ts,
-                        double secs)
+                        FILE *cf, double secs)
 {
   int st = PF_OK;
   char path[PATHLEN];
   ts_row(ts, S->step, o, g, secs);
+  PF_TRY(cells_rows(cf, S));
   snprintf(path, sizeof path, "%s/profiles/surface_%08ld.dat", out, S->step);
   PF_TRY(run_write_surface(S, path));
   snprintf(path, sizeof path, "%s/profiles/centreline_%08ld.dat", out, S->step);
@@ -442,7 +490,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   int st = PF_OK, have_dir = 0, halt = 0;
   sim *S = NULL;
   io_h5 *fw = NULL;
-  FILE *ts = NULL, *f = NULL;
+  FILE *ts = NULL, *cf = NULL, *f = NULL;
   char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN], line[256];
   const char *out = opt->out;
   timing_table prof = {0};
@@ -470,7 +518,11 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   PF_TRY(st);
 
   snprintf(path, sizeof path, "%s/timeseries.dat", out);
-  PF_TRY(ts_open(path, S->step, opt->restart == NULL, &ts));
+  PF_TRY(table_open(path, TS_HEADER, S->step, opt->restart == NULL, &ts));
+  snprintf(path, sizeof path, "%s/cells.dat", out);
+  PF_TRY(table_open(path, CELLS_HEADER, S->step, opt->restart == NULL, &cf));
+  int ncell = 0, noff = 0; /* the cells of the last step, for the events */
+  PF_TRY(cells_count(S->F->m, S->F->f[FIELD_PHI], &ncell, &noff));
   char tpath[PATHLEN];
   snprintf(tpath, sizeof tpath, "%s/timing.dat", out);
   PF_TRY(timing_open(&prof, tpath, S->step, opt->restart == NULL));
@@ -489,7 +541,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     PF_TRY(guard_step(S, opt, &gs, &lg, out, ckpt_step, &gv, &halt));
     if (halt) *stopped = RUN_GUARD_STOP;
     PF_TRY(sim_observe(S, &o));
-    PF_TRY(write_tables(S, &o, &gv, out, ts, 0));
+    PF_TRY(write_tables(S, &o, &gv, out, ts, cf, 0));
     PF_TRY(fields_append(S->F, S->t, fw));
     if (!halt) { /* so that a run a guard stops early still leaves a checkpoint */
       PF_TRY(run_checkpoint_write(S, out));
@@ -512,9 +564,13 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
       *stopped = RUN_GUARD_STOP;
       break;
     }
+    if ((int)gv.value[GUARD_CELLS] != ncell) {
+      cells_event(cf, S, opt, ncell, (int)gv.value[GUARD_CELLS]);
+      ncell = (int)gv.value[GUARD_CELLS];
+    }
     int table = S->step % n_table == 0 || S->step == n_end;
     if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
-    if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, secs));
+    if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, cf, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
     if (S->step % n_ckpt == 0) {
       PF_TRY(run_checkpoint_write(S, out));
@@ -541,6 +597,7 @@ done:
   timing_close(&prof);
   if (f) fclose(f);
   if (ts) fclose(ts);
+  if (cf) fclose(cf);
   if (fw) {
     int s2 = io_h5_close(&fw);
     if (st == PF_OK) st = s2;

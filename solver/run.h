@@ -1,6 +1,8 @@
 /* run: a whole simulation from a scene, with its outputs (README "Outputs"):
  *   scene.ini        the fully resolved scene
  *   timeseries.dat   one row per table interval (columns named in the '#' header)
+ *   cells.dat        one row per cell (cells.h) and table interval (sim_observe_cells), and an
+ *                    event line "# event step=N ..." where the number of cells changes
  *   profiles/surface_SSSSSSSS.dat, profiles/centreline_SSSSSSSS.dat   at the table interval
  *   fields.h5 + fields.xdmf                                           at the field interval
  *   checkpoint.h5    the full state, written atomically at the start of a fresh run, at the
@@ -12,7 +14,8 @@
  *                    warning (warning guard=NAME step=N t=T value=X threshold=H).
  * After every step the guards (guard.h) are evaluated before any output of the step.
  * Output times are whole numbers of steps (interval / dt rounded, at least 1), so a
- * restarted run writes exactly what the uninterrupted one would.  Every table row is flushed
+ * restarted run writes exactly what the uninterrupted one would (the tables keep their rows and
+ * events up to the checkpoint's step and go on from there).  Every table row is flushed
  * as it is written; files rewritten whole go through a temporary file and a rename. */
 #ifndef PF_RUN_H
 #define PF_RUN_H
@@ -36,6 +39,10 @@ typedef struct {
    * step of the checkpoint on disk (-1: none).  May be NULL. */
   void (*on_guard)(const guard_event *ev, long checkpoint_step, void *ctx);
   void *on_guard_ctx;
+  /* the number of cells (cells.h) changed from `from` at the step before to `to` (merged, split;
+   * also a line in cells.dat).  May be NULL. */
+  void (*on_cells)(long step, double t, int from, int to, void *ctx);
+  void *on_cells_ctx;
 } run_options;
 
 /* How a run that returns PF_OK ended. */

@@ -14,8 +14,6 @@
 
 /* ---- initial cells ---- */
 
-typedef struct { const scene *sc; } cells;
-
 static double cell_z(const scene *sc, int k)
 {
   if (sc->cell.count == 1) return sc->cell.center;
@@ -175,6 +173,23 @@ done:
   return st;
 }
 
+/* V0_cell: one cell's is V0; several cells' are their sharp volumes, which must be cell.count. */
+static int initial_cell_volumes(sim *S)
+{
+  int st = PF_OK, count = S->sc.cell.count;
+  cells *C = NULL;
+  PF_CHECK(count >= 1 && count <= SIM_MAX_CELLS, PF_ERR_INPUT, "cell.count = %d: need 1 to %d", count, SIM_MAX_CELLS);
+  S->V0_cell[0] = S->V0;
+  if (count == 1) return PF_OK;
+  PF_TRY(cells_find(S->F->m, S->F->f[FIELD_PHI], &C));
+  PF_CHECK(C->n == count, PF_ERR_INPUT, "the initial phase field has %d cells (components of phi > 1/2), "
+           "cell.count = %d: the cells touch (cell.spacing)", C->n, count);
+  contour_volume_split(S->F->m, S->F->f[FIELD_PHI], 0.5, C->tri, C->n, S->V0_cell);
+done:
+  cells_destroy(&C);
+  return st;
+}
+
 int sim_create(const scene *sc, sim **out)
 {
   int st = PF_OK;
@@ -197,6 +212,7 @@ int sim_create(const scene *sc, sim **out)
   PF_TRY(concentration_init(sc, S->F->m, c));
   S->V0 = contour_volume(S->F->m, phi, 0.5);
   S->m0 = fe_surface_mass(S->F->m, phi, c, sc->model.grad_cut);
+  PF_TRY(initial_cell_volumes(S));
   PF_TRY(sim_solvers_rebuild(S));
   *out = S;
   S = NULL;
@@ -226,15 +242,19 @@ sim_history sim_get_history(const sim *S)
 
 /* ---- observables ---- */
 
-/* phi = 1/2 crossings on the axis: leftmost and rightmost, with u_z and c there. */
-static void cell_ends(const sim *S, sim_obs *o)
+/* The phi = 1/2 crossings on the axis: leftmost and rightmost, with u_z and c there. */
+typedef struct { double z_left, z_right, u_left, u_right, c_left, c_right; } ends;
+
+/* o[k] = the ends of the crossings on the axis edges e with edge[e] = k (edge NULL: all in o[0]). */
+static void axis_ends(const sim *S, const int *edge, int n, ends *o)
 {
   const mesh *m = S->F->m;
   const double *phi = S->F->f[FIELD_PHI];
-  o->z_left = INFINITY;
-  o->z_right = -INFINITY;
+  for (int k = 0; k < n; k++) o[k].z_left = INFINITY, o[k].z_right = -INFINITY;
   for (int e = 0; e < m->ne; e++) {
     if (m->elabel[e] != MESH_AXIS) continue;
+    ends *w = o + (edge ? edge[e] : 0);
+    if (w < o || w >= o + n) continue;
     int d[3];
     fe_edge_dofs(m, e, d);
     int a = d[0], b = d[1], mid = d[2];
@@ -250,33 +270,72 @@ static void cell_ends(const sim *S, sim_obs *o)
       double N[3] = {(1 - s) * (1 - 2 * s), s * (2 * s - 1), 4 * s * (1 - s)};
       double uz = N[0] * S->F->f[FIELD_UZ][a] + N[1] * S->F->f[FIELD_UZ][b] + N[2] * S->F->f[FIELD_UZ][mid];
       double c = N[0] * S->F->f[FIELD_C][a] + N[1] * S->F->f[FIELD_C][b] + N[2] * S->F->f[FIELD_C][mid];
-      if (z < o->z_left) o->z_left = z, o->u_left = uz, o->c_left = c;
-      if (z > o->z_right) o->z_right = z, o->u_right = uz, o->c_right = c;
+      if (z < w->z_left) w->z_left = z, w->u_left = uz, w->c_left = c;
+      if (z > w->z_right) w->z_right = z, w->u_right = uz, w->c_right = c;
     }
   }
-  if (!isfinite(o->z_left)) o->z_left = o->z_right = o->u_left = o->u_right = o->c_left = o->c_right = NAN;
+  for (int k = 0; k < n; k++)
+    if (!isfinite(o[k].z_left)) o[k].z_left = o[k].z_right = o[k].u_left = o[k].u_right = o[k].c_left = o[k].c_right = NAN;
 }
 
-int sim_observe(const sim *S, sim_obs *o)
+/* s[k] = int phi u_z rho dA over the triangles t with tri[t] = k (tri NULL: all in s[0]). */
+static void phi_uz(const sim *S, const int *tri, int n, double *s)
 {
   const mesh *m = S->F->m;
   const fe_quad *q = fe_quad_degree(4);
   fe_elem E;
   int d[6];
-  double pl[6], ul[6], s = 0;
+  double pl[6], ul[6];
+  for (int k = 0; k < n; k++) s[k] = 0;
+  for (int t = 0; t < m->nt; t++) {
+    int k = tri ? tri[t] : 0;
+    if (k < 0 || k >= n) continue;
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) pl[i] = S->F->f[FIELD_PHI][d[i]], ul[i] = S->F->f[FIELD_UZ][d[i]];
+    fe_elem_eval(m, t, q, &E);
+    for (int j = 0; j < E.nq; j++) s[k] += E.w[j] * fe_eval(&E, FE_P2, pl, j) * fe_eval(&E, FE_P2, ul, j);
+  }
+}
+
+int sim_observe(const sim *S, sim_obs *o)
+{
+  const mesh *m = S->F->m;
+  double s;
+  ends w;
   memset(o, 0, sizeof *o);
   o->t = S->t;
   o->V = contour_volume(m, S->F->f[FIELD_PHI], 0.5);
   o->V_rel = o->V / S->V0;
   o->m_rel = fe_surface_mass(m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut) / S->m0;
-  for (int t = 0; t < m->nt; t++) {
-    fe_dofs(m, FE_P2, t, d);
-    for (int i = 0; i < 6; i++) pl[i] = S->F->f[FIELD_PHI][d[i]], ul[i] = S->F->f[FIELD_UZ][d[i]];
-    fe_elem_eval(m, t, q, &E);
-    for (int k = 0; k < E.nq; k++) s += E.w[k] * fe_eval(&E, FE_P2, pl, k) * fe_eval(&E, FE_P2, ul, k);
-  }
+  phi_uz(S, NULL, 1, &s);
   o->u_cell = 2 * PF_PI * s / S->V0;
-  cell_ends(S, o);
+  axis_ends(S, NULL, 1, &w);
+  o->z_left = w.z_left, o->z_right = w.z_right, o->u_left = w.u_left, o->u_right = w.u_right;
+  o->c_left = w.c_left, o->c_right = w.c_right;
   o->ndof = S->st ? stokes_ndof(S->st) : 2 * fe_ndof(m, FE_P2) + m->nv;
   return PF_OK;
+}
+
+int sim_observe_cells(const sim *S, const cells *C, sim_cell_obs *o)
+{
+  int st = PF_OK, n = C->n, scene_cells = n == S->sc.cell.count;
+  double *V = NULL, *s = NULL;
+  ends *w = NULL;
+  PF_ALLOC(V, n + 1);
+  PF_ALLOC(s, n + 1);
+  PF_ALLOC(w, n + 1);
+  contour_volume_split(S->F->m, S->F->f[FIELD_PHI], 0.5, C->tri, n, V);
+  phi_uz(S, C->tri, n, s);
+  axis_ends(S, C->edge, n, w);
+  for (int k = 0; k < n; k++) {
+    double ref = scene_cells ? S->V0_cell[k] : V[k];
+    o[k] = (sim_cell_obs){V[k], scene_cells ? V[k] / S->V0_cell[k] : NAN, 2 * PF_PI * s[k] / ref,
+                          w[k].z_left, w[k].z_right, w[k].u_left, w[k].u_right, w[k].c_left, w[k].c_right,
+                          C->axis[k]};
+  }
+done:
+  free(V);
+  free(s);
+  free(w);
+  return st;
 }

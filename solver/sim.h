@@ -9,6 +9,7 @@
 
 #include "adapt.h"
 #include "cahn_hilliard.h"
+#include "cells.h"
 #include "concentration.h"
 #include "coupled.h"
 #include "extension.h"
@@ -31,6 +32,8 @@ typedef struct {
   int nremesh;
 } sim_history;
 
+#define SIM_MAX_CELLS 8 /* cell.count at most (scene: 1 or 2) */
+
 typedef struct {
   scene sc;
   mesh *macro;
@@ -38,6 +41,9 @@ typedef struct {
   double t;
   long step;
   double V0, m0;
+  /* each initial cell's sharp volume, left to right (cells.h), the targets of the per-cell volume
+   * correction; a function of the scene, so sim_create makes the same ones for a restart */
+  double V0_cell[SIM_MAX_CELLS];
   long last_adapt;
   int fixed_mesh; /* never remesh (verification of the conservation on a fixed mesh) */
   int nremesh;
@@ -60,10 +66,23 @@ typedef struct {
   int ndof; /* Stokes unknowns */
 } sim_obs;
 
+/* Observables of one cell (cells.h): its sharp volume V and V_rel = V / V0_cell; its speed
+ * u_cell = 2 pi int phi u_z rho dA over its region / V0_cell (the single cell's u_cell restricted
+ * to the region); its ends, the outermost phi = 1/2 crossings on the axis edges of its region,
+ * with u_z and c there (NaN without a crossing).  While the cells are not the scene's (their
+ * number is not cell.count: merged or split) V_rel is NaN and u_cell is divided by V. */
+typedef struct {
+  double V, V_rel, u_cell;
+  double z_left, z_right, u_left, u_right, c_left, c_right;
+  int axis; /* the cell holds an axis node */
+} sim_cell_obs;
+
 /* Mesh around the initial cell(s), initial fields. */
 int sim_create(const scene *sc, sim **out);
 void sim_destroy(sim **S);
 int sim_observe(const sim *S, sim_obs *o);
+/* o[k], k < C->n, for the cells C of the current state (cells_find on S->F's phi). */
+int sim_observe_cells(const sim *S, const cells *C, sim_cell_obs *o);
 /* Replace the fields (taking ownership of F) and the history (restart); rebuilds the solvers. */
 int sim_set_state(sim *S, fields *F, const sim_history *h);
 sim_history sim_get_history(const sim *S);

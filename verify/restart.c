@@ -67,12 +67,12 @@ static void same_after_restart(const scene *sc, const char *out, const char *nam
   int stopped = 0;
   snprintf(a, sizeof a, "%s/%s_whole", out, name);
   snprintf(b, sizeof b, "%s/%s_split", out, name);
-  run_options whole = {a, NULL, NULL, 0, NULL, NULL, NULL, NULL};
+  run_options whole = {a, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(sc, &whole, &stopped), "whole run");
-  run_options part = {b, NULL, NULL, first, NULL, NULL, NULL, NULL};
+  run_options part = {b, NULL, NULL, first, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(sc, &part, &stopped), "first part");
   snprintf(ck, sizeof ck, "%s/checkpoint.h5", b);
-  run_options rest = {b, ck, NULL, 0, NULL, NULL, NULL, NULL};
+  run_options rest = {b, ck, NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(sc, &rest, &stopped), "restarted part");
   snprintf(ta, sizeof ta, "%s/timeseries.dat", a);
   snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
@@ -94,13 +94,13 @@ int main(int argc, char **argv)
   scene sc;
   droplet(&sc);
   int stopped = 0;
-  run_options whole = {a, NULL, NULL, 0, NULL, NULL, NULL, NULL};
+  run_options whole = {a, NULL, NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(&sc, &whole, &stopped), "whole run");
-  run_options first = {b, NULL, NULL, 4, NULL, NULL, NULL, NULL};
+  run_options first = {b, NULL, NULL, 4, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(&sc, &first, &stopped), "first half");
   vc_expect(stopped == 1, "the first half stops after 4 steps");
   snprintf(ck, sizeof ck, "%s/checkpoint.h5", b);
-  run_options second = {b, ck, NULL, 0, NULL, NULL, NULL, NULL};
+  run_options second = {b, ck, NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(&sc, &second, &stopped), "restarted half");
   snprintf(ta, sizeof ta, "%s/timeseries.dat", a);
   snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
@@ -183,7 +183,7 @@ int main(int argc, char **argv)
   scene later = sc;
   vc_die_on(scene_override(&later, "numerics.t_end=0.1"), "override");
   vc_die_on(scene_override(&later, "output.field_interval=0.05"), "override");
-  run_options more = {b, ck, NULL, 1, NULL, NULL, NULL, NULL};
+  run_options more = {b, ck, NULL, 1, NULL, NULL, NULL, NULL, NULL, NULL};
   vc_die_on(run_scene(&later, &more, &stopped), "restart with a later t_end");
   vc_expect(stopped == 1, "the continued run stops after its one step");
   /* bdf2: the history across a restart (and the remeshes every 2 steps) */
