@@ -144,7 +144,8 @@ int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *phi_
       if (phi_old2) po2[i] = phi_old2[d[i]];
       if (vz) lz[i] = vz[d[i]], lr[i] = vr[d[i]];
     }
-    ch_element(P, &E, po, phi_old2 ? po2 : NULL, vz ? lz : NULL, vz ? lr : NULL, corr, K, F);
+    ch_element(P, &E, po, phi_old2 ? po2 : NULL, vz ? lz : NULL, vz ? lr : NULL, P->corr_tri ? P->corr_tri[t] : corr,
+               K, F);
     asm_add(c->L->sys, t, K);
     asm_local_dofs(c->L->sys, t, g);
     for (int i = 0; i < NL; i++) c->L->b[g[i]] += F[i];

@@ -5,7 +5,8 @@
  *   mu^n = -eps Lap_axi phi^n + (W'(phi^{n-1}) + W''(phi^{n-1}) (phi^n - phi^{n-1})) / eps + f_mu,
  *   W = phi^2 (1 - phi)^2,
  * with v the advecting velocity (the extended velocity v^{n-1}, or u when the extension is off),
- * V the sharp volume of phi^{n-1} and V0 the target volume (the explicit volume correction).
+ * V the sharp volume of phi^{n-1} and V0 the target volume (the explicit volume correction);
+ * with several cells each cell's region has its own V0 and V (corr_tri, docs/decisions.md 17).
  * Lap_axi is the axisymmetric (3D) Laplacian, so mu carries the 3D curvature.
  *
  * Weak form, P2 x P2, tested with psi (phi row) and chi (mu row):
@@ -43,6 +44,9 @@ typedef struct {
   double M, eps, beta, dt;
   int planar_mu;       /* 1: planar div(M grad mu) (paper), 0: axisymmetric */
   double V0, V;        /* target and current sharp volume (volume correction) */
+  /* per cell (several cells, cells.h): the correction (beta/dt) (V0_k - V_k) of the cell whose
+   * region holds triangle t, in place of the global one; NULL: the global (beta/dt) (V0 - V) */
+  const double *corr_tri;
   int wall;            /* CH_WALL_DIRICHLET (default), CH_WALL_OVERDETERMINED, CH_WALL_NATURAL */
   double wall_value;
   /* manufactured sources f_phi, f_mu at (z, rho) (may be NULL) */

@@ -81,7 +81,7 @@ int coupled_step(coupled *c, const ch_params *CP, const stokes_params *SP, doubl
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++) po[i] = phi_old[d[i]], cl[i] = fl->f[FIELD_C][d[i]];
     stokes_element(SP, m, &E, po, Ks, Fs);
-    ch_element(CP, &E, po, NULL, NULL, NULL, corr, Kc, Fc);
+    ch_element(CP, &E, po, NULL, NULL, NULL, CP->corr_tri ? CP->corr_tri[t] : corr, Kc, Fc);
     memset(K, 0, sizeof K);
     for (int i = 0; i < NS; i++) {
       memcpy(K + i * NL, Ks + i * NS, sizeof(double) * NS);

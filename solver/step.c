@@ -48,19 +48,53 @@ static sforce_ctx surface_force(const sim *S, const double *phi, const double *c
                         sc->model.surface == SCENE_SURFACE_ACTIVE, capillary);
 }
 
+/* The per-cell volume correction on phi_old (docs/decisions.md 17): corr[t] = (beta/dt)
+ * (V0_k - V_k) for the cell k whose region (cells.h) holds triangle t, V_k its sharp volume,
+ * V0_k its initial one, while the cells are the scene's (cell.count of them, count > 1).
+ * *corr stays NULL with one cell (the global correction, unchanged) and while the cells are
+ * merged or split: then the global one, with V0 the sum. */
+static int cell_corrections(const sim *S, const ch_params *P, const double *phi_old, double **corr)
+{
+  int st = PF_OK;
+  const mesh *m = S->F->m;
+  cells *C = NULL;
+  double V[SIM_MAX_CELLS], ck[SIM_MAX_CELLS];
+  *corr = NULL;
+  if (S->sc.cell.count < 2 || P->beta == 0) return PF_OK;
+  PF_TRY(cells_find(m, phi_old, &C));
+  if (C->n != S->sc.cell.count) goto done;
+  contour_volume_split(m, phi_old, 0.5, C->tri, C->n, V);
+  for (int k = 0; k < C->n; k++) {
+    ch_params Q = *P;
+    Q.V0 = S->V0_cell[k], Q.V = V[k];
+    ck[k] = ch_volume_correction(&Q);
+  }
+  PF_ALLOC(*corr, m->nt);
+  for (int t = 0; t < m->nt; t++) (*corr)[t] = C->tri[t] >= 0 ? ck[C->tri[t]] : 0;
+done:
+  cells_destroy(&C);
+  return st;
+}
+
 /* 1. (phi^n, mu^n) from phi^{n-1} (and phi^{n-2}: BDF2, else phi_old2 NULL), advected by
  * (vz, vr) (frozen interface: unchanged). */
 static int cahn_hilliard(sim *S, const double *phi_old, const double *phi_old2, const double *vz, const double *vr)
 {
   if (S->sc.model.interface != SCENE_INTERFACE_CH) return PF_OK;
+  int st = PF_OK;
   fields *F = S->F;
+  double *corr = NULL;
   ch_params P;
   params_ch(&S->sc, S->V0, &P);
   P.dt = sub_dt(S);
   P.V = contour_volume(F->m, phi_old, 0.5);
+  PF_TRY(cell_corrections(S, &P, phi_old, &corr));
+  P.corr_tri = corr;
   int adv = stokes_on(S);
-  int st = ch_step(S->chs, &P, phi_old, phi_old2, adv ? vz : NULL, adv ? vr : NULL, F->f[FIELD_PHI], F->f[FIELD_MU]);
+  st = ch_step(S->chs, &P, phi_old, phi_old2, adv ? vz : NULL, adv ? vr : NULL, F->f[FIELD_PHI], F->f[FIELD_MU]);
   count_solve(S, ch_last_solve(S->chs));
+done:
+  free(corr);
   return st;
 }
 
@@ -92,11 +126,15 @@ done:
 /* 1 + 2 as one system: (phi^n, mu^n, u^n, p^n). */
 static int coupled_flow(sim *S, const double *phi_old)
 {
+  int st = PF_OK;
   const scene *sc = &S->sc;
+  double *corr = NULL;
   ch_params CP;
   params_ch(sc, S->V0, &CP);
   CP.dt = sub_dt(S);
   CP.V = contour_volume(S->F->m, phi_old, 0.5);
+  PF_TRY(cell_corrections(S, &CP, phi_old, &corr));
+  CP.corr_tri = corr;
   stokes_params SP;
   params_stokes(sc, &SP);
   sforce_ctx fc = surface_force(S, phi_old, S->F->f[FIELD_C], 0); /* Marangoni only: the capillary force is implicit */
@@ -106,8 +144,10 @@ static int coupled_flow(sim *S, const double *phi_old)
     SP.force_ctx = &fc;
   }
   double Pe = sc->model.surface == SCENE_SURFACE_OFF ? 0.0 : sc->model.Pe;
-  int st = coupled_step(S->cp, &CP, &SP, Pe, active, phi_old, S->F);
+  st = coupled_step(S->cp, &CP, &SP, Pe, active, phi_old, S->F);
   count_solve(S, coupled_last_solve(S->cp));
+done:
+  free(corr);
   return st;
 }
 
