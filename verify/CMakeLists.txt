@@ -113,3 +113,9 @@ set_tests_properties(fuzz_scene PROPERTIES LABELS "unit;fast")
 add_test(NAME guard_stop COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/guard_stop.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
 add_test(NAME hostile_io COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/hostile_io.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
 set_tests_properties(guard_stop hostile_io PROPERTIES LABELS "unit;fast")
+# per-cell outputs (cells.dat): two cells far apart report what lone cells there report; a merge
+# is an event, and restarts across it write the same table
+foreach(mode apart merge)
+  add_test(NAME cells_${mode} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cells.sh ${mode} $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+  set_tests_properties(cells_${mode} PROPERTIES LABELS fast)
+endforeach()
