@@ -11,30 +11,7 @@
 #include "sim.h"
 #include "unit.h"
 
-static sim *make(int count)
-{
-  scene sc;
-  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
-  sc.model.eps = 0.08;
-  sc.numerics.h_int = 0.04;
-  sc.domain.length = count == 2 ? 10 : 6;
-  sc.cell.count = count;
-  sc.init.concentration = SCENE_INIT_UNIFORM;
-  sim *S = NULL;
-  ck_assert_int_eq(sim_create(&sc, &S), PF_OK);
-  return S;
-}
-
-/* phi = 1 inside region(z, rho), 0 elsewhere, at every P2 node. */
-static void paint(sim *S, int (*inside)(double z, double r))
-{
-  int n2 = fe_ndof(S->F->m, FE_P2);
-  for (int i = 0; i < n2; i++) {
-    double x[2];
-    fe_dof_coord(S->F->m, FE_P2, i, x);
-    S->F->f[FIELD_PHI][i] = inside(x[0], x[1]) ? 1.0 : 0.0;
-  }
-}
+static sim *make(int count) { return unit_sim(count, count == 2 ? 10 : 6); }
 
 static int ring(double z, double r) { return fabs(z) < 1 && r > 0.3 && r < 0.8; }
 static int two_blobs(double z, double r) { return fabs(fabs(z) - 1.2) < 0.6 && r < 0.6; }
@@ -75,12 +52,12 @@ END_TEST
 START_TEST(test_guard_topology)
 {
   sim *S = make(1);
-  paint(S, ring);
+  unit_paint(S, ring);
   guard_values g = measure(S);
   ck_assert_double_eq(g.value[GUARD_CELLS], 1);
   ck_assert_double_eq(g.value[GUARD_AXIS], 1);
   ck_assert_int_eq(g.action[GUARD_AXIS], SCENE_GUARD_STOP); /* auto, one cell */
-  paint(S, two_blobs);
+  unit_paint(S, two_blobs);
   g = measure(S);
   ck_assert_double_eq(g.value[GUARD_CELLS], 2);
   ck_assert_double_eq(g.value[GUARD_AXIS], 0);
@@ -96,7 +73,7 @@ START_TEST(test_guard_two_cells_warn)
   guard_values g = measure(S);
   ck_assert_double_eq(g.value[GUARD_CELLS], 2);
   ck_assert_int_eq(g.action[GUARD_CELLS], SCENE_GUARD_WARN);
-  paint(S, small_blob);
+  unit_paint(S, small_blob);
   S->sc.guards.mass_action = SCENE_GUARD_OFF;
   guard_state gs = {{0}};
   guard_event ev[GUARD_N];

@@ -19,7 +19,7 @@ int main(void)
                                     suite_scene,
                                     suite_adapt, suite_sim, suite_ch,
                                     suite_asm, suite_lin, suite_stokes, suite_alloc,
-                                    suite_guard, suite_docs, suite_krylov};
+                                    suite_guard, suite_cells, suite_docs, suite_krylov};
   pf_debug_init(); /* Debug: trap FE_DIVBYZERO, FE_INVALID, FE_OVERFLOW (inherited by the forked tests) */
   SRunner *sr = srunner_create(NULL);
   for (size_t k = 0; k < sizeof suites / sizeof suites[0]; k++) srunner_add_suite(sr, suites[k]());

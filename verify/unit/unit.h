@@ -8,6 +8,7 @@
 
 #include "mesh.h"
 #include "pf_util.h"
+#include "sim.h"
 #include "sp.h"
 
 Suite *suite_util(void);
@@ -27,6 +28,7 @@ Suite *suite_ch(void);
 Suite *suite_docs(void);
 Suite *suite_krylov(void);
 Suite *suite_guard(void);
+Suite *suite_cells(void);
 
 /* Pseudo-random number in [-1, 1) from a 64-bit LCG (Knuth's MMIX constants). */
 double unit_rand(unsigned long long *state);
@@ -45,6 +47,11 @@ double unit_relerr(double a, double b);
 mesh *unit_channel(double z0, double z1, double R, double slant_deg, int nz, int nr);
 /* Move every vertex not on a boundary edge by up to frac * (hz, hr), deterministically. */
 void unit_perturb_interior(mesh *m, double hz, double hr, double frac);
+
+/* A coarse sim (eps 0.08, h_int 0.04, uniform c) with count cells in a channel of this length. */
+sim *unit_sim(int count, double length);
+/* phi = 1 at the P2 nodes where inside(z, rho), 0 elsewhere (hand-made shapes and topologies). */
+void unit_paint(sim *S, int (*inside)(double z, double r));
 
 /* Check timeout per test case (seconds): generous for sanitizer builds. */
 #define UNIT_TIMEOUT 60.0

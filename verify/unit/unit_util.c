@@ -1,11 +1,13 @@
 /* Helpers shared by the unit tests: random numbers, dense reference solve and product (GSL),
- * CSC from dense, and channel meshes. */
+ * CSC from dense, channel meshes, coarse sims and painted phase fields. */
 #include <gsl/gsl_blas.h>
 #include <gsl/gsl_linalg.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "fe.h"
+#include "scene.h"
 #include "unit.h"
 
 double unit_rand(unsigned long long *state)
@@ -85,4 +87,28 @@ void unit_perturb_interior(mesh *m, double hz, double hr, double frac)
       m->x[2 * v + 1] += frac * hr * cos(1.7 * v + 0.1);
     }
   free(onb);
+}
+
+sim *unit_sim(int count, double length)
+{
+  scene sc;
+  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
+  sc.model.eps = 0.08;
+  sc.numerics.h_int = 0.04;
+  sc.domain.length = length;
+  sc.cell.count = count;
+  sc.init.concentration = SCENE_INIT_UNIFORM;
+  sim *S = NULL;
+  ck_assert_int_eq(sim_create(&sc, &S), PF_OK);
+  return S;
+}
+
+void unit_paint(sim *S, int (*inside)(double z, double r))
+{
+  int n2 = fe_ndof(S->F->m, FE_P2);
+  for (int i = 0; i < n2; i++) {
+    double x[2];
+    fe_dof_coord(S->F->m, FE_P2, i, x);
+    S->F->f[FIELD_PHI][i] = inside(x[0], x[1]) ? 1.0 : 0.0;
+  }
 }
