@@ -7,10 +7,11 @@
 # differ between the runs from the start), three steps; the same scene with one cell at -4 and
 # with one at +4.  The cells are coupled only through the flow, which in a closed channel decays
 # exponentially with the gap (with open ends the two cells would share the channel's fluid
-# column at any distance; docs/decisions.md 17).  Measured at spacing 8, length 24 (relative,
-# worst row): V 3.0e-10, z 4.2e-9, c 7.0e-8, end velocities 3.6e-6 (3.9e-5 at spacing 6,
-# 5.5e-8 at 12).  Tolerances: V, V_rel, z_left, z_right, c_left, c_right 1e-6 relative; u_left,
-# u_right 1e-4 relative; u_cell (about 1e-7: the cigars round up symmetrically) 1e-6 absolute.
+# column at any distance; docs/decisions.md 17).  Measured here (worst row, relative): V 5.2e-10,
+# z 4.2e-9, c 7.0e-8, end velocities 3.6e-6; u_cell 1.9e-9 absolute.  In a channel of length 24
+# the end velocities differ by 3.9e-5, 3.4e-6 and 5.5e-8 at spacings 6, 8 and 12.  Tolerances: V,
+# V_rel, z_left, z_right, c_left, c_right 1e-6 relative; u_left, u_right 1e-4 relative; u_cell
+# (about 1e-7: the cigars round up symmetrically) 1e-6 absolute.
 # Also: cell 0 is the left one in every row; the regions partition the channel (the cells'
 # volumes and V0-weighted speeds add up to timeseries.dat's V and u_cell to 1e-9); a lone cell's
 # cells.dat row prints the same numbers as its timeseries.dat row.
