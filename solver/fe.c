@@ -113,21 +113,31 @@ void fe_basis_grad(fe_order k, double xi, double eta, double (*g)[2])
 
 void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
 {
+  static const double whole[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+  fe_elem_eval_sub(m, t, q, whole, E);
+}
+
+void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3][2], fe_elem *E)
+{
   const double *a = m->x + 2 * m->tv[3 * t], *b = m->x + 2 * m->tv[3 * t + 1], *c = m->x + 2 * m->tv[3 * t + 2];
   double J[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
   double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
   /* Ki = J^{-1}; physical gradients are J^{-T} times reference gradients: grad_d = sum_k Ki[k][d] g_k */
   double Ki[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
+  /* the sub-triangle's own affine map in reference coordinates: X = s0 + S (xi, eta) */
+  double S[2][2] = {{sub[1][0] - sub[0][0], sub[2][0] - sub[0][0]}, {sub[1][1] - sub[0][1], sub[2][1] - sub[0][1]}};
+  double dets = fabs(S[0][0] * S[1][1] - S[0][1] * S[1][0]);
   double g1[3][2], g2[6][2];
   E->t = t;
   E->nq = q->n;
   E->area = 0.5 * fabs(det);
   fe_basis_grad(FE_P1, 0, 0, g1);
   for (int i = 0; i < q->n; i++) {
-    double xi = q->xi[i], eta = q->eta[i];
+    double xi = sub[0][0] + S[0][0] * q->xi[i] + S[0][1] * q->eta[i];
+    double eta = sub[0][1] + S[1][0] * q->xi[i] + S[1][1] * q->eta[i];
     E->x[i][0] = a[0] + J[0][0] * xi + J[0][1] * eta;
     E->x[i][1] = a[1] + J[1][0] * xi + J[1][1] * eta;
-    E->wp[i] = q->w[i] * fabs(det);
+    E->wp[i] = q->w[i] * dets * fabs(det);
     E->w[i] = E->wp[i] * E->x[i][1];
     fe_basis(FE_P1, xi, eta, E->p1[i]);
     fe_basis(FE_P2, xi, eta, E->p2[i]);
@@ -137,6 +147,26 @@ void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
     for (int j = 0; j < 6; j++)
       for (int d = 0; d < 2; d++) E->dp2[i][j][d] = Ki[0][d] * g2[j][0] + Ki[1][d] * g2[j][1];
   }
+}
+
+/* Sutherland-Hodgman with one clipping line: walk the edges v_i -> v_{i+1}, keep the vertices
+ * with g >= 0 and add the crossing of every edge whose ends lie on opposite sides.  Two kept
+ * vertices give a quadrilateral, so the polygon never has more than 4 vertices. */
+int fe_clip_reference(const double g[3], double poly[4][2])
+{
+  static const double v[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+  int n = 0;
+  for (int i = 0; i < 3; i++) {
+    int j = (i + 1) % 3;
+    if (g[i] >= 0) poly[n][0] = v[i][0], poly[n][1] = v[i][1], n++;
+    if ((g[i] >= 0) != (g[j] >= 0)) {
+      double s = g[i] / (g[i] - g[j]);
+      poly[n][0] = v[i][0] + s * (v[j][0] - v[i][0]);
+      poly[n][1] = v[i][1] + s * (v[j][1] - v[i][1]);
+      n++;
+    }
+  }
+  return n;
 }
 
 double fe_eval(const fe_elem *E, fe_order k, const double *ul, int q)

@@ -63,6 +63,15 @@ typedef struct {
 } fe_elem;
 
 void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E);
+/* The same on a part of triangle t: the rule q mapped onto the sub-triangle sub (three points
+ * in reference coordinates), weights w_q |det S| |det J| (rho_q), basis values and gradients of
+ * triangle t.  Sub-triangles that tile a region integrate over that region. */
+void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3][2], fe_elem *E);
+/* The part {g >= 0} of the reference triangle, g affine with values g[i] at vertex i: a convex
+ * polygon of n <= 4 vertices (reference coordinates, counter-clockwise; n = 0 when empty),
+ * returned as n.  A fan from poly[0] splits it into n - 2 sub-triangles (some may be flat when
+ * g vanishes at a vertex: they have zero weight). */
+int fe_clip_reference(const double g[3], double poly[4][2]);
 
 /* Value and gradient at quadrature point q of a field u with local coefficients ul. */
 double fe_eval(const fe_elem *E, fe_order k, const double *ul, int q);

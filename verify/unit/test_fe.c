@@ -261,6 +261,52 @@ START_TEST(test_error_norms)
 }
 END_TEST
 
+/* fe_clip_reference: the part g >= 0 of the reference triangle for an affine g; with
+ * fe_elem_eval_sub on its fan, the parts g >= 0 and -g >= 0 of every triangle add up to the
+ * triangle (rho-weighted), for lines through vertices too. */
+static double part_weight(const mesh *m, int t, const double g[3])
+{
+  double poly[4][2], sw = 0;
+  fe_elem E;
+  int n = fe_clip_reference(g, poly);
+  for (int s = 1; s + 1 < n; s++) {
+    const double sub[3][2] = {{poly[0][0], poly[0][1]}, {poly[s][0], poly[s][1]}, {poly[s + 1][0], poly[s + 1][1]}};
+    fe_elem_eval_sub(m, t, fe_quad_degree(4), sub, &E);
+    for (int k = 0; k < E.nq; k++) sw += E.w[k];
+  }
+  return sw;
+}
+START_TEST(test_clip)
+{
+  double poly[4][2];
+  const double g1[3] = {1, -1, -1}, g2[3] = {1, 1, -1}, g3[3] = {-1, -2, -3};
+  ck_assert_int_eq(fe_clip_reference(g1, poly), 3);
+  ck_assert(poly[0][0] == 0 && poly[0][1] == 0 && poly[1][0] == 0.5 && poly[1][1] == 0 && poly[2][0] == 0 &&
+            poly[2][1] == 0.5);
+  ck_assert_int_eq(fe_clip_reference(g2, poly), 4);
+  ck_assert_int_eq(fe_clip_reference(g3, poly), 0);
+  mesh *m = unit_channel(0, 1.5, 0.5, 10.0, 3, 2);
+  const double lines[3][3] = {{0.3, 0.7, -0.2}, {1, 0, -0.75}, {0, 1, -0.25}}; /* a z + b rho + c; two through vertices */
+  fe_elem E;
+  for (int t = 0; t < m->nt; t++) {
+    double whole = 0;
+    fe_elem_eval(m, t, fe_quad_degree(4), &E);
+    for (int k = 0; k < E.nq; k++) whole += E.w[k];
+    for (int l = 0; l < 3; l++) {
+      double g[3], ng[3];
+      for (int i = 0; i < 3; i++) {
+        const double *x = m->x + 2 * m->tv[3 * t + i];
+        g[i] = lines[l][0] * x[0] + lines[l][1] * x[1] + lines[l][2];
+        ng[i] = -g[i];
+      }
+      double sum = part_weight(m, t, g) + part_weight(m, t, ng);
+      ck_assert_msg(unit_relerr(sum, whole) < 1e-13, "triangle %d, line %d: parts %.17g, whole %.17g", t, l, sum, whole);
+    }
+  }
+  mesh_destroy(&m);
+}
+END_TEST
+
 /* ---- dof maps ---- */
 
 /* P2 dofs of a triangle are its vertices then nv + its edges; every dof is used. */
@@ -358,6 +404,7 @@ Suite *suite_fe(void)
   tcase_add_test(te, test_elem_interpolation);
   tcase_add_test(te, test_rho_weight);
   tcase_add_test(te, test_error_norms);
+  tcase_add_test(te, test_clip);
   tcase_add_test(td, test_dofs);
   tcase_add_test(td, test_dof_coord);
   tcase_add_test(td, test_shared_edge_dofs);
