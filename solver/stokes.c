@@ -66,12 +66,42 @@ static double viscosity(const stokes_params *P, const mesh *m, const double *x, 
   return (1.0 - phi) * eta0 + phi * P->eta_in;
 }
 
-static double friction(const stokes_params *P, const mesh *m, const double *x)
+/* Friction coefficient k(z), linear from the left end to the right end of the channel. */
+static double friction(const stokes_params *P, const mesh *m, double z)
 {
-  if (P->fric_left == 0 && P->fric_right == 0) return 0;
-  if (mesh_wall_radius(&m->geo, x[0]) - x[1] > P->fric_layer) return 0;
-  double s = (x[0] - m->geo.z0) / (m->geo.z1 - m->geo.z0);
+  double s = (z - m->geo.z0) / (m->geo.z1 - m->geo.z0);
   return P->fric_left + s * (P->fric_right - P->fric_left);
+}
+
+/* g = d - (normal distance to the wall line rho = R(z)), affine in (z, rho): the friction
+ * layer is g >= 0 (decisions 17: thickness measured normal to the wall, cos of the slant). */
+static double layer_g(const stokes_params *P, const mesh *m, const double *x)
+{
+  double ca = cos(m->geo.slant_deg * PF_PI / 180.0);
+  return P->fric_layer - (mesh_wall_radius(&m->geo, x[0]) - x[1]) * ca;
+}
+
+/* int chi_wall k(z) u_z w_z rho dA on triangle t, added to the u_z block of K (friction acts on
+ * the axial component only, paper: f = -chi k (u . e_z) e_z).  The layer boundary is a straight
+ * line, so the triangle's part in the layer is a polygon (fe_clip_reference); a degree-6 rule on
+ * each of its sub-triangles integrates k rho phi_i phi_j (degree 1 + 1 + 4) exactly. */
+static void friction_matrix(const stokes_params *P, const mesh *m, int t, double *K)
+{
+  if (P->fric_left == 0 && P->fric_right == 0) return;
+  double g[3], poly[4][2];
+  for (int i = 0; i < 3; i++) g[i] = layer_g(P, m, m->x + 2 * m->tv[3 * t + i]);
+  int n = fe_clip_reference(g, poly);
+  const fe_quad *q = fe_quad_degree(6);
+  fe_elem E;
+  for (int s = 1; s + 1 < n; s++) {
+    const double sub[3][2] = {{poly[0][0], poly[0][1]}, {poly[s][0], poly[s][1]}, {poly[s + 1][0], poly[s + 1][1]}};
+    fe_elem_eval_sub(m, t, q, sub, &E);
+    for (int k = 0; k < E.nq; k++) {
+      double wk = E.w[k] * friction(P, m, E.x[k][0]);
+      for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++) K[i * NL + j] += wk * E.p2[k][i] * E.p2[k][j];
+    }
+  }
 }
 
 /* Symmetric gradient of the velocity basis function phi_i e_c: in-plane 2x2 block D (z, rho)
@@ -93,17 +123,18 @@ static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K)
 {
   memset(K, 0, sizeof(double) * NL * NL);
+  friction_matrix(P, m, E->t, K);
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], rho = E->x[q][1];
     double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;
-    double eta = viscosity(P, m, E->x[q], ph), k = friction(P, m, E->x[q]);
+    double eta = viscosity(P, m, E->x[q], ph);
     for (int i = 0; i < 6; i++) {
       const double *gi = E->dp2[q][i];
       double vi = E->p2[q][i];
       for (int j = 0; j < 6; j++) {
         const double *gj = E->dp2[q][j];
         double vj = E->p2[q][j];
-        K[i * NL + j] += w * (eta * (2 * gi[0] * gj[0] + gi[1] * gj[1]) + k * vi * vj);
+        K[i * NL + j] += w * (eta * (2 * gi[0] * gj[0] + gi[1] * gj[1]));
         K[i * NL + 6 + j] += w * eta * gi[1] * gj[0];
         K[(6 + i) * NL + j] += w * eta * gi[0] * gj[1];
         K[(6 + i) * NL + 6 + j] += w * eta * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * vi * vj / (rho * rho));

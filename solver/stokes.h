@@ -14,6 +14,10 @@
  *   -int q div u = 0.
  * Unknowns: [u_z (P2) | u_rho (P2) | p (P1)].  |grad phi|* = |grad phi| where it exceeds
  * grad_cut (1e-4 in the paper), else 0.
+ * Friction (paper, frictiotaxis): on the axial component only; chi = 1 within normal distance
+ * fric_layer of the wall line rho = R(z), k(z) linear from the left to the right end.  The
+ * layer is integrated exactly: each triangle is clipped by the layer's straight inner boundary
+ * and the term k rho u_z w_z is integrated on the clipped part by sub-triangles (decisions 17).
  *
  * Boundary conditions per mesh label (mesh.h):
  *   NOSLIP    u = 0                                   (walls)
@@ -55,7 +59,8 @@ typedef struct {
   void *eta_ctx;
   /* surface viscosity (used when a phase field is given) */
   double nu, grad_cut;
-  /* wall friction: k(z) linear from fric_left to fric_right, acting within fric_layer of the wall */
+  /* wall friction on u_z: k(z) linear from fric_left to fric_right, acting within (normal)
+   * distance fric_layer of the wall */
   double fric_left, fric_right, fric_layer;
   /* body force per unit volume at quadrature point q of element E (may be NULL) */
   void (*force)(const fe_elem *E, int q, double *f, void *ctx);
