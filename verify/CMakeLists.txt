@@ -4,7 +4,7 @@ add_library(pfverify STATIC taylor.c vcommon.c)
 target_include_directories(pfverify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfverify PUBLIC pfcell_core)
 
-foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet marangoni coupling threshold)
+foreach(prog stokes_mms stokes_poiseuille friction mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet marangoni coupling threshold)
   add_executable(${prog} ${prog}.c)
   target_link_libraries(${prog} PRIVATE pfverify)
 endforeach()
@@ -44,6 +44,8 @@ pf_study(NAME stokes_surface_mms_fast ${F} TABLES stokes_surface_mms_sphere.dat 
   COMMAND stokes_mms --surface --thick --levels 5)
 # the same run as stokes_poiseuille_report: one reference
 pf_study(NAME stokes_poiseuille LABEL fast OUT ${OUT_FAST} REF ${REF_DIR} TABLES poiseuille.dat COMMAND stokes_poiseuille)
+# wall friction: force of a known velocity, the old sampling's layer fraction, tube flow with k = 10, 1e3, 1e5
+pf_study(NAME friction_fast ${F} TABLES friction.dat friction_force.dat friction_layer.dat COMMAND friction --quick)
 pf_study(NAME mesh_tanh_fast ${F} TABLES mesh_tanh.dat COMMAND mesh_tanh --quick)
 pf_study(NAME ch_mms_fast ${F} TABLES ch_mms.dat ch_mms_time.dat ch_mms_time_bdf2.dat COMMAND ch_mms --levels 4)
 pf_study(NAME laplace_fast ${F} TABLES laplace.dat COMMAND laplace --quick)
@@ -66,6 +68,7 @@ pf_study(NAME stokes_mms ${V} TABLES stokes_mms.dat COMMAND stokes_mms --levels 
 pf_study(NAME stokes_surface_mms ${V} TABLES stokes_surface_mms_sphere.dat stokes_surface_mms.dat
   COMMAND stokes_mms --surface --levels 6)
 pf_study(NAME stokes_poiseuille_report ${V} TABLES poiseuille.dat COMMAND stokes_poiseuille)
+pf_study(NAME friction ${V} TABLES friction.dat friction_force.dat friction_layer.dat COMMAND friction)
 pf_study(NAME mesh_tanh ${V} TABLES mesh_tanh.dat COMMAND mesh_tanh)
 pf_study(NAME ch_mms ${V} TABLES ch_mms.dat ch_mms_time.dat ch_mms_time_bdf2.dat COMMAND ch_mms --levels 5)
 pf_study(NAME ch_mms_axi ${V} TABLES ch_mms_axi.dat ch_mms_time_axi.dat ch_mms_time_bdf2_axi.dat COMMAND ch_mms --axisymmetric --levels 5)
