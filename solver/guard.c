@@ -123,9 +123,10 @@ int guard_measure(const sim *S, guard_values *g)
   int active = sc->model.surface == SCENE_SURFACE_ACTIVE;
   memset(g, 0, sizeof *g);
   g->value[GUARD_FINITE] = count_nonfinite(F);
-  g->value[GUARD_VOLUME] = fabs(contour_volume(F->m, F->f[FIELD_PHI], 0.5) / S->V0 - 1);
+  /* no cell (cell.count = 0): V0 = m0 = 0, nothing to drift */
+  g->value[GUARD_VOLUME] = S->V0 > 0 ? fabs(contour_volume(F->m, F->f[FIELD_PHI], 0.5) / S->V0 - 1) : 0;
   g->value[GUARD_MASS] =
-      active ? fabs(fe_surface_mass(F->m, F->f[FIELD_PHI], F->f[FIELD_C], sc->model.grad_cut) / S->m0 - 1) : 0;
+      active && S->m0 > 0 ? fabs(fe_surface_mass(F->m, F->f[FIELD_PHI], F->f[FIELD_C], sc->model.grad_cut) / S->m0 - 1) : 0;
   band_values(S, &g->value[GUARD_COURANT], &g->value[GUARD_C_NEGATIVE]);
   if (!active) g->value[GUARD_C_NEGATIVE] = 0;
   PF_TRY(count_cells(F->m, F->f[FIELD_PHI], &ncell, &noff));

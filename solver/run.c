@@ -220,7 +220,7 @@ int run_checkpoint_read(sim *S, const char *path)
              ((double)(sum >> 32) == state[ST_SUM_HI] && (double)(sum & 0xffffffffu) == state[ST_SUM_LO]);
   PF_CHECK(same, PF_ERR_IO, "%s is not a readable pfcell checkpoint: its checksum does not match its contents (corrupted)",
            path);
-  PF_CHECK(isfinite(state[ST_T]) && state[ST_STEP] >= 0 && state[ST_V0] > 0 && isfinite(state[ST_M0]), PF_ERR_IO,
+  PF_CHECK(isfinite(state[ST_T]) && state[ST_STEP] >= 0 && state[ST_V0] >= 0 && isfinite(state[ST_M0]), PF_ERR_IO,
            "%s is not a readable pfcell checkpoint: its state (t %g, step %g, V0 %g, m0 %g) is not a run's", path,
            state[ST_T], state[ST_STEP], state[ST_V0], state[ST_M0]);
   sim_history h = {state[ST_T], lround(state[ST_STEP]), state[ST_V0], state[ST_M0], lround(state[ST_LAST_ADAPT]),

@@ -77,7 +77,7 @@ static const key_info KEYS[] = {
   POS("cell", "height", cell.height, 1.84, "cigar: diameter; the caps have radius height/2"),
   POS("cell", "radius", cell.radius, 0.92, "sphere: radius"),
   ANY("cell", "center", cell.center, 0, "z of the cell centre (count = 2: of the pair)"),
-  INT("cell", "count", cell.count, 1, 2, 1, "number of cells on the axis"),
+  INT("cell", "count", cell.count, 0, 2, 1, "number of cells on the axis (0: none, the channel flow alone)"),
   POS("cell", "spacing", cell.spacing, 4,
       "count = 2: distance of the two centres (cells at center -/+ spacing/2)"),
   CHOICE("model", "flow", model.flow, W_FLOW, SCENE_FLOW_STOKES, "stokes: solve for the flow; off: u = 0"),
@@ -722,6 +722,7 @@ static int validate_cells(const scene *s)
   double half = 0.5 * s->domain.length, room = 2 * s->model.eps;
   double cosa = cos(s->domain.slant_deg * PF_PI / 180.0), zc[2] = {s->cell.center, s->cell.center};
   char b1[600], b2[600], b3[600], b4[600] = "";
+  if (n == 0) return PF_OK; /* no cell: nothing to fit */
   if (n == 2) zc[0] -= 0.5 * s->cell.spacing, zc[1] += 0.5 * s->cell.spacing;
   if (n == 2 && !(s->cell.spacing - 2 * (l + a) >= room))
     FAIL_AT(KEY("cell", "spacing"), ": the two cells (each %g long) overlap or come closer than 2 eps: "

@@ -267,15 +267,16 @@ int sim_observe(const sim *S, sim_obs *o)
   memset(o, 0, sizeof *o);
   o->t = S->t;
   o->V = contour_volume(m, S->F->f[FIELD_PHI], 0.5);
-  o->V_rel = o->V / S->V0;
-  o->m_rel = fe_surface_mass(m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut) / S->m0;
+  /* no cell (cell.count = 0): V0 = m0 = 0, and the ratios are NaN */
+  o->V_rel = S->V0 > 0 ? o->V / S->V0 : NAN;
+  o->m_rel = S->m0 > 0 ? fe_surface_mass(m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut) / S->m0 : NAN;
   for (int t = 0; t < m->nt; t++) {
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++) pl[i] = S->F->f[FIELD_PHI][d[i]], ul[i] = S->F->f[FIELD_UZ][d[i]];
     fe_elem_eval(m, t, q, &E);
     for (int k = 0; k < E.nq; k++) s += E.w[k] * fe_eval(&E, FE_P2, pl, k) * fe_eval(&E, FE_P2, ul, k);
   }
-  o->u_cell = 2 * PF_PI * s / S->V0;
+  o->u_cell = S->V0 > 0 ? 2 * PF_PI * s / S->V0 : NAN;
   cell_ends(S, o);
   o->ndof = S->st ? stokes_ndof(S->st) : 2 * fe_ndof(m, FE_P2) + m->nv;
   return PF_OK;

@@ -309,7 +309,8 @@ static const bad_scene BAD[] = {
   {"[init]\nseed = 12abc\n", 0, 2, {"init.seed = 12abc", "not a number"}},
   {"[init]\nseed = 99999999999\n", 0, 2, {"init.seed = 99999999999", "integer out of range"}},
   {"[init]\nseed = -3\n", 0, 2, {"init.seed = -3", "out of range", "seed >= 0"}},
-  {"[cell]\ncount = 3\n", 0, 2, {"cell.count = 3", "1 <= count <= 2"}},
+  {"[cell]\ncount = 3\n", 0, 2, {"cell.count = 3", "0 <= count <= 2"}},
+  {"[cell]\ncount = -1\n", 0, 2, {"cell.count = -1", "0 <= count <= 2"}},
   {"[init]\nmode = 0\n", 0, 2, {"init.mode = 0", "mode >= 1"}},
   {"[numerics]\nadapt_interval = 0\n", 0, 2, {"numerics.adapt_interval = 0", "adapt_interval >= 1"}},
   /* ranges */

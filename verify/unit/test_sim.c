@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "fe.h"
+#include "guard.h"
 #include "scene.h"
 #include "sim.h"
 #include "step.h"
@@ -124,6 +125,47 @@ START_TEST(test_start_substeps)
 }
 END_TEST
 
+/* No cell (cell.count = 0; a cell far off the wall would still fit, so this skips the fitting
+ * checks): phi = 0 everywhere, the mesh is the macro mesh, the observables that divide by V0 or
+ * m0 are NaN without a floating-point exception (Debug builds trap them), the guards see nothing
+ * to drift, and inflow gives Poiseuille flow, exact in P2. */
+START_TEST(test_no_cell)
+{
+  scene sc;
+  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
+  ck_assert_int_eq(scene_override(&sc, "cell.count=0"), PF_OK);
+  ck_assert_int_eq(scene_override(&sc, "cell.center=100"), PF_OK); /* ignored: no cell to place */
+  ck_assert_int_eq(scene_override(&sc, "boundary.ends=inflow"), PF_OK);
+  ck_assert_int_eq(scene_override(&sc, "boundary.u_in=0.25"), PF_OK);
+  sc.domain.length = 6;
+  sc.model.eps = 0.08;
+  sc.numerics.h_int = 0.04;
+  ck_assert_msg(scene_validate(&sc) == PF_OK, "%s", pf_error_message());
+  sim *S = NULL;
+  ck_assert_int_eq(sim_create(&sc, &S), PF_OK);
+  ck_assert(S->V0 == 0 && S->m0 == 0 && S->F->m->nt == S->macro->nt);
+  for (int k = 0; k < 2; k++) ck_assert_int_eq(step_advance(S), PF_OK);
+  int n2 = fe_ndof(S->F->m, FE_P2);
+  double err = 0;
+  for (int i = 0; i < n2; i++) {
+    double x[2];
+    fe_dof_coord(S->F->m, FE_P2, i, x);
+    ck_assert(S->F->f[FIELD_PHI][i] == 0);
+    err = fmax(err, fabs(S->F->f[FIELD_UZ][i] - 0.5 * (1 - x[1] * x[1])) + fabs(S->F->f[FIELD_UR][i]));
+  }
+  ck_assert_msg(err < 1e-12, "no cell, inflow: |u - Poiseuille| = %g", err);
+  sim_obs o;
+  ck_assert_int_eq(sim_observe(S, &o), PF_OK);
+  ck_assert(isnan(o.V_rel) && isnan(o.m_rel) && isnan(o.u_cell) && isnan(o.z_left));
+  guard_values g;
+  ck_assert_int_eq(guard_measure(S, &g), PF_OK);
+  for (int k = 0; k < GUARD_N; k++)
+    ck_assert_msg(!g.applies[k] || !guard_trips(k, g.value[k], g.threshold[k]), "guard %s trips", guard_name(k));
+  ck_assert(g.value[GUARD_CELLS] == 0 && g.value[GUARD_VOLUME] == 0 && g.value[GUARD_MASS] == 0);
+  sim_destroy(&S);
+}
+END_TEST
+
 Suite *suite_sim(void)
 {
   Suite *s = suite_create("sim");
@@ -136,6 +178,7 @@ Suite *suite_sim(void)
   TCase *ts = tcase_create("step");
   tcase_set_timeout(ts, 120);
   tcase_add_test(ts, test_start_substeps);
+  tcase_add_test(ts, test_no_cell);
   suite_add_tcase(s, ts);
   return s;
 }
