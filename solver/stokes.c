@@ -358,3 +358,8 @@ void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, doub
   *div_l2 = sqrt(sd);
   *grad_l2 = sqrt(sg);
 }
+
+double stokes_viscosity(const stokes_params *P, const mesh *m, const double *x, double phi)
+{
+  return viscosity(P, m, x, phi);
+}

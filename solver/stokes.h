@@ -96,6 +96,9 @@ void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, con
 int stokes_boundary(const mesh *m, const stokes_params *P, double *b, int *idx, double *val, int *nd);
 void stokes_pressure_zero_mean(const mesh *m, double *p);
 
+/* The viscosity eta(x, phi) the assembly uses (stokes_params above), for tests and outputs. */
+double stokes_viscosity(const stokes_params *P, const mesh *m, const double *x, double phi);
+
 /* ||div u||_{L2} and ||grad u||_{L2} (axisymmetric, with hoop terms) of a P2 velocity. */
 void stokes_div_norm(const mesh *m, const double *u_z, const double *u_rho, double *div_l2, double *grad_l2);
 
