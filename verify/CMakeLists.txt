@@ -4,7 +4,7 @@ add_library(pfverify STATIC taylor.c vcommon.c)
 target_include_directories(pfverify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfverify PUBLIC pfcell_core)
 
-foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet marangoni coupling threshold)
+foreach(prog ends stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet marangoni coupling threshold)
   add_executable(${prog} ${prog}.c)
   target_link_libraries(${prog} PRIVATE pfverify)
 endforeach()
@@ -54,6 +54,9 @@ pf_study(NAME extension_fast ${F} TABLES extension.dat extension_wall.dat COMMAN
 pf_study(NAME surface_diffusion_fast ${F} TABLES surface_diffusion.dat COMMAND surface_diffusion --quick)
 pf_study(NAME coupling_fast ${F} TABLES coupling.dat COMMAND coupling --quick)
 pf_study(NAME droplet_fast ${F} TABLES droplet_quick.dat COMMAND droplet --quick)
+# the ends, the viscosity gradient and the sloped wall through scene files and run_scene
+set(ENDS_TABLES ends_flux.dat ends_pressure.dat ends_drop.dat ends_slope.dat ends_viscosity.dat ends_wall.dat)
+pf_study(NAME ends_fast ${F} TABLES ${ENDS_TABLES} COMMAND ends)
 pf_study(NAME signal_restart ${F} NOOUT
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signal_restart.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_FAST})
 # the film-mobility checks on the committed table (the runs are make verify-full)
@@ -79,6 +82,7 @@ pf_study(NAME mass ${V} TABLES mass.dat COMMAND mass)
 pf_study(NAME extension ${V} TABLES extension.dat extension_wall.dat COMMAND extension)
 pf_study(NAME surface_diffusion ${V} TABLES surface_diffusion.dat COMMAND surface_diffusion)
 pf_study(NAME coupling ${V} TABLES coupling.dat coupling_stability.dat COMMAND coupling)
+pf_study(NAME ends ${V} TABLES ${ENDS_TABLES} COMMAND ends --full)
 
 # full: make verify-full (the long runs)
 set(L LABEL full OUT ${OUT_VERIFY} REF ${REF_DIR})
