@@ -16,7 +16,13 @@
  * 2. Pressure ends (p_left, p_right; each end: normal stress -p, u_rho = 0).  No cell:
  *    Q = pi R^4 (p_left - p_right) / (8 eta L) and the mean end pressures are p_left, p_right, to
  *    round-off.  With the droplet: Q constant along z, and the mean end pressures equal the set ones
- *    up to 2 eta mean(d_z u_z) = 2 eta (dQ/dz) / (pi R^2), zero in the continuum.
+ *    up to 2 eta mean(d_z u_z) = 2 eta (dQ/dz) / (pi R^2), zero in the continuum.  The same on the
+ *    5 degree wall without a cell, where the mean end pressure converges at first order in h
+ *    (left end -8.0e-2, -4.2e-2, -2.3e-2, -1.2e-2 off 10 at h_bulk 0.25 to 0.03125: the corner of the
+ *    end and the sloped wall, whose no-slip node is not a test function of the traction).  End to
+ *    end, the set drop exceeds lubrication's at the measured Q by 1.008e-2, 9.96e-3, 9.93e-3,
+ *    9.92e-3 at those h_bulk (ends_drop.dat, not asserted), the cone's k(s) accounting for 2.55e-3:
+ *    the rest is the parallel-flow ends (u_rho = 0 where the cone's flow is radial).
  * 3. Viscosity (eta_out_left, eta_out_right): eta_0(z) linear between the channel ends and
  *    eta = (1 - phi) eta_0 + phi eta_in.  (a) stokes_viscosity (the assembly's function) on
  *    params_stokes of the loaded scene at every P2 node of the droplet run, with the run's phi,
@@ -65,14 +71,16 @@ static const double ZSEC[NSEC] = {-5.93, -4.71, -3.37, -1.13, -0.43, 0.37, 1.21,
 
 /* A tier: the droplet's eps and h_int, the bulk size, and the tolerances of the checks that
  * measure a discretisation error (measured, quick / full: flux 1.9e-3 / 2.4e-5, pend 1.0e-11 /
- * 4.2e-13, visc 3.2e-6 / 9.0e-9, slope 1.1e-5 / 7e-7, ratio 4.1% / 0.15%):
+ * 4.2e-13, pend_slope 8.0e-3 / 2.3e-3, visc 3.2e-6 / 9.0e-9, slope 1.1e-5 / 7e-7, ratio 4.1% /
+ * 0.15%):
  * flux: |Q / Q_ref - 1| where the flow is not in P2/P1 (droplet, viscosity gradient, slope);
- * pend: mean end pressure with the droplet, relative to the drop; visc: the drop with the
+ * pend: mean end pressure with the droplet, relative to the drop; pend_slope: the same at the
+ * ends of the 5 degree channel (O(h): the wall corner); visc: the drop with the
  * viscosity gradient; slope: |dp / dp_lub - 1 - (k(s) - 1)|; ratio: of the two slopes' errors
  * against the cone's, relative. */
 typedef struct {
   double eps, h_int, h_bulk;
-  double flux, pend, visc, slope, ratio;
+  double flux, pend, pend_slope, visc, slope, ratio;
 } level;
 
 typedef struct {
@@ -419,6 +427,23 @@ static void check_pressure(const char *out, const level *L, tables *T)
   vc_expect(fabs(e) < TOL_ROUND, "pressure, no cell: interior drop off Poiseuille by %.2e", e);
   result_free(&r);
 
+  scene_text(L, 5, "count = 0", "", "ends = pressure\np_left = 10\np_right = 0", text, sizeof text);
+  run_case(out, "pressure_slope5", text, &r);
+  e = flux_rows(T->flux, "pressure_slope5", &r, NAN);
+  vc_expect(e < L->flux, "pressure, 5 deg, no cell: Q varies by %.2e > %g along z", e, L->flux);
+  e = end_rows(T->pend, "pressure_slope5", &r, pl, pr, pl - pr);
+  vc_expect(e < L->pend_slope, "pressure, 5 deg, no cell: mean end pressures off by %.2e > %g of the drop", e,
+            L->pend_slope);
+  /* the whole channel, end to end, at the set pressures (not asserted): lubrication times k, and
+   * the end effect */
+  double Q = section_at(r.m, r.uz, r.p, 0.37).Q;
+  double dp_lub = lub_pressure(&r.sc, Q, -0.5 * len) - lub_pressure(&r.sc, Q, 0.5 * len);
+  fprintf(T->drop, "%s %g %.2f %.2f %.10e %.10e %.10e %.4e %.4e\n", "pressure_slope5_ends", 5.0, -0.5 * len, 0.5 * len, Q,
+          pl - pr, dp_lub, (pl - pr) / dp_lub - 1, cone_excess(5));
+  printf("%-18s end to end: set drop %g, lubrication at Q %.10g: rel. error %.4e (the cone's %.4e; the rest: the ends)\n",
+         "pressure_slope5", pl - pr, dp_lub, (pl - pr) / dp_lub - 1, cone_excess(5));
+  result_free(&r);
+
   scene_text(L, 0, "count = 1", "", "ends = pressure\np_left = 10\np_right = 0", text, sizeof text);
   run_case(out, "pressure_droplet", text, &r);
   e = flux_rows(T->flux, "pressure_droplet", &r, NAN);
@@ -515,8 +540,8 @@ int main(int argc, char **argv)
   vc_opts o = {"build/verify-fast", 0, 0};
   pf_debug_init();
   vc_parse(argc, argv, &o, sw, "[--full] [--out DIR]");
-  const level quick = {0.04, 0.04, 0.25, 5e-3, 1e-8, 2e-5, 2e-5, 0.1};
-  const level full = {0.02, 0.02, 0.0625, 1e-4, 1e-8, 1e-6, 2e-6, 0.01};
+  const level quick = {0.04, 0.04, 0.25, 5e-3, 1e-8, 1.2e-2, 2e-5, 2e-5, 0.1};
+  const level full = {0.02, 0.02, 0.0625, 1e-4, 1e-8, 3.5e-3, 1e-6, 2e-6, 0.01};
   level L = o.flags & 1 ? full : quick;
   char runs[1100];
   snprintf(runs, sizeof runs, "%s/ends_runs", o.out);
