@@ -305,10 +305,11 @@ int sim_observe(const sim *S, sim_obs *o)
   memset(o, 0, sizeof *o);
   o->t = S->t;
   o->V = contour_volume(m, S->F->f[FIELD_PHI], 0.5);
-  o->V_rel = o->V / S->V0;
-  o->m_rel = fe_surface_mass(m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut) / S->m0;
+  /* no cell (cell.count = 0): V0 = m0 = 0, and the ratios are NaN */
+  o->V_rel = S->V0 > 0 ? o->V / S->V0 : NAN;
+  o->m_rel = S->m0 > 0 ? fe_surface_mass(m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut) / S->m0 : NAN;
   phi_uz(S, NULL, 1, &s);
-  o->u_cell = 2 * PF_PI * s / S->V0;
+  o->u_cell = S->V0 > 0 ? 2 * PF_PI * s / S->V0 : NAN;
   axis_ends(S, NULL, 1, &w);
   o->z_left = w.z_left, o->z_right = w.z_right, o->u_left = w.u_left, o->u_right = w.u_right;
   o->c_left = w.c_left, o->c_right = w.c_right;
