@@ -52,6 +52,8 @@ pf_study(NAME restart ${F} COMMAND restart)
 pf_study(NAME mass_fast ${F} TABLES mass.dat COMMAND mass --quick)
 pf_study(NAME extension_fast ${F} TABLES extension.dat extension_wall.dat COMMAND extension --quick)
 pf_study(NAME surface_diffusion_fast ${F} TABLES surface_diffusion.dat COMMAND surface_diffusion --quick)
+# the l = 1 decay rate on a sphere R = 1, floors 1e-6 and 0.1, eps 0.08 and 0.04 (dt 0.02)
+pf_study(NAME surface_diffusion_decay_fast ${F} TABLES surface_diffusion_decay.dat COMMAND surface_diffusion --decay --quick)
 pf_study(NAME coupling_fast ${F} TABLES coupling.dat COMMAND coupling --quick)
 pf_study(NAME droplet_fast ${F} TABLES droplet_quick.dat COMMAND droplet --quick)
 pf_study(NAME signal_restart ${F} NOOUT
@@ -78,6 +80,8 @@ pf_study(NAME threshold_free ${V} TABLES threshold_free_quick.dat COMMAND thresh
 pf_study(NAME mass ${V} TABLES mass.dat COMMAND mass)
 pf_study(NAME extension ${V} TABLES extension.dat extension_wall.dat COMMAND extension)
 pf_study(NAME surface_diffusion ${V} TABLES surface_diffusion.dat COMMAND surface_diffusion)
+# eps 0.04, 0.02, 0.01 (dt 0.01): the rate against 2 and the paper's floor's leak against the model
+pf_study(NAME surface_diffusion_decay ${V} TABLES surface_diffusion_decay.dat COMMAND surface_diffusion --decay)
 pf_study(NAME coupling ${V} TABLES coupling.dat coupling_stability.dat COMMAND coupling)
 
 # full: make verify-full (the long runs)
