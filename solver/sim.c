@@ -173,14 +173,15 @@ done:
   return st;
 }
 
-/* V0_cell: one cell's is V0; several cells' are their sharp volumes, which must be cell.count. */
+/* V0_cell: one cell's is V0; several cells' are their sharp volumes, which must be cell.count;
+ * no cell (count 0): none. */
 static int initial_cell_volumes(sim *S)
 {
   int st = PF_OK, count = S->sc.cell.count;
   cells *C = NULL;
-  PF_CHECK(count >= 1 && count <= SIM_MAX_CELLS, PF_ERR_INPUT, "cell.count = %d: need 1 to %d", count, SIM_MAX_CELLS);
+  PF_CHECK(count >= 0 && count <= SIM_MAX_CELLS, PF_ERR_INPUT, "cell.count = %d: need 0 to %d", count, SIM_MAX_CELLS);
   S->V0_cell[0] = S->V0;
-  if (count == 1) return PF_OK;
+  if (count <= 1) return PF_OK;
   PF_TRY(cells_find(S->F->m, S->F->f[FIELD_PHI], &C));
   PF_CHECK(C->n == count, PF_ERR_INPUT, "the initial phase field has %d cells (components of phi > 1/2), "
            "cell.count = %d: the cells touch (cell.spacing)", C->n, count);

@@ -209,7 +209,7 @@ static void run_case(const char *out, const char *name, const char *text, result
   die_on(scene_load(ini, &r->sc), name, "scene_load");
   die_on(scene_validate(&r->sc), name, "scene_validate");
   int stopped = -1;
-  run_options opt = {dir, NULL, NULL, 0, NULL, NULL, NULL, NULL};
+  run_options opt = {.out = dir};
   double t0 = pf_time();
   die_on(run_scene(&r->sc, &opt, &stopped), name, "run_scene");
   r->seconds = pf_time() - t0;

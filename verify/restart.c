@@ -8,6 +8,9 @@
  * The two-step scheme (numerics.time_scheme = bdf2) keeps its history in the checkpoint: the
  * same droplet with bdf2, stopped after 1 step (history of phi and c only) and after 3, must
  * continue to the same time series as its uninterrupted run. */
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -152,10 +155,16 @@ int main(int argc, char **argv)
     vc_expect(k < 15 || (nfac >= n && nits == 0), /* solver = direct: every system factorised every step */
               "timing.dat segment %ld..%ld: %ld factorisations and %ld Krylov iterations in %ld direct steps", from, to,
               nfac, nits, n);
-    double parts = 0;
+    /* the phases add up to the wall clock on one thread; on two, Cahn-Hilliard runs beside the
+     * Stokes matrix (solver/step.c) and their seconds overlap */
+    double parts = 0, lanes = 1;
+#ifdef _OPENMP
+    lanes = omp_get_max_threads() >= 2 ? 2 : 1;
+#endif
     for (int j = 1; j < 9; j++) parts += v[j];
-    vc_expect(v[0] > 0 && parts > 0 && parts <= v[9] * (1 + 1e-9) + 2e-3,
-              "timing.dat segment %ld..%ld: phases %.4f s exceed the total %.4f s", from, to, parts, v[9]);
+    vc_expect(v[0] > 0 && parts > 0 && parts <= lanes * v[9] * (1 + 1e-9) + 2e-3,
+              "timing.dat segment %ld..%ld: phases %.4f s exceed %g times the total %.4f s", from, to, parts, lanes,
+              v[9]);
     nseg++;
   }
   if (f) fclose(f);
