@@ -4,7 +4,7 @@ add_library(pfverify STATIC taylor.c vcommon.c)
 target_include_directories(pfverify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pfverify PUBLIC pfcell_core)
 
-foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension surface_diffusion droplet marangoni coupling threshold)
+foreach(prog stokes_mms stokes_poiseuille mesh_tanh ch_mms laplace restart mass extension extension_probe surface_diffusion droplet marangoni coupling threshold)
   add_executable(${prog} ${prog}.c)
   target_link_libraries(${prog} PRIVATE pfverify)
 endforeach()
