@@ -8,11 +8,23 @@
  *     = int |grad phi|* u w rho.
  * Far from the interface |grad phi|* = 0 and the operator above degenerates (no mass term and
  * a rank-one or zero diffusion tensor), so two small terms make the matrix regular:
- * delta_m = 1e-4 (mass) and delta_d = 1e-4 (isotropic diffusion), both tiny against
- * |grad phi| ~ 1/(4 eps) on the interface; there v decays to 0 away from the band, where it is
- * never used (phi and c are constant there).  The matrix is symmetric positive definite
- * (CHOLMOD).  Boundary conditions: v_rho = 0 on the axis; on the walls P->wall (default
- * EXT_WALL_FREE in scenes, boundary.wall_v): free = natural (no flux of n . grad v), normal =
+ * delta_m = 1e-4 (mass) and delta_d = 1e-4 (isotropic diffusion); there v decays to 0 away from
+ * the band, where it is never used (phi and c are constant there).  The matrix is symmetric
+ * positive definite (CHOLMOD); delta_m alone keeps it so (delta_d = 0 solves).  Measured effect
+ * (verify/extension.c, notes/2026-12-19-extension-order.md): on v - u at the interface, delta_m
+ * about 1e-5; delta_d, through the regions beyond the band, an eps-independent 1.6e-3 to 2.5e-3
+ * in v_rho at the poles, the largest error at eps 0.01 (the eps^2 term is 6e-4 there).  Part of
+ * it is that delta_d grad v . grad w acts on v_rho as on a scalar, without the hoop term
+ * delta_d v_rho / rho^2 of the 3D isotropic diffusion of a Cartesian component, and so pulls
+ * against v_rho ~ rho at the axis (with that term, on the margin-6 mesh below, the remainder at
+ * eps 0.01 falls from 1.6e-3 to 4.9e-4; with delta_d = 0 to 2.4e-5).
+ * The normal n must be resolved wherever D = d_f matters, i.e. from s_f = (eps/sqrt 2)
+ * ln(sqrt 2/(d_f eps)) on (4.64 eps at eps 0.02, 5.13 eps at 0.01): with the adapt margin 2 the
+ * mesh coarsens there and the direction of grad phi_h is poor enough to add 1.5e-3 to 1.7e-3 to
+ * |v - u| at eps 0.01 (sphere, cigar; delta_d = 0); margin 6 removes it.  Neither is changed here: both change
+ * every run that uses the extension.
+ * Boundary conditions: v_rho = 0 on the axis; on the walls P->wall (default EXT_WALL_FREE in
+ * scenes, boundary.wall_v): free = natural (no flux of n . grad v), normal =
  * v_rho = 0, noslip = v = 0.  noslip is wrong next to a thin film: across a film d the operator
  * |grad phi| (v - u) = (|grad phi| v')' has the tail solution v = A + B exp(sqrt 2 s/eps), which
  * drains a flux (2/eps^2) exp(-sqrt 2 d/eps) A out of the interface, so v/u = 1/(1 + F) on it,
