@@ -11,6 +11,8 @@ struct ext {
   asm_system *sys;
   lin_chol *chz, *chr; /* v_z: walls fixed; v_rho: walls and axis fixed */
   double *b, *x, *Ax;  /* Ax: the operator before boundary conditions */
+  asm_lift lift[2];    /* the Dirichlet elimination of each component (ext_prepare) */
+  int prepared;
 };
 
 void ext_params_default(ext_params *P)
@@ -49,6 +51,8 @@ void ext_destroy(ext **e)
   asm_destroy(&(*e)->sys);
   lin_chol_destroy(&(*e)->chz);
   lin_chol_destroy(&(*e)->chr);
+  asm_lift_free(&(*e)->lift[0]);
+  asm_lift_free(&(*e)->lift[1]);
   free((*e)->Ax);
   free((*e)->b);
   free((*e)->x);
@@ -56,30 +60,35 @@ void ext_destroy(ext **e)
   *e = NULL;
 }
 
-int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
-              double *vr)
+/* |grad phi|* and the normal at quadrature point k of E (pl: phi on the element). */
+static double grad_star(const fe_elem *E, const double *pl, int k, double grad_cut, double *nz, double *nr)
+{
+  double g[2];
+  fe_eval_grad(E, FE_P2, pl, k, g);
+  double ng = hypot(g[0], g[1]), gs = ng > grad_cut ? ng : 0.0;
+  *nz = gs > 0 ? g[0] / ng : 0;
+  *nr = gs > 0 ? g[1] / ng : 0;
+  return gs;
+}
+
+int ext_prepare(ext *e, const ext_params *P, const double *phi)
 {
   int st = PF_OK;
   const mesh *m = e->m;
   const fe_quad *q = fe_quad_degree(6);
   int n = e->sys->n, d[6], *idx = NULL, nd = 0;
-  double K[36], F[12], pl[6], zl[6], rl[6], *val = NULL;
+  double K[36], pl[6], *val = NULL;
   char *wall = NULL;
   fe_elem E;
+  e->prepared = 0;
   asm_zero(e->sys);
-  memset(e->b, 0, sizeof(double) * 2 * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
-    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]], zl[i] = uz[d[i]], rl[i] = ur[d[i]];
+    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]];
     memset(K, 0, sizeof K);
-    memset(F, 0, sizeof F);
     for (int k = 0; k < E.nq; k++) {
-      double g[2], w = E.w[k];
-      fe_eval_grad(&E, FE_P2, pl, k, g);
-      double ng = hypot(g[0], g[1]), gs = ng > P->grad_cut ? ng : 0.0;
-      double nz = gs > 0 ? g[0] / ng : 0, nr = gs > 0 ? g[1] / ng : 0, D = fmax(gs, P->d_floor);
-      double uzq = fe_eval(&E, FE_P2, zl, k), urq = fe_eval(&E, FE_P2, rl, k);
+      double nz, nr, w = E.w[k], gs = grad_star(&E, pl, k, P->grad_cut, &nz, &nr), D = fmax(gs, P->d_floor);
       for (int i = 0; i < 6; i++) {
         const double *gi = E.dp2[k][i];
         double vi = E.p2[k][i], dni = nz * gi[0] + nr * gi[1];
@@ -89,12 +98,9 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
           K[i * 6 + j] += w * ((gs + P->delta_m) * vi * E.p2[k][j] + D * dni * dnj +
                                P->delta_d * (gi[0] * gj[0] + gi[1] * gj[1]));
         }
-        F[i] += w * gs * uzq * vi;
-        F[6 + i] += w * gs * urq * vi;
       }
     }
     asm_add(e->sys, t, K);
-    for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
   }
   /* Dirichlet rows: v_rho = 0 on the axis; on the walls v_z and v_rho (noslip), v_rho (normal) or
    * none (free).  The assembled operator is the same for both components; the Dirichlet rows
@@ -119,15 +125,60 @@ int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, 
     for (int i = 0; i < n; i++)
       if (wall[i] & (comp == 0 ? 1 : 2)) idx[nd++] = i;
     if (comp == 1) memcpy(e->sys->A->Ax, e->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
-    PF_TRY(asm_dirichlet(e->sys, nd, idx, val, e->b + comp * n));
-    lin_chol *ch = comp == 0 ? e->chz : e->chr;
-    PF_TRY(lin_chol_factor(ch, e->sys->A));
-    PF_TRY(lin_chol_solve(ch, 1, e->b + comp * n, comp == 0 ? vz : vr));
+    PF_TRY(asm_dirichlet_matrix(e->sys, nd, idx, val, &e->lift[comp]));
+    PF_TRY(lin_chol_factor(comp == 0 ? e->chz : e->chr, e->sys->A));
   }
+  e->prepared = 1;
 done:
   free(wall);
   free(idx);
   free(val);
+  return st;
+}
+
+int ext_finish(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+               double *vr)
+{
+  int st = PF_OK;
+  const mesh *m = e->m;
+  const fe_quad *q = fe_quad_degree(6);
+  int n = e->sys->n, d[6];
+  double F[12], pl[6], zl[6], rl[6];
+  fe_elem E;
+  PF_CHECK(e->prepared, PF_ERR_ARG, "ext_finish: no ext_prepare on this mesh and phi");
+  e->prepared = 0;
+  memset(e->b, 0, sizeof(double) * 2 * (size_t)n);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    fe_dofs(m, FE_P2, t, d);
+    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]], zl[i] = uz[d[i]], rl[i] = ur[d[i]];
+    memset(F, 0, sizeof F);
+    for (int k = 0; k < E.nq; k++) {
+      double nz, nr, w = E.w[k], gs = grad_star(&E, pl, k, P->grad_cut, &nz, &nr);
+      double uzq = fe_eval(&E, FE_P2, zl, k), urq = fe_eval(&E, FE_P2, rl, k);
+      for (int i = 0; i < 6; i++) {
+        double vi = E.p2[k][i];
+        F[i] += w * gs * uzq * vi;
+        F[6 + i] += w * gs * urq * vi;
+      }
+    }
+    for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
+  }
+  for (int comp = 0; comp < 2; comp++) {
+    asm_dirichlet_rhs(&e->lift[comp], e->b + comp * n);
+    PF_TRY(lin_chol_solve(comp == 0 ? e->chz : e->chr, 1, e->b + comp * n, comp == 0 ? vz : vr));
+  }
+done:
+  return st;
+}
+
+int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+              double *vr)
+{
+  int st = PF_OK;
+  PF_TRY(ext_prepare(e, P, phi));
+  PF_TRY(ext_finish(e, P, phi, uz, ur, vz, vr));
+done:
   return st;
 }
 

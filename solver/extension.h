@@ -61,6 +61,12 @@ void ext_destroy(ext **e);
 /* v from u (P2 components) on the geometry of phi (P2). */
 int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
               double *vr);
+/* ext_solve in two halves, bitwise the same: the operator on phi with its boundary rows and
+ * both factorisations, which need no u (solver/step.c runs it beside the Stokes matrix), then
+ * the right-hand side of u and the two solves (same P and phi). */
+int ext_prepare(ext *e, const ext_params *P, const double *phi);
+int ext_finish(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+               double *vr);
 /* Timings of the last factorisation and solve (of the v_rho system). */
 const lin_stats *ext_lin_stats(const ext *e);
 

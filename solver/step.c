@@ -178,8 +178,17 @@ done:
   return st;
 }
 
-/* 3. v^n from phi^n and u^n (extension off: v^n = u^n). */
-static int extend(sim *S)
+/* 3a. The extension operator on phi^n and its factorisations (no u needed). */
+static int extend_prepare(sim *S)
+{
+  if (!S->ex) return PF_OK;
+  ext_params P;
+  params_ext(&S->sc, &P);
+  return ext_prepare(S->ex, &P, S->F->f[FIELD_PHI]);
+}
+
+/* 3b. v^n from phi^n and u^n on the operator of 3a (extension off: v^n = u^n). */
+static int extend_finish(sim *S)
 {
   fields *F = S->F;
   if (!S->ex) {
@@ -190,7 +199,17 @@ static int extend(sim *S)
   }
   ext_params P;
   params_ext(&S->sc, &P);
-  return ext_solve(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
+  return ext_finish(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
+}
+
+/* 3. v^n from phi^n and u^n. */
+static int extend(sim *S)
+{
+  int st = PF_OK;
+  PF_TRY(extend_prepare(S));
+  PF_TRY(extend_finish(S));
+done:
+  return st;
 }
 
 /* 4. c^n on phi^{n-1}, phi^n, advected by v^n (surface active only); BDF2 with phi^{n-2}, c^{n-2}
@@ -210,9 +229,10 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
   return st;
 }
 
-/* Steps 1 and 2a side by side: the Stokes matrix of the split step lives on phi^{n-1}, so its
+/* Steps 1 and 3a beside 2a: the Stokes matrix of the split step lives on phi^{n-1}, so its
  * assembly and factorisation need nothing from Cahn-Hilliard, whose mu^n only the force of 2b
- * needs.  With two threads (OpenMP: OMP_NUM_THREADS, default every core) the two run at once;
+ * needs; the extension operator (3a) needs only phi^n.  With two threads (OpenMP: OMP_NUM_THREADS,
+ * default every core) Cahn-Hilliard and then 3a run beside 2a;
  * each runs on one thread in the order of the serial code, so the results are bitwise those of
  * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
 static int ch_beside_stokes_matrix(sim *S, const double *phi_old)
@@ -230,7 +250,10 @@ static int ch_beside_stokes_matrix(sim *S, const double *phi_old)
     {
       double t0 = pf_time();
       st_ch = cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]);
-      S->tm.ch += pf_time() - t0;
+      double t1 = pf_time();
+      S->tm.ch += t1 - t0;
+      if (st_ch == PF_OK) st_ch = extend_prepare(S); /* the operator on phi^n, while Stokes factorises */
+      S->tm.extension += pf_time() - t1;
     }
 #ifdef _OPENMP
 #pragma omp section
@@ -249,7 +272,7 @@ static int split_euler(sim *S)
   TIMED(ch, phi_previous(S, &phi_old));
   PF_TRY(ch_beside_stokes_matrix(S, phi_old));
   if (stokes_on(S)) PF_TRY(stokes_rhs_solve(S, phi_old, F->f[FIELD_C]));
-  TIMED(extension, extend(S));
+  TIMED(extension, extend_finish(S));
   TIMED(concentration, concentration(S, phi_old, NULL, NULL));
 done:
   free(phi_old);
