@@ -60,52 +60,62 @@ void ext_destroy(ext **e)
   *e = NULL;
 }
 
-/* |grad phi|* and the normal at quadrature point k of E (pl: phi on the element). */
-static double grad_star(const fe_elem *E, const double *pl, int k, double grad_cut, double *nz, double *nr)
+/* The operator on phi into e->sys (K: matrix) and the right-hand side of (uz, ur) into e->b
+ * (uz NULL: none), in one loop over the triangles. */
+static void assemble(ext *e, const ext_params *P, const double *phi, int K_too, const double *uz, const double *ur)
 {
-  double g[2];
-  fe_eval_grad(E, FE_P2, pl, k, g);
-  double ng = hypot(g[0], g[1]), gs = ng > grad_cut ? ng : 0.0;
-  *nz = gs > 0 ? g[0] / ng : 0;
-  *nr = gs > 0 ? g[1] / ng : 0;
-  return gs;
-}
-
-int ext_prepare(ext *e, const ext_params *P, const double *phi)
-{
-  int st = PF_OK;
   const mesh *m = e->m;
   const fe_quad *q = fe_quad_degree(6);
-  int n = e->sys->n, d[6], *idx = NULL, nd = 0;
-  double K[36], pl[6], *val = NULL;
-  char *wall = NULL;
+  int n = e->sys->n, d[6];
+  double K[36], F[12], pl[6], zl[6], rl[6];
   fe_elem E;
-  e->prepared = 0;
-  asm_zero(e->sys);
+  if (K_too) asm_zero(e->sys);
+  if (uz) memset(e->b, 0, sizeof(double) * 2 * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
     for (int i = 0; i < 6; i++) pl[i] = phi[d[i]];
+    if (uz)
+      for (int i = 0; i < 6; i++) zl[i] = uz[d[i]], rl[i] = ur[d[i]];
     memset(K, 0, sizeof K);
+    memset(F, 0, sizeof F);
     for (int k = 0; k < E.nq; k++) {
-      double nz, nr, w = E.w[k], gs = grad_star(&E, pl, k, P->grad_cut, &nz, &nr), D = fmax(gs, P->d_floor);
+      double g[2], w = E.w[k];
+      fe_eval_grad(&E, FE_P2, pl, k, g);
+      double ng = hypot(g[0], g[1]), gs = ng > P->grad_cut ? ng : 0.0;
+      double nz = gs > 0 ? g[0] / ng : 0, nr = gs > 0 ? g[1] / ng : 0, D = fmax(gs, P->d_floor);
+      double uzq = uz ? fe_eval(&E, FE_P2, zl, k) : 0, urq = uz ? fe_eval(&E, FE_P2, rl, k) : 0;
       for (int i = 0; i < 6; i++) {
         const double *gi = E.dp2[k][i];
         double vi = E.p2[k][i], dni = nz * gi[0] + nr * gi[1];
-        for (int j = 0; j < 6; j++) {
+        for (int j = 0; K_too && j < 6; j++) {
           const double *gj = E.dp2[k][j];
           double dnj = nz * gj[0] + nr * gj[1];
           K[i * 6 + j] += w * ((gs + P->delta_m) * vi * E.p2[k][j] + D * dni * dnj +
                                P->delta_d * (gi[0] * gj[0] + gi[1] * gj[1]));
         }
+        F[i] += w * gs * uzq * vi;
+        F[6 + i] += w * gs * urq * vi;
       }
     }
-    asm_add(e->sys, t, K);
+    if (K_too) asm_add(e->sys, t, K);
+    if (uz)
+      for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
   }
-  /* Dirichlet rows: v_rho = 0 on the axis; on the walls v_z and v_rho (noslip), v_rho (normal) or
-   * none (free).  The assembled operator is the same for both components; the Dirichlet rows
-   * differ, hence two factorisations with the same (reused) pattern.  With no Dirichlet row
-   * (v_z, free) delta_m keeps the matrix positive definite. */
+}
+
+/* Dirichlet rows: v_rho = 0 on the axis; on the walls v_z and v_rho (noslip), v_rho (normal) or
+ * none (free).  The assembled operator is the same for both components; the Dirichlet rows
+ * differ, hence two factorisations with the same (reused) pattern.  With no Dirichlet row
+ * (v_z, free) delta_m keeps the matrix positive definite.  rhs: apply each elimination to its
+ * part of e->b and solve into (vz, vr) as well (NULL: factorise only). */
+static int factor_components(ext *e, const ext_params *P, double *vz, double *vr)
+{
+  int st = PF_OK;
+  const mesh *m = e->m;
+  int n = e->sys->n, *idx = NULL, nd = 0;
+  double *val = NULL;
+  char *wall = NULL;
   memcpy(e->Ax, e->sys->A->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
   PF_CALLOC(wall, n);
   for (int k = 0; k < m->ne; k++) {
@@ -126,9 +136,12 @@ int ext_prepare(ext *e, const ext_params *P, const double *phi)
       if (wall[i] & (comp == 0 ? 1 : 2)) idx[nd++] = i;
     if (comp == 1) memcpy(e->sys->A->Ax, e->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
     PF_TRY(asm_dirichlet_matrix(e->sys, nd, idx, val, &e->lift[comp]));
-    PF_TRY(lin_chol_factor(comp == 0 ? e->chz : e->chr, e->sys->A));
+    lin_chol *ch = comp == 0 ? e->chz : e->chr;
+    PF_TRY(lin_chol_factor(ch, e->sys->A));
+    if (!vz) continue;
+    asm_dirichlet_rhs(&e->lift[comp], e->b + comp * n);
+    PF_TRY(lin_chol_solve(ch, 1, e->b + comp * n, comp == 0 ? vz : vr));
   }
-  e->prepared = 1;
 done:
   free(wall);
   free(idx);
@@ -136,48 +149,37 @@ done:
   return st;
 }
 
-int ext_finish(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
-               double *vr)
+int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+              double *vr)
+{
+  e->prepared = 0;
+  assemble(e, P, phi, 1, uz, ur);
+  return factor_components(e, P, vz, vr);
+}
+
+int ext_prepare(ext *e, const ext_params *P, const double *phi)
 {
   int st = PF_OK;
-  const mesh *m = e->m;
-  const fe_quad *q = fe_quad_degree(6);
-  int n = e->sys->n, d[6];
-  double F[12], pl[6], zl[6], rl[6];
-  fe_elem E;
-  PF_CHECK(e->prepared, PF_ERR_ARG, "ext_finish: no ext_prepare on this mesh and phi");
   e->prepared = 0;
-  memset(e->b, 0, sizeof(double) * 2 * (size_t)n);
-  for (int t = 0; t < m->nt; t++) {
-    fe_elem_eval(m, t, q, &E);
-    fe_dofs(m, FE_P2, t, d);
-    for (int i = 0; i < 6; i++) pl[i] = phi[d[i]], zl[i] = uz[d[i]], rl[i] = ur[d[i]];
-    memset(F, 0, sizeof F);
-    for (int k = 0; k < E.nq; k++) {
-      double nz, nr, w = E.w[k], gs = grad_star(&E, pl, k, P->grad_cut, &nz, &nr);
-      double uzq = fe_eval(&E, FE_P2, zl, k), urq = fe_eval(&E, FE_P2, rl, k);
-      for (int i = 0; i < 6; i++) {
-        double vi = E.p2[k][i];
-        F[i] += w * gs * uzq * vi;
-        F[6 + i] += w * gs * urq * vi;
-      }
-    }
-    for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
-  }
-  for (int comp = 0; comp < 2; comp++) {
-    asm_dirichlet_rhs(&e->lift[comp], e->b + comp * n);
-    PF_TRY(lin_chol_solve(comp == 0 ? e->chz : e->chr, 1, e->b + comp * n, comp == 0 ? vz : vr));
-  }
+  assemble(e, P, phi, 1, NULL, NULL);
+  PF_TRY(factor_components(e, P, NULL, NULL));
+  e->prepared = 1;
 done:
   return st;
 }
 
-int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
-              double *vr)
+int ext_finish(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
+               double *vr)
 {
   int st = PF_OK;
-  PF_TRY(ext_prepare(e, P, phi));
-  PF_TRY(ext_finish(e, P, phi, uz, ur, vz, vr));
+  int n = e->sys->n;
+  PF_CHECK(e->prepared, PF_ERR_ARG, "ext_finish: no ext_prepare on this mesh and phi");
+  e->prepared = 0;
+  assemble(e, P, phi, 0, uz, ur);
+  for (int comp = 0; comp < 2; comp++) {
+    asm_dirichlet_rhs(&e->lift[comp], e->b + comp * n);
+    PF_TRY(lin_chol_solve(comp == 0 ? e->chz : e->chr, 1, e->b + comp * n, comp == 0 ? vz : vr));
+  }
 done:
   return st;
 }

@@ -202,14 +202,14 @@ static int extend_finish(sim *S)
   return ext_finish(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
 }
 
-/* 3. v^n from phi^n and u^n. */
+/* 3. v^n from phi^n and u^n in one assembly loop (extension off: v^n = u^n). */
 static int extend(sim *S)
 {
-  int st = PF_OK;
-  PF_TRY(extend_prepare(S));
-  PF_TRY(extend_finish(S));
-done:
-  return st;
+  fields *F = S->F;
+  if (!S->ex) return extend_finish(S);
+  ext_params P;
+  params_ext(&S->sc, &P);
+  return ext_solve(S->ex, &P, F->f[FIELD_PHI], F->f[FIELD_UZ], F->f[FIELD_UR], F->f[FIELD_VZ], F->f[FIELD_VR]);
 }
 
 /* 4. c^n on phi^{n-1}, phi^n, advected by v^n (surface active only); BDF2 with phi^{n-2}, c^{n-2}
@@ -235,12 +235,16 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
  * default every core) Cahn-Hilliard and then 3a run beside 2a;
  * each runs on one thread in the order of the serial code, so the results are bitwise those of
  * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
-static int ch_beside_stokes_matrix(sim *S, const double *phi_old)
+static int ch_beside_stokes_matrix(sim *S, const double *phi_old, int *ext_prepared)
 {
-  int st_ch = PF_OK, st_st = PF_OK;
+  int st_ch = PF_OK, st_st = PF_OK, two = 0;
   fields *F = S->F;
 #ifdef _OPENMP
-  int two = omp_get_max_threads() >= 2 && stokes_on(S);
+  two = omp_get_max_threads() >= 2 && stokes_on(S);
+#endif
+  /* one thread: the extension keeps its single assembly loop (ext_solve) after Stokes */
+  *ext_prepared = two;
+#ifdef _OPENMP
 #pragma omp parallel sections num_threads(2) if (two)
 #endif
   {
@@ -252,7 +256,7 @@ static int ch_beside_stokes_matrix(sim *S, const double *phi_old)
       st_ch = cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]);
       double t1 = pf_time();
       S->tm.ch += t1 - t0;
-      if (st_ch == PF_OK) st_ch = extend_prepare(S); /* the operator on phi^n, while Stokes factorises */
+      if (st_ch == PF_OK && two) st_ch = extend_prepare(S); /* the operator on phi^n, while Stokes factorises */
       S->tm.extension += pf_time() - t1;
     }
 #ifdef _OPENMP
@@ -270,9 +274,11 @@ static int split_euler(sim *S)
   double *phi_old = NULL;
   fields *F = S->F;
   TIMED(ch, phi_previous(S, &phi_old));
-  PF_TRY(ch_beside_stokes_matrix(S, phi_old));
+  int prepared;
+  PF_TRY(ch_beside_stokes_matrix(S, phi_old, &prepared));
   if (stokes_on(S)) PF_TRY(stokes_rhs_solve(S, phi_old, F->f[FIELD_C]));
-  TIMED(extension, extend_finish(S));
+  if (prepared) TIMED(extension, extend_finish(S));
+  else TIMED(extension, extend(S));
   TIMED(concentration, concentration(S, phi_old, NULL, NULL));
 done:
   free(phi_old);
