@@ -69,6 +69,7 @@
 #include "fe.h"
 #include "locate.h"
 #include "pf_util.h"
+#include "extension_exact.h"
 #include "vcommon.h"
 
 typedef struct { int cigar; double eps; } shape; /* cigar 2: the Fig. 2 cell of the wall study */
@@ -120,23 +121,7 @@ static double phi_fn(const double *x, void *ctx)
   const shape *s = ctx;
   return 0.5 * (1 + tanh(dist(s, x) / (sqrt(2.0) * s->eps)));
 }
-static double uz_fn(const double *x, void *ctx) { (void)ctx; return sin(x[0]) + 0.5 * x[1] * x[1]; }
-static double ur_fn(const double *x, void *ctx) { (void)ctx; return 0.5 * x[1] * cos(x[0]); }
 
-/* v_2 = (pi^2/6) (u_nn/2 + Delta r u_n) of both components (header) */
-static void v2_fn(const double *x, const double *n, double lap, double *v2)
-{
-  double z = x[0], r = x[1], k = PF_PI * PF_PI / 6;
-  /* gradients and Hessians (zz, z rho, rho rho) of u_z and u_rho */
-  double gz[2] = {cos(z), r}, hz[3] = {-sin(z), 0, 1};
-  double gr[2] = {-0.5 * r * sin(z), 0.5 * cos(z)}, hr[3] = {-0.5 * r * cos(z), -0.5 * sin(z), 0};
-  const double *g[2] = {gz, gr}, *h[2] = {hz, hr};
-  for (int c = 0; c < 2; c++) {
-    double un = n[0] * g[c][0] + n[1] * g[c][1];
-    double unn = n[0] * n[0] * h[c][0] + 2 * n[0] * n[1] * h[c][1] + n[1] * n[1] * h[c][2];
-    v2[c] = k * (0.5 * unn + lap * un);
-  }
-}
 
 typedef struct { double eps, h; int ndof; double ev, epred, erem, edn; } row;
 
@@ -229,7 +214,7 @@ static void solve_wall(double eps, ext_wall wall, double *rmin, double *rmax, in
 static void solve(const shape *s, const ext_params *P, double margin, row *r)
 {
   prob p;
-  prob_setup(s, 2, uz_fn, ur_fn, P, margin, &p);
+  prob_setup(s, 2, ext_uz, ext_ur, P, margin, &p);
   const mesh *m = p.m;
   const double *phi = p.phi, *vz = p.vz, *vr = p.vr;
   double x[2], n[2], lap, h = s->eps / 4, L = gamma_at(s, 0, x, n, &lap), e2 = s->eps * s->eps;
@@ -240,8 +225,8 @@ static void solve(const shape *s, const ext_params *P, double margin, row *r)
     gamma_at(s, L * i / np, x, n, &lap);
     locate_eval(p.L, FE_P2, vz, x, &a);
     locate_eval(p.L, FE_P2, vr, x, &b);
-    v2_fn(x, n, lap, v2);
-    double ez = a - uz_fn(x, NULL), er = b - ur_fn(x, NULL);
+    ext_v2(x, n, lap, v2);
+    double ez = a - ext_uz(x, NULL), er = b - ext_ur(x, NULL);
     r->ev = fmax(r->ev, hypot(ez, er));
     r->epred = fmax(r->epred, e2 * hypot(v2[0], v2[1]));
     r->erem = fmax(r->erem, hypot(ez - e2 * v2[0], er - e2 * v2[1]));

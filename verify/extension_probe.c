@@ -27,6 +27,7 @@
 #include "lin.h"
 #include "locate.h"
 #include "pf_util.h"
+#include "extension_exact.h"
 #include "vcommon.h"
 
 typedef struct { int cigar; double eps; } shape;
@@ -46,8 +47,6 @@ static double phi_fn(const double *x, void *ctx)
   const shape *s = ctx;
   return 0.5 * (1 + tanh(dist_n(s, x, n) / (sqrt(2.0) * s->eps)));
 }
-static double uz_fn(const double *x, void *ctx) { (void)ctx; return sin(x[0]) + 0.5 * x[1] * x[1]; }
-static double ur_fn(const double *x, void *ctx) { (void)ctx; return 0.5 * x[1] * cos(x[0]); }
 
 /* grad phi at a quadrature point: g from phi_h on entry, gpsi = grad psi_h (knob grad = 6) */
 static void grad_choice(const knobs *P, const shape *s, const double *x, const double *gpsi, double *g)
@@ -154,19 +153,6 @@ static double gamma_at(const shape *s, double t, double *x, double *n)
   return (side ? -1 : -2) / a;
 }
 
-/* v_2 = (pi^2/6) (u_nn/2 + Delta r u_n) of both components (verify/extension.c) */
-static void v2_fn(const double *x, const double *n, double lap, double *v2)
-{
-  double z = x[0], r = x[1], k = PF_PI * PF_PI / 6;
-  double gz[2] = {cos(z), r}, hz[3] = {-sin(z), 0, 1};
-  double gr[2] = {-0.5 * r * sin(z), 0.5 * cos(z)}, hr[3] = {-0.5 * r * cos(z), -0.5 * sin(z), 0};
-  const double *g[2] = {gz, gr}, *h[2] = {hz, hr};
-  for (int c = 0; c < 2; c++) {
-    double un = n[0] * g[c][0] + n[1] * g[c][1];
-    double unn = n[0] * n[0] * h[c][0] + 2 * n[0] * n[1] * h[c][1] + n[1] * n[1] * h[c][2];
-    v2[c] = k * (0.5 * unn + lap * un);
-  }
-}
 
 static int parse(int argc, char **argv, knobs *P, adapt_params *ap, double *hfac)
 {
@@ -208,8 +194,8 @@ int main(int argc, char **argv)
   double *phi = malloc(sizeof(double) * n2), *uz = malloc(sizeof(double) * n2), *ur = malloc(sizeof(double) * n2);
   double *vz = malloc(sizeof(double) * n2), *vr = malloc(sizeof(double) * n2);
   fe_interpolate(m, FE_P2, phi_fn, &s, phi);
-  fe_interpolate(m, FE_P2, uz_fn, NULL, uz);
-  fe_interpolate(m, FE_P2, ur_fn, NULL, ur);
+  fe_interpolate(m, FE_P2, ext_uz, NULL, uz);
+  fe_interpolate(m, FE_P2, ext_ur, NULL, ur);
   vc_die_on(solve_ext(m, &P, &s, phi, uz, ur, vz, vr), "solve");
   contour *c = NULL;
   locator *L = NULL;
@@ -220,15 +206,15 @@ int main(int argc, char **argv)
     double x[2] = {0.5 * (c->seg[4 * i] + c->seg[4 * i + 2]), 0.5 * (c->seg[4 * i + 1] + c->seg[4 * i + 3])}, a, b;
     locate_eval(L, FE_P2, vz, x, &a);
     locate_eval(L, FE_P2, vr, x, &b);
-    emid = fmax(emid, hypot(a - uz_fn(x, NULL), b - ur_fn(x, NULL)));
+    emid = fmax(emid, hypot(a - ext_uz(x, NULL), b - ext_ur(x, NULL)));
   }
   double eex = 0, xex[2] = {0, 0}, epred = 0, erem = 0, xrem[2] = {0, 0}, e2 = s.eps * s.eps;
   for (int i = 0, np = 20000; i <= np; i++) {
     double x[2], n[2], v2[2], a, b, lap = gamma_at(&s, (double)i / np, x, n);
     locate_eval(L, FE_P2, vz, x, &a);
     locate_eval(L, FE_P2, vr, x, &b);
-    v2_fn(x, n, lap, v2);
-    double ez = a - uz_fn(x, NULL), er = b - ur_fn(x, NULL), e = hypot(ez, er);
+    ext_v2(x, n, lap, v2);
+    double ez = a - ext_uz(x, NULL), er = b - ext_ur(x, NULL), e = hypot(ez, er);
     double rm = hypot(ez - e2 * v2[0], er - e2 * v2[1]);
     epred = fmax(epred, e2 * hypot(v2[0], v2[1]));
     if (e > eex) eex = e, xex[0] = x[0], xex[1] = x[1];
