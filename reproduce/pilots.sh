@@ -49,18 +49,20 @@ line() { # NAME MODE RUNG OVERRIDES...
 {
   echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T"
   echo "# name scene out_dir overrides"
-  # cheap rungs first, so that a short session already has every mode's direction
-  for rung in r04 r03 r02; do
+  # the cheapest rung first (every mode's direction early), then the converged rung and its passive
+  # droplets (the reference the cheaper rungs are judged against), the intermediate rung last
+  for rung in r04 r02 r03; do
     for mode in $modes; do
       # shellcheck disable=SC2086
       line "${mode}_fwd_$rung" "$mode" "$rung" ${FWD[$mode]}
       # shellcheck disable=SC2086
       [ -n "${MIR[$mode]}" ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
     done
-  done
-  for mode in $modes; do
-    [ "$mode" = twocell ] && continue
-    line "${mode}_passive_r02" "$mode" r02 model.surface=passive
+    [ "$rung" = r02 ] || continue
+    for mode in $modes; do
+      [ "$mode" = twocell ] && continue
+      line "${mode}_passive_r02" "$mode" r02 model.surface=passive
+    done
   done
 } > "$out/manifest.txt.tmp"
 mv "$out/manifest.txt.tmp" "$out/manifest.txt"
