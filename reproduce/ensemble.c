@@ -13,7 +13,9 @@
  * Resume rules (every mode): a run whose directory says finished (run_status.txt and the last
  * table row at t_end) is skipped; an interrupted or killed one continues from its checkpoint;
  * one a guard stopped or that failed is not rerun; an output directory whose scene.ini is
- * another scene (ens_scene_hash) is refused before anything starts.  Each engine runs single-
+ * another scene (ens_scene_hash) is refused before anything starts.  numerics.t_end is not part
+ * of a run's identity: raised in the manifest, a finished run continues from its checkpoint to
+ * the new end.  Each engine runs single-
  * threaded (OPENBLAS_NUM_THREADS=1, OMP_NUM_THREADS=1), its output in OUT/ensemble.log.
  * SIGINT or SIGTERM: no new run starts, every running engine gets SIGINT (it checkpoints and
  * stops), and the runner exits 130 when they have; rerunning continues them.

@@ -145,11 +145,16 @@ uint64_t ens_scene_hash(const scene *sc)
     free(buf);
     return 0;
   }
-  /* section and key lines only: comments (';') and blank lines are documentation */
+  /* section and key lines only: comments (';') and blank lines are documentation; numerics.t_end
+   * is left out, so that raising it continues a finished run from its checkpoint (lowering it
+   * finds the run finished) */
+  int numerics = 0;
   for (char *p = buf; p && *p;) {
     char *e = strchr(p, '\n');
     size_t l = e ? (size_t)(e - p) : strlen(p);
-    if (l > 0 && p[0] != ';')
+    if (l > 0 && p[0] == '[') numerics = strncmp(p, "[numerics]", 10) == 0;
+    int t_end = numerics && strncmp(p, "t_end ", 6) == 0;
+    if (l > 0 && p[0] != ';' && !t_end)
       for (size_t i = 0; i <= l; i++) { /* the line and its '\n' */
         h ^= (unsigned char)(i < l ? p[i] : '\n');
         h *= 1099511628211ull;

@@ -13,7 +13,7 @@ dt(r) = r eq 'r02' ? 1 : r eq 'r03' ? 2 : 3
 do for [mode in "friction viscosity inflow pressure slant twocell"] {
   set title mode
   files = system("ls -d ".dir."/runs/".mode."_* 2>/dev/null")
-  if (strlen(files) == 0) { set label 1 "no runs yet" at graph 0.4, 0.5; plot [0:3] NaN; unset label 1; continue }
+  if (strlen(files) == 0) { set label 1 "no runs yet" at graph 0.4, 0.5; plot [0:12] NaN; unset label 1; continue }
   plot for [f in files] f.'/timeseries.dat' using 2:5 with lines \
     lc rgb col(system("basename ".f." | cut -d_ -f2")) dt dt(system("basename ".f." | cut -d_ -f3")) lw 1.5
 }

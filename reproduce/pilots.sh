@@ -2,8 +2,8 @@
 # pilots.sh ENSEMBLE OUT [GNUPLOT]: the guidance pilots of issue 21 (make pilots).
 #
 # Every guidance mode of Figs. 3 to 6 and its mirror, from a uniform concentration (no noise: the
-# cue alone breaks the symmetry), to t = 3, at three rungs, plus a passive droplet (sigma = 1) per
-# cue at the converged rung:
+# cue alone breaks the symmetry), to t = 3 (friction and viscosity: t = 12, see below), at three
+# rungs, plus a passive droplet (sigma = 1) per cue at the converged rung:
 #   rungs   r02: eps 0.02, h_int 0.01 (the converged rung of Fig. 2, docs/decisions.md 13)
 #           r03: eps 0.03, h_int 0.015;  r04: eps 0.04, h_int 0.02   (all at dt 0.01: the
 #           stability map, reports/bench/stability.dat, finds dt 0.02 wrong at eps 0.04)
@@ -13,6 +13,10 @@
 #           pressure   fig4-pressure.ini   p 5 | 0, mirror 0 | 5                      3
 #           slant      fig5.ini            1 degree wider on the right, mirror -1     0.75
 #           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
+# Friction and viscosity run to t = 12: from the uniform start their asymmetry is still of order
+# 1e-4 to 1e-3 in u_cell at t = 3 and changes sign between t = 2 and 3 (r04, notes/
+# 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  A run finished at
+# an earlier T continues from its checkpoint (the runner leaves t_end out of a run's identity).
 # Writes OUT/manifest.txt, runs it with the ensemble runner (resumable: finished runs are
 # skipped, interrupted ones continue from their checkpoints; -j $PILOT_JOBS, default every core),
 # then OUT/pilots.dat (one row per run) and, with gnuplot, OUT/pilots.png (u_cell against t).
@@ -25,6 +29,8 @@ ens=$1 out=$2 gp=${3:-}
 modes=${PILOT_MODES:-friction viscosity inflow pressure slant twocell}
 jobs=${PILOT_JOBS:-$(nproc --all)}
 T=3
+declare -A TEND
+TEND[friction]=12 TEND[viscosity]=12 TEND[inflow]=$T TEND[pressure]=$T TEND[slant]=$T TEND[twocell]=$T
 cd "$root"
 mkdir -p "$out/runs"
 out_rel=${out#"$root"/}
@@ -39,15 +45,15 @@ SCENE[twocell]=fig6;            FWD[twocell]="";   MIR[twocell]=""
 SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[slant]=0.75 SNAP[twocell]=0.9
 declare -A EPS HINT
 EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02
-common="init.concentration=uniform numerics.t_end=$T numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
+common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
 
 line() { # NAME MODE RUNG OVERRIDES...
   local name=$1 mode=$2 rung=$3
   shift 3
-  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
+  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${TEND[$mode]} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
 }
 {
-  echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T"
+  echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T (friction, viscosity: ${TEND[friction]})"
   echo "# name scene out_dir overrides"
   # the cheapest rung first (every mode's direction early), then the converged rung and its passive
   # droplets (the reference the cheaper rungs are judged against), the intermediate rung last
@@ -71,12 +77,13 @@ mv "$out/manifest.txt.tmp" "$out/manifest.txt"
 # pilots.dat: one row per run that has a table
 tmp=$out/pilots.dat.tmp
 {
-  echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T"
+  echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T (friction, viscosity: ${TEND[friction]})"
   echo "# t_snap: the paper's snapshot time of the mode; at t_snap: u_left, u_right (cell-end velocities: the end that"
   echo "#   contracts faster moves faster towards the centre), dc = c_right - c_left; u_cell at t = 1, 2, 3;"
-  echo "#   direction: sign of u_cell at the last row (t_last); V_drift: largest |V/V0 - 1|;"
+  echo "#   u_last, dc_last: u_cell and c_right - c_left at the last row (t_last), direction: the sign of u_last;"
+  echo "#   V_drift: largest |V/V0 - 1|;"
   echo "#   s_step: mean seconds per step (timing.dat), ndof: mean unknowns; nan: no row there"
-  echo "# name mode kind rung eps h_int t_snap u_left u_right dc u_t1 u_t2 u_t3 direction t_last V_drift s_step ndof"
+  echo "# name mode kind rung eps h_int t_snap u_left u_right dc u_t1 u_t2 u_t3 u_last dc_last direction t_last V_drift s_step ndof"
   while read -r name scene dir rest; do
     case $name in "#"* | engine) continue ;; esac
     [ -f "$dir/timeseries.dat" ] || continue
@@ -89,7 +96,7 @@ tmp=$out/pilots.dat.tmp
         if (at($2, ts)) { ul = $8; ur = $9; dc = $11 - $10 }
         if (at($2, 1)) u1 = $5; if (at($2, 2)) u2 = $5; if (at($2, 3)) u3 = $5
         v = $3 - 1; if (v < 0) v = -v; if (v > V) V = v
-        tl = $2; ul_last = $5
+        tl = $2; ul_last = $5; dc_last = $11 - $10
       }
       END {
         while ((getline l < timing) > 0) {
@@ -97,8 +104,8 @@ tmp=$out/pilots.dat.tmp
           split(l, f, " "); steps += f[3]; nd += f[4] * f[3]; tot += f[13]
         }
         dir = ul_last > 0 ? "right" : ul_last < 0 ? "left" : "none"
-        printf "%s %s %s %s %g %g %g %s %s %s %s %s %s %s %g %.3e %.3f %.0f\n", name, mode, kind, rung, eps, hint, ts,
-          ul, ur, dc, u1, u2, u3, dir, tl, V, steps ? tot / steps : 0, steps ? nd / steps : 0
+        printf "%s %s %s %s %g %g %g %s %s %s %s %s %s %.6e %.6e %s %g %.3e %.3f %.0f\n", name, mode, kind, rung, eps, hint, ts,
+          ul, ur, dc, u1, u2, u3, ul_last, dc_last, dir, tl, V, steps ? tot / steps : 0, steps ? nd / steps : 0
       }' "$dir/timeseries.dat"
   done < "$out/manifest.txt"
 } > "$tmp"

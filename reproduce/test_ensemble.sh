@@ -7,7 +7,8 @@
 #     rerun continues the interrupted runs (no run starts over), starts the rest, and its tables
 #     equal the uninterrupted ones; a third pass has nothing to do and changes no file;
 #   identity: a changed override on an existing output directory is refused (exit 2), the
-#     directory untouched;
+#     directory untouched; a raised t_end continues finished runs from their checkpoints to a
+#     table equal to the runs made straight to the new end;
 #   a run a guard stops is reported failed (exit 1) and not rerun;
 #   --task, --done, --summary and its binomial direction statistics.
 # usage: test_ensemble.sh ENSEMBLE SOURCE_DIR WORK_DIR (helpers: test_lib.sh)
@@ -108,6 +109,23 @@ grep -q 'B_changed.txt:2: run r2 refused: B/r2/scene.ini has scene [0-9a-f]*, .*
   || fail "refusal message: $(cat C.err)"
 grep -q 'starts\|resumes' C.log && fail "a run started despite the refusal"
 [ "$before" = "$(md5sum B/r*/timeseries.dat B/r*/checkpoint.h5)" ] || fail "the refused run changed a file"
+
+# extension: E to t = 0.4, then the same manifest with t_end 0.8 continues every run (no run starts
+# over) to the tables of A (straight to 0.8)
+tiny_runs E2.txt E "$scene" 0.8
+sed 's/numerics.t_end=0.8/numerics.t_end=0.4/' E2.txt > E1.txt
+"$ens" -j 2 E1.txt > E1.log || fail "runner E1: $(tail -3 E1.log)"
+grep -q '^ensemble: 3 done, 0 running, 0 failed, 0 left' E1.log || fail "runner E1: $(tail -2 E1.log)"
+"$ens" -j 2 E2.txt > E2.log || fail "extended runner E2: $(tail -3 E2.log)"
+[ "$(grep -c ': resumes (pid' E2.log)" = 3 ] || fail "raised t_end: expected 3 resumed runs: $(cat E2.log)"
+for s in 1 2 3; do
+  [ "$(grep -c '^ensemble: starts' "E/r$s/ensemble.log")" = 1 ] || fail "E/r$s ran from step 0 twice"
+  cmp <(grep -v '^#' "A/r$s/timeseries.dat" | awk 'NF{NF--; print}') \
+      <(grep -v '^#' "E/r$s/timeseries.dat" | awk 'NF{NF--; print}') || fail "E/r$s: extended table differs from A/r$s"
+done
+"$ens" E1.txt > E3.log || fail "lowered t_end"
+grep -q '3 done, 0 failed earlier, 0 to run' E3.log || fail "lowered t_end: $(cat E3.log)"
+echo "test_ensemble: raised t_end continues the finished runs to the straight runs' tables"
 
 # a run that a guard stops (Courant threshold 1e-6) fails and is not rerun
 tiny_runs G.txt G "$scene" 0.8

@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 static char pf_msg[4096];
 static long pf_fail_countdown;
@@ -89,13 +91,28 @@ FILE *pf_atomic_open(const char *path, char *tmp, size_t n)
 int pf_atomic_commit(FILE *f, const char *tmp, const char *path)
 {
   int st = PF_OK;
-  int bad = fflush(f) != 0;
+  int bad = pf_sync_stream(f) != 0; /* on disk before the rename makes it the file */
   bad |= ferror(f) != 0;
   bad |= fclose(f) != 0;
   PF_CHECK(!bad && rename(tmp, path) == 0, PF_ERR_IO, "cannot write %s: %s", path, strerror(errno));
 done:
   if (st != PF_OK) remove(tmp); /* path keeps its previous contents */
   return st;
+}
+
+int pf_sync_stream(FILE *f)
+{
+  if (fflush(f) != 0) return -1;
+  return fsync(fileno(f));
+}
+
+int pf_sync_path(const char *path)
+{
+  int fd = open(path, O_RDONLY);
+  if (fd < 0) return -1;
+  int r = fsync(fd);
+  close(fd);
+  return r;
 }
 
 double pf_time(void)

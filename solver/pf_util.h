@@ -67,6 +67,10 @@ double pf_time(void);
 #include <stdio.h>
 FILE *pf_atomic_open(const char *path, char *tmp, size_t n);
 int pf_atomic_commit(FILE *f, const char *tmp, const char *path);
+/* Durability: pf_sync_stream flushes f and asks the kernel to write it to disk (fsync);
+ * pf_sync_path does the same for a closed file (or a directory).  0 on success. */
+int pf_sync_stream(FILE *f);
+int pf_sync_path(const char *path);
 /* Peak resident set size of this process in MiB (Linux), or -1. */
 double pf_peak_rss_mb(void);
 /* In Debug builds: trap FE_DIVBYZERO, FE_INVALID and FE_OVERFLOW.  No-op otherwise. */

@@ -188,6 +188,8 @@ int run_checkpoint_write(const sim *S, const char *dir)
   state[ST_SUM_HI] = (double)(sum >> 32);
   state[ST_SUM_LO] = (double)(sum & 0xffffffffu);
   PF_TRY(io_h5_write_array(h5, "state", 1, ST_N, state));
+  /* on disk before it replaces the last one: a crash of the machine leaves one whole checkpoint */
+  PF_CHECK(pf_sync_path(h5) == 0, PF_ERR_IO, "cannot write %s to disk: %s", h5, strerror(errno));
   PF_CHECK(rename(h5, fin) == 0, PF_ERR_IO, "cannot rename %s to %s: %s", h5, fin, strerror(errno));
   remove(xd);
 done:
@@ -253,6 +255,18 @@ static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, 
           o->m_rel, o->u_cell, o->z_left, o->z_right, o->u_left, o->u_right, o->c_left, o->c_right, o->ndof, cells,
           cells - (int)g->value[GUARD_AXIS], g->value[GUARD_COURANT], secs);
   fflush(f);
+}
+
+/* The tables on disk up to the step about to be checkpointed: a restart from that checkpoint
+ * keeps their rows to its step and writes the later ones anew, so after a crash of the machine
+ * (not only of the process) no row between the table's end and the checkpoint is missing. */
+static int tables_sync(FILE *ts, FILE *cf, const char *out)
+{
+  int st = PF_OK;
+  PF_CHECK(pf_sync_stream(ts) == 0 && pf_sync_stream(cf) == 0, PF_ERR_IO, "cannot write the tables of %s to disk: %s", out,
+           strerror(errno));
+done:
+  return st;
 }
 
 /* A table row's step: its first number, or the N of an event line "# event step=N ..."; -1 for
@@ -544,6 +558,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     PF_TRY(write_tables(S, &o, &gv, out, ts, cf, 0));
     PF_TRY(fields_append(S->F, S->t, fw));
     if (!halt) { /* so that a run a guard stops early still leaves a checkpoint */
+      PF_TRY(tables_sync(ts, cf, out));
       PF_TRY(run_checkpoint_write(S, out));
       ckpt_step = 0;
     }
@@ -573,6 +588,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, cf, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
     if (S->step % n_ckpt == 0) {
+      PF_TRY(tables_sync(ts, cf, out));
       PF_TRY(run_checkpoint_write(S, out));
       ckpt_step = S->step;
     }
@@ -586,6 +602,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     }
   }
   if (*stopped != RUN_GUARD_STOP) {
+    PF_TRY(tables_sync(ts, cf, out));
     PF_TRY(run_checkpoint_write(S, out));
     snprintf(line, sizeof line, "%s step=%ld t=%.10g%s%ld", *stopped ? "interrupted" : "finished", S->step, S->t,
              *stopped ? " checkpoint_step=" : " checkpoint_step=", S->step);

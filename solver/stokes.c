@@ -122,7 +122,9 @@ static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
   }
 }
 
-/* Element matrix of the bulk Stokes operator, friction and surface viscosity. */
+/* Element matrix of the bulk Stokes operator, friction and surface viscosity.  The velocity
+ * block (12 x 12) is symmetric: its upper triangle is summed over the quadrature points and
+ * copied to the lower one at the end. */
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K)
 {
   memset(K, 0, sizeof(double) * NL * NL);
@@ -130,21 +132,20 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], rho = E->x[q][1];
     double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;
-    double eta = viscosity(P, m, E->x[q], ph);
+    double c = w * viscosity(P, m, E->x[q], ph), h[6];
+    for (int i = 0; i < 6; i++) h[i] = E->p2[q][i] / rho;
     for (int i = 0; i < 6; i++) {
       const double *gi = E->dp2[q][i];
-      double vi = E->p2[q][i];
-      for (int j = 0; j < 6; j++) {
+      double *Kz = K + i * NL, *Kr = K + (6 + i) * NL + 6;
+      for (int j = i; j < 6; j++) {
         const double *gj = E->dp2[q][j];
-        double vj = E->p2[q][j];
-        K[i * NL + j] += w * (eta * (2 * gi[0] * gj[0] + gi[1] * gj[1]));
-        K[i * NL + 6 + j] += w * eta * gi[1] * gj[0];
-        K[(6 + i) * NL + j] += w * eta * gi[0] * gj[1];
-        K[(6 + i) * NL + 6 + j] += w * eta * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * vi * vj / (rho * rho));
+        Kz[j] += c * (2 * gi[0] * gj[0] + gi[1] * gj[1]);
+        Kr[j] += c * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * h[i] * h[j]);
       }
+      for (int j = 0; j < 6; j++) Kz[6 + j] += c * gi[1] * E->dp2[q][j][0];
       for (int l = 0; l < 3; l++) {
         double pl = E->p1[q][l];
-        double bz = -w * pl * gi[0], br = -w * pl * (gi[1] + vi / rho);
+        double bz = -w * pl * gi[0], br = -w * pl * (gi[1] + h[i]);
         K[i * NL + 12 + l] += bz;
         K[(6 + i) * NL + 12 + l] += br;
         K[(12 + l) * NL + i] += bz;
@@ -160,21 +161,23 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
     double Pm[2][2] = {{1 - n[0] * n[0], -n[0] * n[1]}, {-n[0] * n[1], 1 - n[1] * n[1]}};
     double M[12][2][2], tr[12], hoop[12];
     for (int a = 0; a < 12; a++) {
-      symgrad s;
-      basis_symgrad(E, q, a / 6, a % 6, &s);
+      symgrad sg;
+      basis_symgrad(E, q, a / 6, a % 6, &sg);
       for (int r = 0; r < 2; r++)
-        for (int c = 0; c < 2; c++) M[a][r][c] = Pm[r][0] * s.D[0][c] + Pm[r][1] * s.D[1][c];
-      tr[a] = M[a][0][0] + M[a][1][1] + s.hoop; /* P : D, with P_phiphi = 1 */
-      hoop[a] = s.hoop;
+        for (int cc = 0; cc < 2; cc++) M[a][r][cc] = Pm[r][0] * sg.D[0][cc] + Pm[r][1] * sg.D[1][cc];
+      tr[a] = M[a][0][0] + M[a][1][1] + sg.hoop; /* P : D, with P_phiphi = 1 */
+      hoop[a] = sg.hoop;
     }
-    double ws = w * ng;
+    double ws = w * ng, wt = ws * (1 - P->nu), wp = 2 * ws * P->nu;
     for (int a = 0; a < 12; a++)
-      for (int b = 0; b < 12; b++) {
+      for (int b = a; b < 12; b++) {
         double pdpd = M[b][0][0] * M[a][0][0] + M[b][0][1] * M[a][1][0] + M[b][1][0] * M[a][0][1] +
                       M[b][1][1] * M[a][1][1] + hoop[b] * hoop[a];
-        K[a * NL + b] += ws * ((1 - P->nu) * tr[a] * tr[b] + 2 * P->nu * pdpd);
+        K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
       }
   }
+  for (int a = 0; a < 12; a++)
+    for (int b = a + 1; b < 12; b++) K[b * NL + a] = K[a * NL + b];
 }
 
 static void element_rhs(const stokes_params *P, const fe_elem *E, double *F)
