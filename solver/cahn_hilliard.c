@@ -106,21 +106,31 @@ void ch_element(const ch_params *P, const fe_elem *E, const double *po, const do
     if (P->source) P->source(E->x[q], f, P->source_ctx);
     double d2 = ch_d2W(pl), rhs_phi = hist / P->dt + corr * hypot(g[0], g[1]) + f[0];
     double rhs_mu = (ch_dW(pl) - d2 * pl) / P->eps + f[1];
+    /* per point: the mass/dt, mobility, gradient-energy and W'' coefficients and v . grad N_j */
+    double cm = wm * a0 / P->dt, cM = wm * P->M, ce = w * P->eps, cd = w * d2 / P->eps, adv[6];
+    for (int j = 0; j < 6; j++) adv[j] = wm * (v[0] * E->dp2[q][j][0] + v[1] * E->dp2[q][j][1]);
     for (int i = 0; i < 6; i++) {
       const double *gi = E->dp2[q][i];
       double vi = E->p2[q][i];
-      for (int j = 0; j < 6; j++) {
+      for (int j = 0; j < 6; j++) K[i * NL + j] += (cm * E->p2[q][j] + adv[j]) * vi;
+      /* the other three blocks are symmetric: upper triangles here, mirrored below */
+      for (int j = i; j < 6; j++) {
         const double *gj = E->dp2[q][j];
-        double vj = E->p2[q][j], gg = gi[0] * gj[0] + gi[1] * gj[1];
-        K[i * NL + j] += wm * (a0 * vj / P->dt + v[0] * gj[0] + v[1] * gj[1]) * vi;
-        K[i * NL + 6 + j] += wm * P->M * gg;
-        K[(6 + i) * NL + 6 + j] += w * vj * vi;
-        K[(6 + i) * NL + j] -= w * (P->eps * gg + d2 * vj * vi / P->eps);
+        double vv = vi * E->p2[q][j], gg = gi[0] * gj[0] + gi[1] * gj[1];
+        K[i * NL + 6 + j] += cM * gg;
+        K[(6 + i) * NL + 6 + j] += w * vv;
+        K[(6 + i) * NL + j] -= ce * gg + cd * vv;
       }
       F[i] += wm * rhs_phi * vi;
       F[6 + i] += w * rhs_mu * vi;
     }
   }
+  for (int i = 0; i < 6; i++)
+    for (int j = i + 1; j < 6; j++) {
+      K[j * NL + 6 + i] = K[i * NL + 6 + j];
+      K[(6 + j) * NL + 6 + i] = K[(6 + i) * NL + 6 + j];
+      K[(6 + j) * NL + i] = K[(6 + i) * NL + j];
+    }
 }
 
 int ch_step(ch *c, const ch_params *P, const double *phi_old, const double *phi_old2, const double *vz,

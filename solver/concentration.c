@@ -9,6 +9,7 @@
 struct conc {
   const mesh *m;
   asm_lu *L;
+  double *g; /* int |grad phi^n|* N_i rho / dt: the correction's right-hand side per unit source */
 };
 
 void conc_params_default(conc_params *P)
@@ -29,6 +30,7 @@ int conc_create(const mesh *m, lin_ordering ord, conc **out)
   PF_CALLOC(c, 1);
   c->m = m;
   PF_TRY(asm_lu_create(m, 1, order, ord, 1, &c->L)); /* structurally symmetric */
+  PF_ALLOC(c->g, c->L->sys->n);
   *out = c;
   c = NULL;
 done:
@@ -40,6 +42,7 @@ void conc_destroy(conc **c)
 {
   if (!c || !*c) return;
   asm_lu_destroy(&(*c)->L);
+  free((*c)->g);
   free(*c);
   *c = NULL;
 }
@@ -59,27 +62,18 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old2, const doubl
   const mesh *m = c->m;
   const fe_quad *q = fe_quad_degree(6);
   int n = c->L->sys->n, d[6];
-  double K[36], F[6], po[6], pn[6], cl[6], p2[6], c2[6], zl[6], rl[6];
+  double K[36], F[6], G[6], po[6], pn[6], cl[6], p2[6], c2[6], zl[6], rl[6];
   int bdf2 = phi_old2 && c_old2;
   double a0 = bdf2 ? 1.5 : 1.0; /* BDF2: (3 q^n - 4 q^{n-1} + q^{n-2}) / (2 dt), q = |grad phi|* c */
   fe_elem E;
   PF_CHECK(P->dt > 0, PF_ERR_ARG, "conc_step: dt = %g", P->dt);
-  /* area A^n = int |grad phi^n|* rho for the correction */
+  /* one loop: the matrix, the right-hand side without the correction, the correction's
+   * right-hand side per unit source (c->g) and the area A^n = int |grad phi^n|* rho that sets the
+   * source; the source is added after the loop */
   double A = 0;
-  for (int t = 0; t < m->nt; t++) {
-    fe_elem_eval(m, t, q, &E);
-    fe_dofs(m, FE_P2, t, d);
-    for (int i = 0; i < 6; i++) pn[i] = phi[d[i]];
-    for (int k = 0; k < E.nq; k++) A += E.w[k] * gradnorm_star(&E, pn, k, P->grad_cut);
-  }
-  double s = 0; /* source density per unit |grad phi|*, times dt */
-  if (P->alpha != 0 && A > 0) {
-    if (P->correction == CONC_CORR_RESTORING) s = P->alpha * (P->m0 - P->m_prev) / (2 * PF_PI * A);
-    else s = P->alpha * (P->m_prev - P->m0);
-  }
-  s *= a0; /* BDF2: the correction removes the same mass per step as in backward Euler (concentration.h) */
   asm_zero(c->L->sys);
   memset(c->L->b, 0, sizeof(double) * (size_t)n);
+  memset(c->g, 0, sizeof(double) * (size_t)n);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     fe_dofs(m, FE_P2, t, d);
@@ -91,26 +85,37 @@ int conc_step(conc *c, const conc_params *P, const double *phi_old2, const doubl
     }
     memset(K, 0, sizeof K);
     memset(F, 0, sizeof F);
+    memset(G, 0, sizeof G);
     for (int k = 0; k < E.nq; k++) {
       double w = E.w[k], gn = gradnorm_star(&E, pn, k, P->grad_cut), go = gradnorm_star(&E, po, k, P->grad_cut);
       double D = fmax(gn, P->d_floor), v[2] = {fe_eval(&E, FE_P2, zl, k), fe_eval(&E, FE_P2, rl, k)};
       double hist = go * fe_eval(&E, FE_P2, cl, k);
       if (bdf2) hist = 2 * hist - 0.5 * gradnorm_star(&E, p2, k, P->grad_cut) * fe_eval(&E, FE_P2, c2, k);
-      double rhs = (hist + s * gn) / P->dt;
+      A += w * gn;
+      double cm = w * a0 * gn / P->dt, ca = w * gn, cd = w * D; /* per point: mass/dt, advection, diffusion */
+      double ch = w * hist / P->dt, cg = w * gn / P->dt;
       for (int i = 0; i < 6; i++) {
         const double *gi = E.dp2[k][i];
-        double vgi = v[0] * gi[0] + v[1] * gi[1];
+        double ti = cm * E.p2[k][i] - ca * (v[0] * gi[0] + v[1] * gi[1]);
         for (int j = 0; j < 6; j++) {
           const double *gj = E.dp2[k][j];
-          double cj = E.p2[k][j];
-          K[i * 6 + j] += w * (a0 * gn * cj * E.p2[k][i] / P->dt - gn * cj * vgi + D * (gi[0] * gj[0] + gi[1] * gj[1]));
+          K[i * 6 + j] += ti * E.p2[k][j] + cd * (gi[0] * gj[0] + gi[1] * gj[1]);
         }
-        F[i] += w * rhs * E.p2[k][i];
+        F[i] += ch * E.p2[k][i];
+        G[i] += cg * E.p2[k][i];
       }
     }
     asm_add(c->L->sys, t, K);
-    for (int i = 0; i < 6; i++) c->L->b[d[i]] += F[i];
+    for (int i = 0; i < 6; i++) c->L->b[d[i]] += F[i], c->g[d[i]] += G[i];
   }
+  double s = 0; /* source density per unit |grad phi|*, times dt */
+  if (P->alpha != 0 && A > 0) {
+    if (P->correction == CONC_CORR_RESTORING) s = P->alpha * (P->m0 - P->m_prev) / (2 * PF_PI * A);
+    else s = P->alpha * (P->m_prev - P->m0);
+  }
+  s *= a0; /* BDF2: the correction removes the same mass per step as in backward Euler (concentration.h) */
+  if (s != 0)
+    for (int i = 0; i < n; i++) c->L->b[i] += s * c->g[i];
   asm_lu_set_reuse(c->L, &P->reuse);
   PF_TRY(asm_lu_solve(c->L, "conc_step"));
   memcpy(c_new, c->L->x, sizeof(double) * (size_t)n);

@@ -85,19 +85,22 @@ static void assemble(ext *e, const ext_params *P, const double *phi, int K_too, 
       double ng = hypot(g[0], g[1]), gs = ng > P->grad_cut ? ng : 0.0;
       double nz = gs > 0 ? g[0] / ng : 0, nr = gs > 0 ? g[1] / ng : 0, D = fmax(gs, P->d_floor);
       double uzq = uz ? fe_eval(&E, FE_P2, zl, k) : 0, urq = uz ? fe_eval(&E, FE_P2, rl, k) : 0;
+      double cm = w * (gs + P->delta_m), cn = w * D, cg = w * P->delta_d; /* per point */
       for (int i = 0; i < 6; i++) {
         const double *gi = E.dp2[k][i];
         double vi = E.p2[k][i], dni = nz * gi[0] + nr * gi[1];
-        for (int j = 0; K_too && j < 6; j++) {
+        /* symmetric: the upper triangle, mirrored below */
+        for (int j = i; K_too && j < 6; j++) {
           const double *gj = E.dp2[k][j];
           double dnj = nz * gj[0] + nr * gj[1];
-          K[i * 6 + j] += w * ((gs + P->delta_m) * vi * E.p2[k][j] + D * dni * dnj +
-                               P->delta_d * (gi[0] * gj[0] + gi[1] * gj[1]));
+          K[i * 6 + j] += cm * vi * E.p2[k][j] + cn * dni * dnj + cg * (gi[0] * gj[0] + gi[1] * gj[1]);
         }
         F[i] += w * gs * uzq * vi;
         F[6 + i] += w * gs * urq * vi;
       }
     }
+    for (int i = 0; K_too && i < 6; i++)
+      for (int j = i + 1; j < 6; j++) K[j * 6 + i] = K[i * 6 + j];
     if (K_too) asm_add(e->sys, t, K);
     if (uz)
       for (int i = 0; i < 6; i++) e->b[d[i]] += F[i], e->b[n + d[i]] += F[6 + i];
