@@ -50,24 +50,30 @@ common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 o
 line() { # NAME MODE RUNG OVERRIDES...
   local name=$1 mode=$2 rung=$3
   shift 3
-  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${TEND[$mode]} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
+  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${LINE_TEND:-${TEND[$mode]}} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
 }
 {
   echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T (friction, viscosity: ${TEND[friction]})"
   echo "# name scene out_dir overrides"
-  # the cheapest rung first (every mode's direction early), then the converged rung and its passive
-  # droplets (the reference the cheaper rungs are judged against), the intermediate rung last
-  for rung in r04 r02 r03; do
+  # cheapest answers first: the short modes (to t = 3) at r04, then at the converged rung r02 with
+  # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
+  # not polarise, so t = 3 for every cue), then the long modes (friction, viscosity) at r04 and
+  # r02, the intermediate rung r03 last
+  for stage in "r04 short" "r02 short" "r04 long" "r02 long" "r03 short" "r03 long"; do
+    read -r rung group <<< "$stage"
     for mode in $modes; do
+      long=0; [ "${TEND[$mode]}" != "$T" ] && long=1
+      { [ "$group" = long ] && [ $long = 0 ]; } && continue
+      { [ "$group" = short ] && [ $long = 1 ]; } && continue
       # shellcheck disable=SC2086
       line "${mode}_fwd_$rung" "$mode" "$rung" ${FWD[$mode]}
       # shellcheck disable=SC2086
       [ -n "${MIR[$mode]}" ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
     done
-    [ "$rung" = r02 ] || continue
+    [ "$stage" = "r02 short" ] || continue
     for mode in $modes; do
       [ "$mode" = twocell ] && continue
-      line "${mode}_passive_r02" "$mode" r02 model.surface=passive
+      LINE_TEND=$T line "${mode}_passive_r02" "$mode" r02 model.surface=passive
     done
   done
 } > "$out/manifest.txt.tmp"
