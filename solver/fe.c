@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_integration.h>
 #include <math.h>
+#include <string.h>
 
 #include "pf_util.h"
 
@@ -30,10 +31,15 @@ static void build_collapsed(int m, fe_quad *q)
     }
 }
 
+/* The collapsed rules and, for each, the reference P1 and P2 values and the P2 gradients at its
+ * points: the same for every triangle, so fe_elem_eval looks them up instead of evaluating the
+ * basis per triangle (bitwise the values fe_basis and fe_basis_grad give). */
+static fe_quad rules[9];
+static int built[9];
+static double ref_p1[9][FE_MAXQ][3], ref_p2[9][FE_MAXQ][6], ref_g2[9][FE_MAXQ][6][2];
+
 const fe_quad *fe_quad_collapsed(int m)
 {
-  static fe_quad rules[9];
-  static int built[9];
   if (m < 1) m = 1;
   if (m > 8) m = 8;
   /* built once, on first use; the step may assemble on two threads at once (solver/step.c) */
@@ -42,9 +48,22 @@ const fe_quad *fe_quad_collapsed(int m)
 #endif
   if (!built[m]) {
     build_collapsed(m, &rules[m]);
+    for (int i = 0; i < rules[m].n; i++) {
+      fe_basis(FE_P1, rules[m].xi[i], rules[m].eta[i], ref_p1[m][i]);
+      fe_basis(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_p2[m][i]);
+      fe_basis_grad(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_g2[m][i]);
+    }
     built[m] = 1;
   }
   return &rules[m];
+}
+
+/* The index of q among the collapsed rules (pointer equality), or -1 for a rule built elsewhere. */
+static int rule_index(const fe_quad *q)
+{
+  for (int m = 1; m <= 8; m++)
+    if (q == &rules[m] && built[m]) return m;
+  return -1;
 }
 
 const fe_quad *fe_quad_degree(int degree)
@@ -118,7 +137,38 @@ void fe_basis_grad(fe_order k, double xi, double eta, double (*g)[2])
 void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
 {
   static const double whole[3][2] = {{0, 0}, {1, 0}, {0, 1}};
-  fe_elem_eval_sub(m, t, q, whole, E);
+  int r = rule_index(q);
+  if (r < 0) {
+    fe_elem_eval_sub(m, t, q, whole, E);
+    return;
+  }
+  /* fe_elem_eval_sub on the whole triangle with the tabulated reference basis: the same
+   * operations in the same order (the identity sub-map is exact), so bitwise the same values */
+  const double *a = m->x + 2 * m->tv[3 * t], *b = m->x + 2 * m->tv[3 * t + 1], *c = m->x + 2 * m->tv[3 * t + 2];
+  double J[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
+  double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+  double Ki[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
+  double g1[3][2];
+  E->t = t;
+  E->nq = q->n;
+  E->area = 0.5 * fabs(det);
+  fe_basis_grad(FE_P1, 0, 0, g1);
+  double dp1[3][2];
+  for (int j = 0; j < 3; j++)
+    for (int d = 0; d < 2; d++) dp1[j][d] = Ki[0][d] * g1[j][0] + Ki[1][d] * g1[j][1];
+  for (int i = 0; i < q->n; i++) {
+    double xi = q->xi[i], eta = q->eta[i];
+    E->x[i][0] = a[0] + J[0][0] * xi + J[0][1] * eta;
+    E->x[i][1] = a[1] + J[1][0] * xi + J[1][1] * eta;
+    E->wp[i] = q->w[i] * fabs(det);
+    E->w[i] = E->wp[i] * E->x[i][1];
+    memcpy(E->p1[i], ref_p1[r][i], sizeof E->p1[i]);
+    memcpy(E->p2[i], ref_p2[r][i], sizeof E->p2[i]);
+    memcpy(E->dp1[i], dp1, sizeof E->dp1[i]);
+    const double (*g2)[2] = ref_g2[r][i];
+    for (int j = 0; j < 6; j++)
+      for (int d = 0; d < 2; d++) E->dp2[i][j][d] = Ki[0][d] * g2[j][0] + Ki[1][d] * g2[j][1];
+  }
 }
 
 void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3][2], fe_elem *E)

@@ -1,6 +1,7 @@
 #include "lin.h"
 
 #include <cholmod.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <umfpack.h>
@@ -46,6 +47,9 @@ struct lin_lu {
   pattern pat;
   int factored; /* the last numeric factorisation succeeded */
   lin_stats stats;
+  double anorm; /* ||A||_inf of the factored matrix (the backward error of lin_lu_solve) */
+  double *r;    /* residual work array of rn values */
+  int rn;
 };
 
 const char *lin_ordering_name(lin_ordering ord)
@@ -95,6 +99,7 @@ void lin_lu_destroy(lin_lu **lu)
   if ((*lu)->symbolic) umfpack_di_free_symbolic(&(*lu)->symbolic);
   if ((*lu)->numeric) umfpack_di_free_numeric(&(*lu)->numeric);
   pattern_free(&(*lu)->pat);
+  free((*lu)->r);
   free(*lu);
   *lu = NULL;
 }
@@ -118,6 +123,12 @@ int lin_lu_factor(lin_lu *lu, const sp_mat *A)
     PF_TRY(pattern_store(&lu->pat, A));
     lu->stats.n_symbolic++;
   }
+  if (!lu->r || lu->rn != A->n) { /* apart from the analysis: a failed allocation is retried next call */
+    free(lu->r);
+    lu->r = NULL;
+    PF_ALLOC(lu->r, A->n);
+    lu->rn = A->n;
+  }
   if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
   t0 = pf_time();
   s = umfpack_di_numeric(A->Ap, A->Ai, A->Ax, lu->symbolic, &lu->numeric, lu->control, lu->info);
@@ -125,19 +136,59 @@ int lin_lu_factor(lin_lu *lu, const sp_mat *A)
   lu->stats.n_numeric++;
   PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK numeric factorisation (n = %d): %s (status %d)", A->n,
            umf_message(s), s);
+  /* ||A||_inf: the largest row sum of |a_ij| (CSC: rows accumulated in the work array) */
+  memset(lu->r, 0, sizeof(double) * (size_t)A->n);
+  for (int j = 0; j < A->n; j++)
+    for (int k = A->Ap[j]; k < A->Ap[j + 1]; k++) lu->r[A->Ai[k]] += fabs(A->Ax[k]);
+  lu->anorm = 0;
+  for (int i = 0; i < A->n; i++) lu->anorm = fmax(lu->anorm, lu->r[i]);
   lu->factored = 1;
 done:
   return st;
+}
+
+/* Normwise backward error ||b - A x||_inf / (||A||_inf ||x||_inf + ||b||_inf), with r = b - A x. */
+static double backward_error(const lin_lu *lu, const sp_mat *A, const double *b, const double *x, double *r)
+{
+  double rn = 0, xn = 0, bn = 0;
+  sp_matvec(A, x, r);
+  for (int i = 0; i < A->n; i++) {
+    r[i] = b[i] - r[i];
+    rn = fmax(rn, fabs(r[i]));
+    xn = fmax(xn, fabs(x[i]));
+    bn = fmax(bn, fabs(b[i]));
+  }
+  double den = lu->anorm * xn + bn;
+  return den > 0 ? rn / den : 0;
 }
 
 int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x)
 {
   int st = PF_OK, s;
   PF_CHECK(lu->numeric && lu->factored, PF_ERR_ARG, "lin_lu_solve: no valid factorisation (the last one failed)");
-  double t0 = pf_time();
-  s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, lu->numeric, lu->control, lu->info);
-  lu->stats.t_solve = pf_time() - t0;
+  PF_CHECK(A->n == lu->pat.n, PF_ERR_ARG, "lin_lu_solve: A has %d rows, the factorisation %d", A->n, lu->pat.n);
+  double t0 = pf_time(), control[UMFPACK_CONTROL];
+  /* the factors alone, then refinement only while the backward error is above
+   * LIN_BACKWARD_ERROR (UMFPACK's own refinement takes a step and a second residual on every
+   * solve; the unrefined solves of the step's systems are already below it) */
+  memcpy(control, lu->control, sizeof control);
+  control[UMFPACK_IRSTEP] = 0;
+  s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, x, b, lu->numeric, control, lu->info);
   PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK solve: %s (status %d)", umf_message(s), s);
+  lu->stats.refinements = 0;
+  lu->stats.backward_error = backward_error(lu, A, b, x, lu->r);
+  while (lu->stats.backward_error > LIN_BACKWARD_ERROR && lu->stats.refinements < LIN_MAX_REFINE) {
+    double *d = NULL;
+    PF_ALLOC(d, A->n);
+    s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, d, lu->r, lu->numeric, control, lu->info);
+    if (s == UMFPACK_OK)
+      for (int i = 0; i < A->n; i++) x[i] += d[i];
+    free(d);
+    PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK solve (refinement): %s (status %d)", umf_message(s), s);
+    lu->stats.refinements++;
+    lu->stats.backward_error = backward_error(lu, A, b, x, lu->r);
+  }
+  lu->stats.t_solve = pf_time() - t0;
 done:
   return st;
 }

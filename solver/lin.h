@@ -16,7 +16,15 @@ typedef enum { LIN_ORDER_DEFAULT = 0, LIN_ORDER_AMD, LIN_ORDER_METIS, LIN_ORDER_
 typedef struct {
   double t_symbolic, t_numeric, t_solve; /* seconds, last call */
   int n_symbolic, n_numeric;             /* counts since creation */
+  /* lin_lu_solve, last call: refinement steps taken and the final normwise backward error */
+  int refinements;
+  double backward_error;
 } lin_stats;
+
+/* lin_lu_solve refines while ||b - A x||_inf / (||A||_inf ||x||_inf + ||b||_inf) is above
+ * LIN_BACKWARD_ERROR, at most LIN_MAX_REFINE times. */
+#define LIN_BACKWARD_ERROR 1e-14
+#define LIN_MAX_REFINE 3
 
 typedef struct lin_lu lin_lu;
 typedef struct lin_chol lin_chol;
@@ -31,7 +39,9 @@ void lin_lu_prefer_symmetric(lin_lu *lu);
 void lin_lu_destroy(lin_lu **lu);
 /* Factor A (symbolic analysis only when the pattern changed). */
 int lin_lu_factor(lin_lu *lu, const sp_mat *A);
-/* x = A \ b with the last factorisation (x and b may not alias). */
+/* x = A \ b with the last factorisation (x and b may not alias): the factors' solution, refined
+ * against A while its backward error is above LIN_BACKWARD_ERROR (stats.refinements,
+ * stats.backward_error); A is the factored matrix, or one of its pattern close to it. */
 int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x);
 /* x = (L U)^{-1} b with the last factorisation and no iterative refinement: the preconditioner
  * of a Krylov solve (krylov.h) whose matrix A has the factored pattern but newer values. */

@@ -231,6 +231,41 @@ START_TEST(test_lu_orderings)
 }
 END_TEST
 
+/* lin_lu_solve's backward error and refinement: solved with the factors of A itself the
+ * convection-diffusion system needs no refinement and reports a backward error below
+ * LIN_BACKWARD_ERROR; solved for A' = A with every entry scaled by 1 + 1e-6 k (same pattern) on
+ * the factors of A, the first answer is off by about 1e-6, the refinement steps (at least one,
+ * at most LIN_MAX_REFINE) bring the backward error below LIN_BACKWARD_ERROR and x to A' \ b. */
+START_TEST(test_lu_refinement)
+{
+  const int g = 6, n = g * g;
+  double *D = convdiff(g), *b = malloc(sizeof(double) * n), *x = malloc(sizeof(double) * n),
+         *x0 = malloc(sizeof(double) * n);
+  sp_mat *A = unit_csc_from_dense(n, D);
+  ck_assert(A && b && x && x0);
+  unsigned long long seed = 5;
+  for (int i = 0; i < n; i++) b[i] = unit_rand(&seed);
+  lin_lu *lu = NULL;
+  ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
+  ck_assert_int_eq(lu_solve(lu, A, b, x), PF_OK);
+  const lin_stats *ls = lin_lu_stats(lu);
+  ck_assert_int_eq(ls->refinements, 0);
+  ck_assert_msg(ls->backward_error <= LIN_BACKWARD_ERROR, "backward error %.2e", ls->backward_error);
+  for (int k = 0; k < A->nnz; k++) A->Ax[k] *= 1 + 1e-6 * (k % 7);
+  for (int j = 0; j < n; j++)
+    for (int k = A->Ap[j]; k < A->Ap[j + 1]; k++) D[A->Ai[k] * n + j] = A->Ax[k];
+  dense_reference(n, D, b, x0);
+  ck_assert_int_eq(lin_lu_solve(lu, A, b, x), PF_OK);
+  ck_assert_msg(ls->refinements >= 1 && ls->refinements <= LIN_MAX_REFINE, "%d refinements", ls->refinements);
+  ck_assert_msg(ls->backward_error <= LIN_BACKWARD_ERROR, "backward error %.2e after %d refinements",
+                ls->backward_error, ls->refinements);
+  ck_assert_msg(unit_maxdiff(n, x, x0) < 1e-12, "refined solution off by %g", unit_maxdiff(n, x, x0));
+  lin_lu_destroy(&lu);
+  sp_destroy(&A);
+  free(D), free(b), free(x), free(x0);
+}
+END_TEST
+
 /* Tridiagonal (-1, d, -1), full symmetric storage. */
 static double *tridiag(int n, double d)
 {
@@ -331,6 +366,7 @@ Suite *suite_lin(void)
   tcase_add_test(tl, test_lu_recover_invalid);
   tcase_add_test(tl, test_lu_errors);
   tcase_add_test(tl, test_lu_orderings);
+  tcase_add_test(tl, test_lu_refinement);
   tcase_add_test(tc, test_chol_spd);
   tcase_add_test(tc, test_chol_upper_only);
   tcase_add_test(tc, test_chol_indefinite);
