@@ -202,16 +202,33 @@ static double *convdiff(int g)
   return D;
 }
 
+/* The convection-diffusion system of a g x g grid: dense D, its CSC copy A, a random b (seed),
+ * work arrays x and x0. */
+typedef struct { int n; double *D, *b, *x, *x0; sp_mat *A; } cd_system;
+
+static cd_system cd_create(int g, unsigned long long seed)
+{
+  cd_system c = {g * g, convdiff(g), NULL, NULL, NULL, NULL};
+  c.b = malloc(sizeof(double) * c.n), c.x = malloc(sizeof(double) * c.n), c.x0 = malloc(sizeof(double) * c.n);
+  c.A = unit_csc_from_dense(c.n, c.D);
+  ck_assert(c.A && c.b && c.x && c.x0);
+  for (int i = 0; i < c.n; i++) c.b[i] = unit_rand(&seed);
+  return c;
+}
+
+static void cd_free(cd_system *c)
+{
+  sp_destroy(&c->A);
+  free(c->D), free(c->b), free(c->x), free(c->x0);
+}
+
 /* Every ordering gives the same solution. */
 START_TEST(test_lu_orderings)
 {
-  const int g = 6, n = g * g;
-  double *D = convdiff(g), *b = malloc(sizeof(double) * n), *x = malloc(sizeof(double) * n),
-         *x0 = malloc(sizeof(double) * n);
-  sp_mat *A = unit_csc_from_dense(n, D);
-  ck_assert(A && b && x && x0);
-  unsigned long long seed = 3;
-  for (int i = 0; i < n; i++) b[i] = unit_rand(&seed);
+  cd_system c = cd_create(6, 3);
+  int n = c.n;
+  double *D = c.D, *b = c.b, *x = c.x, *x0 = c.x0;
+  sp_mat *A = c.A;
   dense_reference(n, D, b, x0);
   const lin_ordering ord[] = {LIN_ORDER_DEFAULT, LIN_ORDER_AMD, LIN_ORDER_METIS, LIN_ORDER_CHOLMOD, LIN_ORDER_BEST};
   for (size_t k = 0; k < sizeof ord / sizeof ord[0]; k++) {
@@ -226,8 +243,7 @@ START_TEST(test_lu_orderings)
     for (size_t l = 0; l < k; l++) ck_assert_str_ne(lin_ordering_name(ord[k]), lin_ordering_name(ord[l]));
   }
   ck_assert_str_eq(lin_ordering_name((lin_ordering)99), "?");
-  sp_destroy(&A);
-  free(D), free(b), free(x), free(x0);
+  cd_free(&c);
 }
 END_TEST
 
@@ -238,13 +254,10 @@ END_TEST
  * at most LIN_MAX_REFINE) bring the backward error below LIN_BACKWARD_ERROR and x to A' \ b. */
 START_TEST(test_lu_refinement)
 {
-  const int g = 6, n = g * g;
-  double *D = convdiff(g), *b = malloc(sizeof(double) * n), *x = malloc(sizeof(double) * n),
-         *x0 = malloc(sizeof(double) * n);
-  sp_mat *A = unit_csc_from_dense(n, D);
-  ck_assert(A && b && x && x0);
-  unsigned long long seed = 5;
-  for (int i = 0; i < n; i++) b[i] = unit_rand(&seed);
+  cd_system c = cd_create(6, 5);
+  int n = c.n;
+  double *D = c.D, *b = c.b, *x = c.x, *x0 = c.x0;
+  sp_mat *A = c.A;
   lin_lu *lu = NULL;
   ck_assert_int_eq(lin_lu_create(LIN_ORDER_DEFAULT, &lu), PF_OK);
   ck_assert_int_eq(lu_solve(lu, A, b, x), PF_OK);
@@ -261,8 +274,7 @@ START_TEST(test_lu_refinement)
                 ls->backward_error, ls->refinements);
   ck_assert_msg(unit_maxdiff(n, x, x0) < 1e-12, "refined solution off by %g", unit_maxdiff(n, x, x0));
   lin_lu_destroy(&lu);
-  sp_destroy(&A);
-  free(D), free(b), free(x), free(x0);
+  cd_free(&c);
 }
 END_TEST
 
