@@ -9,7 +9,8 @@
 #   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2
 #   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO on $NEW_THREADS threads (OMP_NUM_THREADS:
 #          Cahn-Hilliard beside the Stokes matrix, solver/step.c; bitwise the one-thread result)
-#          (docs/time-stepping.md, notes/2026-12-16-performance.md)
+#          (docs/time-stepping.md, notes/2026-12-16-performance.md); NEW_METHOD defaults to
+#          numerics.solver = direct with numerics.remesh_mass = conserve (decisions 22)
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
@@ -31,7 +32,7 @@ case $variant in quick) T=0.5 ;; full) T=2 ;; *) echo "step.sh: variant must be 
 T=${BENCH_T:-$T} # a shorter end time, only to check the script itself
 runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
-NEW_METHOD=${NEW_METHOD:-numerics.solver=direct}
+NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve}
 NEW_THREADS=${NEW_THREADS:-2}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"

@@ -52,6 +52,7 @@ static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
+static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
 static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
 static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
 
@@ -144,6 +145,9 @@ static const key_info KEYS[] = {
       "adapt the mesh every this many steps"),
   NONNEG("numerics", "adapt_margin", numerics.adapt_margin, 2,
          "the fine band reaches this many eps beyond the interface"),
+  CHOICE("numerics", "remesh_mass", numerics.remesh_mass, W_REMESH, SCENE_REMESH_INTERPOLATE,
+         "c after a remesh: interpolate (nodal transfer) or conserve (the transferred c scaled so that the surface "
+         "mass is the one before the remesh)"),
   CHOICE("numerics", "ordering", numerics.ordering, W_ORDER, SCENE_ORDER_DEFAULT,
          "fill-reducing ordering of the sparse factorisations"),
   CHOICE("numerics", "solver", numerics.solver, W_SOLVER, SCENE_SOLVER_DIRECT,

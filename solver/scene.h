@@ -53,10 +53,11 @@ typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
 typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
+typedef enum { SCENE_REMESH_INTERPOLATE, SCENE_REMESH_CONSERVE } scene_remesh_mass;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 71        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 72        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -100,6 +101,7 @@ typedef struct {
     double dt, t_end, h_int, h_bulk;
     int adapt_interval;
     double adapt_margin;
+    scene_remesh_mass remesh_mass; /* c after a remesh: interpolated, or scaled to the old surface mass */
     scene_ordering ordering;
     scene_solver solver;
     scene_time_scheme time_scheme;

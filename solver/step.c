@@ -360,6 +360,16 @@ int step_remesh(sim *S)
     return PF_OK;
   double t0 = pf_time();
   PF_TRY(fields_transfer(S->F, S->macro, &S->ap, S->sc.model.grad_cut, &S->last_remesh));
+  /* numerics.remesh_mass = conserve: the nodal transfer changes the surface mass
+   * m = 2 pi int |grad phi|* c rho a little at every remesh (the only change of m the
+   * concentration step does not make itself); scaling the new c by m_old / m_new removes it
+   * (docs/decisions.md 22; the bdf2 history c_prev is left as transferred) */
+  const fields_report *rp = &S->last_remesh;
+  if (S->sc.numerics.remesh_mass == SCENE_REMESH_CONSERVE && rp->m_new > 0) {
+    double f = rp->m_old / rp->m_new;
+    int n2 = fe_ndof(S->F->m, FE_P2);
+    for (int i = 0; i < n2; i++) S->F->f[FIELD_C][i] *= f;
+  }
   S->last_adapt = S->step;
   S->nremesh++;
   PF_TRY(sim_solvers_rebuild(S));

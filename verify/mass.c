@@ -9,6 +9,7 @@
  *    Asserted on every step without a remesh, to round-off: e_n = e_{n-1} (alpha = 0) and
  *    e_n = (1 - alpha) e_{n-1} (restoring), e = m/m0 - 1.
  *    The paper's printed correction, alpha = 0.25: m^n - m0 = (1 + alpha A)(m^{n-1} - m0) grows.
+ *    numerics.remesh_mass = conserve, alpha = 0: the remeshes change m no more than round-off.
  * 3. Stable range of alpha for the restoring form: an imposed 1% mass error on a fixed sphere
  *    (frozen interface, no flow) decays like |1 - alpha|^n for alpha = 0.5, 1, 1.5 and grows for
  *    alpha = 2.5.
@@ -129,6 +130,18 @@ int main(int argc, char **argv)
   d_paper = run("adaptive_paper", &sc, 0, n_adapt, 1.0, t.f, &l_paper, NULL, NULL);
   vc_expect(fabs(l_paper) >= fabs(l_none), "paper's correction: final error %.3e below the uncorrected %.3e "
             "(it should amplify)", fabs(l_paper), fabs(l_none));
+  /* conserve: with alpha = 0 nothing restores m, so any change a remesh makes stays; the
+   * interpolating transfer's change must be well above round-off for this to test anything */
+  coarse(&sc);
+  sc.model.alpha = 0;
+  sc.numerics.remesh_mass = SCENE_REMESH_CONSERVE;
+  int k_cons;
+  double d_cons = run("adaptive_alpha0_conserve", &sc, 0, n_adapt, 1.0, t.f, &last, NULL, &k_cons);
+  vc_expect(k_cons < n_adapt, "conserve: no remesh in %d steps", n_adapt);
+  vc_expect(d_none > 1e-10, "alpha = 0, interpolated transfer: max |m/m0 - 1| = %.3e, expected a remesh's change "
+            "above 1e-10 (else the conserve case tests nothing)", d_none);
+  vc_expect(d_cons < 1e-12, "alpha = 0, remesh_mass = conserve: max |m/m0 - 1| = %.3e over %d steps with remeshes, "
+            "expected round-off (< 1e-12)", d_cons, n_adapt);
   (void)d_none;
   (void)d_rest;
   (void)d_paper;
