@@ -134,44 +134,10 @@ void fe_basis_grad(fe_order k, double xi, double eta, double (*g)[2])
   }
 }
 
-void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
-{
-  static const double whole[3][2] = {{0, 0}, {1, 0}, {0, 1}};
-  int r = rule_index(q);
-  if (r < 0) {
-    fe_elem_eval_sub(m, t, q, whole, E);
-    return;
-  }
-  /* fe_elem_eval_sub on the whole triangle with the tabulated reference basis: the same
-   * operations in the same order (the identity sub-map is exact), so bitwise the same values */
-  const double *a = m->x + 2 * m->tv[3 * t], *b = m->x + 2 * m->tv[3 * t + 1], *c = m->x + 2 * m->tv[3 * t + 2];
-  double J[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
-  double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-  double Ki[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
-  double g1[3][2];
-  E->t = t;
-  E->nq = q->n;
-  E->area = 0.5 * fabs(det);
-  fe_basis_grad(FE_P1, 0, 0, g1);
-  double dp1[3][2];
-  for (int j = 0; j < 3; j++)
-    for (int d = 0; d < 2; d++) dp1[j][d] = Ki[0][d] * g1[j][0] + Ki[1][d] * g1[j][1];
-  for (int i = 0; i < q->n; i++) {
-    double xi = q->xi[i], eta = q->eta[i];
-    E->x[i][0] = a[0] + J[0][0] * xi + J[0][1] * eta;
-    E->x[i][1] = a[1] + J[1][0] * xi + J[1][1] * eta;
-    E->wp[i] = q->w[i] * fabs(det);
-    E->w[i] = E->wp[i] * E->x[i][1];
-    memcpy(E->p1[i], ref_p1[r][i], sizeof E->p1[i]);
-    memcpy(E->p2[i], ref_p2[r][i], sizeof E->p2[i]);
-    memcpy(E->dp1[i], dp1, sizeof E->dp1[i]);
-    const double (*g2)[2] = ref_g2[r][i];
-    for (int j = 0; j < 6; j++)
-      for (int d = 0; d < 2; d++) E->dp2[i][j][d] = Ki[0][d] * g2[j][0] + Ki[1][d] * g2[j][1];
-  }
-}
-
-void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3][2], fe_elem *E)
+/* fe_elem_eval_sub; r >= 0: the reference basis from the tables of collapsed rule r (bitwise the
+ * values fe_basis and fe_basis_grad give at its points; with the identity sub-map, which is exact,
+ * the points are the rule's own). */
+static void elem_eval(const mesh *m, int t, const fe_quad *q, const double sub[3][2], int r, fe_elem *E)
 {
   const double *a = m->x + 2 * m->tv[3 * t], *b = m->x + 2 * m->tv[3 * t + 1], *c = m->x + 2 * m->tv[3 * t + 2];
   double J[2][2] = {{b[0] - a[0], c[0] - a[0]}, {b[1] - a[1], c[1] - a[1]}};
@@ -181,7 +147,7 @@ void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3
   /* the sub-triangle's own affine map in reference coordinates: X = s0 + S (xi, eta) */
   double S[2][2] = {{sub[1][0] - sub[0][0], sub[2][0] - sub[0][0]}, {sub[1][1] - sub[0][1], sub[2][1] - sub[0][1]}};
   double dets = fabs(S[0][0] * S[1][1] - S[0][1] * S[1][0]);
-  double g1[3][2], g2[6][2];
+  double g1[3][2], g2b[6][2];
   E->t = t;
   E->nq = q->n;
   E->area = 0.5 * fabs(det);
@@ -193,14 +159,32 @@ void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3
     E->x[i][1] = a[1] + J[1][0] * xi + J[1][1] * eta;
     E->wp[i] = q->w[i] * dets * fabs(det);
     E->w[i] = E->wp[i] * E->x[i][1];
-    fe_basis(FE_P1, xi, eta, E->p1[i]);
-    fe_basis(FE_P2, xi, eta, E->p2[i]);
-    fe_basis_grad(FE_P2, xi, eta, g2);
+    const double (*g2)[2] = g2b;
+    if (r >= 0) {
+      memcpy(E->p1[i], ref_p1[r][i], sizeof E->p1[i]);
+      memcpy(E->p2[i], ref_p2[r][i], sizeof E->p2[i]);
+      g2 = ref_g2[r][i];
+    } else {
+      fe_basis(FE_P1, xi, eta, E->p1[i]);
+      fe_basis(FE_P2, xi, eta, E->p2[i]);
+      fe_basis_grad(FE_P2, xi, eta, g2b);
+    }
     for (int j = 0; j < 3; j++)
       for (int d = 0; d < 2; d++) E->dp1[i][j][d] = Ki[0][d] * g1[j][0] + Ki[1][d] * g1[j][1];
     for (int j = 0; j < 6; j++)
       for (int d = 0; d < 2; d++) E->dp2[i][j][d] = Ki[0][d] * g2[j][0] + Ki[1][d] * g2[j][1];
   }
+}
+
+void fe_elem_eval(const mesh *m, int t, const fe_quad *q, fe_elem *E)
+{
+  static const double whole[3][2] = {{0, 0}, {1, 0}, {0, 1}};
+  elem_eval(m, t, q, whole, rule_index(q), E);
+}
+
+void fe_elem_eval_sub(const mesh *m, int t, const fe_quad *q, const double sub[3][2], fe_elem *E)
+{
+  elem_eval(m, t, q, sub, -1, E);
 }
 
 /* Sutherland-Hodgman with one clipping line: walk the edges v_i -> v_{i+1}, keep the vertices

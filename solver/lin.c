@@ -48,7 +48,7 @@ struct lin_lu {
   int factored; /* the last numeric factorisation succeeded */
   lin_stats stats;
   double anorm; /* ||A||_inf of the factored matrix (the backward error of lin_lu_solve) */
-  double *r;    /* residual work array of rn values */
+  double *r;    /* work: the residual (rn values), then the refinement's correction (rn) */
   int rn;
 };
 
@@ -126,7 +126,7 @@ int lin_lu_factor(lin_lu *lu, const sp_mat *A)
   if (!lu->r || lu->rn != A->n) { /* apart from the analysis: a failed allocation is retried next call */
     free(lu->r);
     lu->r = NULL;
-    PF_ALLOC(lu->r, A->n);
+    PF_ALLOC(lu->r, 2 * (size_t)A->n);
     lu->rn = A->n;
   }
   if (lu->numeric) umfpack_di_free_numeric(&lu->numeric);
@@ -178,13 +178,10 @@ int lin_lu_solve(lin_lu *lu, const sp_mat *A, const double *b, double *x)
   lu->stats.refinements = 0;
   lu->stats.backward_error = backward_error(lu, A, b, x, lu->r);
   while (lu->stats.backward_error > LIN_BACKWARD_ERROR && lu->stats.refinements < LIN_MAX_REFINE) {
-    double *d = NULL;
-    PF_ALLOC(d, A->n);
+    double *d = lu->r + A->n;
     s = umfpack_di_solve(UMFPACK_A, A->Ap, A->Ai, A->Ax, d, lu->r, lu->numeric, control, lu->info);
-    if (s == UMFPACK_OK)
-      for (int i = 0; i < A->n; i++) x[i] += d[i];
-    free(d);
     PF_CHECK(s == UMFPACK_OK, PF_ERR_SOLVER, "UMFPACK solve (refinement): %s (status %d)", umf_message(s), s);
+    for (int i = 0; i < A->n; i++) x[i] += d[i];
     lu->stats.refinements++;
     lu->stats.backward_error = backward_error(lu, A, b, x, lu->r);
   }

@@ -260,11 +260,12 @@ static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, 
 /* The tables on disk up to the step about to be checkpointed: a restart from that checkpoint
  * keeps their rows to its step and writes the later ones anew, so after a crash of the machine
  * (not only of the process) no row between the table's end and the checkpoint is missing. */
-static int tables_sync(FILE *ts, FILE *cf, const char *out)
+static int checkpoint_after_tables(const sim *S, FILE *ts, FILE *cf, const char *out)
 {
   int st = PF_OK;
   PF_CHECK(pf_sync_stream(ts) == 0 && pf_sync_stream(cf) == 0, PF_ERR_IO, "cannot write the tables of %s to disk: %s", out,
            strerror(errno));
+  PF_TRY(run_checkpoint_write(S, out));
 done:
   return st;
 }
@@ -558,8 +559,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     PF_TRY(write_tables(S, &o, &gv, out, ts, cf, 0));
     PF_TRY(fields_append(S->F, S->t, fw));
     if (!halt) { /* so that a run a guard stops early still leaves a checkpoint */
-      PF_TRY(tables_sync(ts, cf, out));
-      PF_TRY(run_checkpoint_write(S, out));
+      PF_TRY(checkpoint_after_tables(S, ts, cf, out));
       ckpt_step = 0;
     }
   }
@@ -588,8 +588,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, cf, secs));
     if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
     if (S->step % n_ckpt == 0) {
-      PF_TRY(tables_sync(ts, cf, out));
-      PF_TRY(run_checkpoint_write(S, out));
+      PF_TRY(checkpoint_after_tables(S, ts, cf, out));
       ckpt_step = S->step;
     }
     double t2 = pf_time();
@@ -602,8 +601,7 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
     }
   }
   if (*stopped != RUN_GUARD_STOP) {
-    PF_TRY(tables_sync(ts, cf, out));
-    PF_TRY(run_checkpoint_write(S, out));
+    PF_TRY(checkpoint_after_tables(S, ts, cf, out));
     snprintf(line, sizeof line, "%s step=%ld t=%.10g%s%ld", *stopped ? "interrupted" : "finished", S->step, S->t,
              *stopped ? " checkpoint_step=" : " checkpoint_step=", S->step);
   }
