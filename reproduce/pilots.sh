@@ -57,9 +57,9 @@ line() { # NAME MODE RUNG OVERRIDES...
   echo "# name scene out_dir overrides"
   # cheapest answers first: the short modes (to t = 3) at r04, then at the converged rung r02 with
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
-  # not polarise, so t = 3 for every cue), then the long modes (friction, viscosity) at r04 and
-  # r02, the intermediate rung r03 last
-  for stage in "r04 short" "r02 short" "r04 long" "r02 long" "r03 short" "r03 long"; do
+  # not polarise, so t = 3 for every cue), the long modes (friction, viscosity) at r04, the short
+  # modes at r03 (which completes the short modes at all three rungs), the long modes at r02, r03
+  for stage in "r04 short" "r02 short" "r04 long" "r03 short" "r02 long" "r03 long"; do
     read -r rung group <<< "$stage"
     for mode in $modes; do
       long=0; [ "${TEND[$mode]}" != "$T" ] && long=1
