@@ -7,6 +7,10 @@
 #   rungs   r02: eps 0.02, h_int 0.01 (the converged rung of Fig. 2, docs/decisions.md 13)
 #           r03: eps 0.03, h_int 0.015;  r04: eps 0.04, h_int 0.02   (all at dt 0.01: the
 #           stability map, reports/bench/stability.dat, finds dt 0.02 wrong at eps 0.04)
+#           r02e: eps 0.02, h_int 0.02 (= eps): the converged rung's interface width on the mesh
+#           of issue 17's new method, a third of r02's unknowns; for Fig. 2 its u_cell is within
+#           1e-3 of h_int eps/2 (the ladder), so it asks whether the width or the mesh sets the
+#           difference between the rungs
 #   modes   friction   fig3-friction.ini   k 0 -> 1000, mirror 1000 -> 0     snapshot t = 1.65
 #           viscosity  fig3-viscosity.ini  eta_0 0.25 -> 1, mirror 1 -> 0.25  1.65
 #           inflow     fig4-inflow.ini     u_in 0.1, mirror -0.1 (flow to the left)   3
@@ -44,7 +48,7 @@ SCENE[slant]=fig5;              FWD[slant]="";     MIR[slant]="domain.slant_deg=
 SCENE[twocell]=fig6;            FWD[twocell]="";   MIR[twocell]=""
 SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[slant]=0.75 SNAP[twocell]=0.9
 declare -A EPS HINT
-EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02
+EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02 EPS[r02e]=0.02 HINT[r02e]=0.02
 common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
 
 line() { # NAME MODE RUNG OVERRIDES...
@@ -57,9 +61,10 @@ line() { # NAME MODE RUNG OVERRIDES...
   echo "# name scene out_dir overrides"
   # cheapest answers first: the short modes (to t = 3) at r04, then at the converged rung r02 with
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
-  # not polarise, so t = 3 for every cue), the long modes (friction, viscosity) at r04, the short
-  # modes at r03 (which completes the short modes at all three rungs), the long modes at r02, r03
-  for stage in "r04 short" "r02 short" "r04 long" "r03 short" "r02 long" "r03 long"; do
+  # not polarise, so t = 3 for every cue), the short modes at r02e, the long modes (friction,
+  # viscosity) at r04, the short modes at r03 (which completes the short modes at every rung),
+  # the long modes at r02, r02e and r03
+  for stage in "r04 short" "r02 short" "r02e short" "r04 long" "r03 short" "r02 long" "r02e long" "r03 long"; do
     read -r rung group <<< "$stage"
     for mode in $modes; do
       long=0; [ "${TEND[$mode]}" != "$T" ] && long=1
