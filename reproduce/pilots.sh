@@ -23,7 +23,8 @@
 # an earlier T continues from its checkpoint (the runner leaves t_end out of a run's identity).
 # Writes OUT/manifest.txt, runs it with the ensemble runner (resumable: finished runs are
 # skipped, interrupted ones continue from their checkpoints; -j $PILOT_JOBS, default every core),
-# then OUT/pilots.dat (one row per run) and, with gnuplot, OUT/pilots.png (u_cell against t).
+# then OUT/pilots.dat (one row per run), OUT/rungs.dat (each cheaper rung against r02) and, with
+# gnuplot, OUT/pilots.png (u_cell against t).
 # PILOT_MODES restricts the modes (default: all six); PILOT_RUN=0 only tabulates existing runs.
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 ENSEMBLE OUT [GNUPLOT]" >&2; exit 2; }
@@ -85,6 +86,15 @@ line() { # NAME MODE RUNG OVERRIDES...
 mv "$out/manifest.txt.tmp" "$out/manifest.txt"
 [ "${PILOT_RUN:-1}" = 0 ] || "$ens" -j "$jobs" "$out/manifest.txt"
 
+runs() { # one line per run of the manifest: name mode kind rung dir
+  local name scene dir rest mode kind
+  while read -r name scene dir rest; do
+    case $name in "#"* | engine) continue ;; esac
+    mode=${name%%_*} kind=${name#*_} kind=${kind%_*}
+    echo "$name $mode $kind ${name##*_} $dir"
+  done < "$out/manifest.txt"
+}
+
 # pilots.dat: one row per run that has a table
 tmp=$out/pilots.dat.tmp
 {
@@ -95,10 +105,8 @@ tmp=$out/pilots.dat.tmp
   echo "#   V_drift: largest |V/V0 - 1|;"
   echo "#   s_step: mean seconds per step (timing.dat), ndof: mean unknowns; nan: no row there"
   echo "# name mode kind rung eps h_int t_snap u_left u_right dc u_t1 u_t2 u_t3 u_last dc_last direction t_last V_drift s_step ndof"
-  while read -r name scene dir rest; do
-    case $name in "#"* | engine) continue ;; esac
+  while read -r name mode kind rung dir; do
     [ -f "$dir/timeseries.dat" ] || continue
-    mode=${name%%_*} kind=${name#*_} kind=${kind%_*} rung=${name##*_}
     awk -v name="$name" -v mode="$mode" -v kind="$kind" -v rung="$rung" -v eps="${EPS[$rung]}" \
         -v hint="${HINT[$rung]}" -v ts="${SNAP[$mode]}" -v timing="$dir/timing.dat" '
       function at(t, x) { return (t - x < 0.0025 && x - t < 0.0025) }
@@ -118,10 +126,43 @@ tmp=$out/pilots.dat.tmp
         printf "%s %s %s %s %g %g %g %s %s %s %s %s %s %.6e %.6e %s %g %.3e %.3f %.0f\n", name, mode, kind, rung, eps, hint, ts,
           ul, ur, dc, u1, u2, u3, ul_last, dc_last, dir, tl, V, steps ? tot / steps : 0, steps ? nd / steps : 0
       }' "$dir/timeseries.dat"
-  done < "$out/manifest.txt"
+  done < <(runs)
 } > "$tmp"
 mv "$tmp" "$out/pilots.dat"
 echo "pilots: wrote $out/pilots.dat"
+
+# rungs.dat: every cheaper rung against r02 for the same mode and kind, at the paper's snapshot
+# time and at the last time both runs reached (rows every 0.05: times are matched to 0.0025)
+value() { # FILE T COLUMN-EXPRESSION: u_cell (u) or c_right - c_left (dc) at time T
+  awk -v T="$2" -v q="$3" '!/^#/ && $2 - T < 0.0025 && T - $2 < 0.0025 { v = (q == "u") ? $5 : $11 - $10 }
+    END { if (v == "") print "nan"; else printf "%.6e\n", v }' "$1"
+}
+tmp=$out/rungs.dat.tmp
+{
+  echo "# guidance pilots: each cheaper rung against the converged one (r02) for the same mode and kind (reproduce/pilots.sh)"
+  echo "# t_snap: the paper's snapshot time; t_cmp: the last time both runs reached; u: u_cell, dc: c_right - c_left;"
+  echo "#   rel_*: (rung - r02) / abs(r02); same_dir: 1 if u_cell has the sign of r02's at t_cmp"
+  echo "# mode kind rung t_snap dc_snap dc_snap_r02 rel_dc_snap t_cmp u u_r02 rel_u dc dc_r02 rel_dc same_dir"
+  while read -r name mode kind rung dir; do
+    [ "$rung" = r02 ] && continue
+    ref=$out_rel/runs/${mode}_${kind}_r02
+    [ -f "$dir/timeseries.dat" ] && [ -f "$ref/timeseries.dat" ] || continue
+    t1=$(awk '!/^#/ { t = $2 } END { print t }' "$dir/timeseries.dat")
+    t2=$(awk '!/^#/ { t = $2 } END { print t }' "$ref/timeseries.dat")
+    tc=$(awk -v a="$t1" -v b="$t2" 'BEGIN { t = a < b ? a : b; printf "%.2f", int(t * 20 + 1e-6) / 20 }')
+    ts=${SNAP[$mode]}
+    a=$(value "$dir/timeseries.dat" "$ts" dc) b=$(value "$ref/timeseries.dat" "$ts" dc)
+    u=$(value "$dir/timeseries.dat" "$tc" u) ur=$(value "$ref/timeseries.dat" "$tc" u)
+    d=$(value "$dir/timeseries.dat" "$tc" dc) dr=$(value "$ref/timeseries.dat" "$tc" dc)
+    awk -v m="$mode" -v k="$kind" -v r="$rung" -v ts="$ts" -v a="$a" -v b="$b" -v tc="$tc" \
+        -v u="$u" -v ur="$ur" -v d="$d" -v dr="$dr" '
+      function rel(x, y) { return (x == "nan" || y == "nan" || y == 0) ? "nan" : sprintf("%.3e", (x - y) / (y < 0 ? -y : y)) }
+      BEGIN { same = (u == "nan" || ur == "nan") ? "nan" : ((u > 0) == (ur > 0)) ? 1 : 0
+        print m, k, r, ts, a, b, rel(a, b), tc, u, ur, rel(u, ur), d, dr, rel(d, dr), same }'
+  done < <(runs)
+} > "$tmp"
+mv "$tmp" "$out/rungs.dat"
+echo "pilots: wrote $out/rungs.dat"
 if [ -n "$gp" ] && command -v "$gp" > /dev/null; then
   "$gp" -e "dir='$out'" "$here/pilots.gp" && echo "pilots: wrote $out/pilots.png"
 fi
