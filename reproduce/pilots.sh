@@ -2,8 +2,8 @@
 # pilots.sh ENSEMBLE OUT [GNUPLOT]: the guidance pilots of issue 21 (make pilots).
 #
 # Every guidance mode of Figs. 3 to 6 and its mirror, from a uniform concentration (no noise: the
-# cue alone breaks the symmetry), to t = 3 (friction and viscosity: t = 12, see below), at three
-# rungs, plus a passive droplet (sigma = 1) per cue at the converged rung:
+# cue alone breaks the symmetry), to t = 3 (friction, viscosity and slant: t = 12, see below), at
+# four rungs, plus a passive droplet (sigma = 1) per cue at the converged rung:
 #   rungs   r02: eps 0.02, h_int 0.01 (the converged rung of Fig. 2, docs/decisions.md 13)
 #           r03: eps 0.03, h_int 0.015;  r04: eps 0.04, h_int 0.02   (all at dt 0.01: the
 #           stability map, reports/bench/stability.dat, finds dt 0.02 wrong at eps 0.04)
@@ -19,8 +19,11 @@
 #           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
 # Friction and viscosity run to t = 12: from the uniform start their asymmetry is still of order
 # 1e-4 to 1e-3 in u_cell at t = 3 and changes sign between t = 2 and 3 (r04, notes/
-# 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  A run finished at
-# an earlier T continues from its checkpoint (the runner leaves t_end out of a run's identity).
+# 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  The slant runs to
+# t = 12 too: at eps 0.02 the cell still moves to the narrow side at t = 3 with its polarity
+# falling towards the reversal the paper puts at t = 2 (Fig. 5: outlines to t = 12).  A run
+# finished at an earlier T continues from its checkpoint (the runner leaves t_end out of a run's
+# identity).
 # Writes OUT/manifest.txt, runs it with the ensemble runner (resumable: finished runs are
 # skipped, interrupted ones continue from their checkpoints; -j $PILOT_JOBS, default every core),
 # then OUT/pilots.dat (one row per run), OUT/rungs.dat (each cheaper rung against r02) and, with
@@ -35,7 +38,7 @@ modes=${PILOT_MODES:-friction viscosity inflow pressure slant twocell}
 jobs=${PILOT_JOBS:-$(nproc --all)}
 T=3
 declare -A TEND
-TEND[friction]=12 TEND[viscosity]=12 TEND[inflow]=$T TEND[pressure]=$T TEND[slant]=$T TEND[twocell]=$T
+TEND[friction]=12 TEND[viscosity]=12 TEND[inflow]=$T TEND[pressure]=$T TEND[slant]=12 TEND[twocell]=$T
 cd "$root"
 mkdir -p "$out/runs"
 out_rel=${out#"$root"/}
@@ -58,12 +61,12 @@ line() { # NAME MODE RUNG OVERRIDES...
   echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${LINE_TEND:-${TEND[$mode]}} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
 }
 {
-  echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T (friction, viscosity: ${TEND[friction]})"
+  echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T (friction, viscosity, slant: ${TEND[friction]})"
   echo "# name scene out_dir overrides"
   # cheapest answers first: the short modes (to t = 3) at r04, then at the converged rung r02 with
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
   # not polarise, so t = 3 for every cue), the short modes at r02e, the long modes (friction,
-  # viscosity) at r04, the short modes at r03 (which completes the short modes at every rung),
+  # viscosity, slant) at r04, the short modes at r03 (which completes the short modes at every rung),
   # the long modes at r02, r02e and r03
   for stage in "r04 short" "r02 short" "r02e short" "r04 long" "r03 short" "r02 long" "r02e long" "r03 long"; do
     read -r rung group <<< "$stage"
@@ -98,7 +101,7 @@ runs() { # one line per run of the manifest: name mode kind rung dir
 # pilots.dat: one row per run that has a table
 tmp=$out/pilots.dat.tmp
 {
-  echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T (friction, viscosity: ${TEND[friction]})"
+  echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T (friction, viscosity, slant: ${TEND[friction]})"
   echo "# t_snap: the paper's snapshot time of the mode; at t_snap: u_left, u_right (cell-end velocities: the end that"
   echo "#   contracts faster moves faster towards the centre), dc = c_right - c_left; u_cell at t = 1, 2, 3;"
   echo "#   u_last, dc_last: u_cell and c_right - c_left at the last row (t_last), direction: the sign of u_last;"
