@@ -136,7 +136,8 @@ echo "pilots: wrote $out/pilots.dat"
 
 # rungs.dat: every cheaper rung against r02 for the same mode and kind, at the paper's snapshot
 # time and at the last time both runs reached (rows every 0.05: times are matched to 0.0025)
-value() { # FILE T COLUMN-EXPRESSION: u_cell (u) or c_right - c_left (dc) at time T
+last_t() { awk '!/^#/ { t = $2 } END { print t }' "$1"; } # FILE: the time of its last row
+value() { # FILE T QUANTITY: u_cell (u) or c_right - c_left (dc) at time T
   awk -v T="$2" -v q="$3" '!/^#/ && $2 - T < 0.0025 && T - $2 < 0.0025 { v = (q == "u") ? $5 : $11 - $10 }
     END { if (v == "") print "nan"; else printf "%.6e\n", v }' "$1"
 }
@@ -150,8 +151,7 @@ tmp=$out/rungs.dat.tmp
     [ "$rung" = r02 ] && continue
     ref=$out_rel/runs/${mode}_${kind}_r02
     [ -f "$dir/timeseries.dat" ] && [ -f "$ref/timeseries.dat" ] || continue
-    t1=$(awk '!/^#/ { t = $2 } END { print t }' "$dir/timeseries.dat")
-    t2=$(awk '!/^#/ { t = $2 } END { print t }' "$ref/timeseries.dat")
+    t1=$(last_t "$dir/timeseries.dat") t2=$(last_t "$ref/timeseries.dat")
     tc=$(awk -v a="$t1" -v b="$t2" 'BEGIN { t = a < b ? a : b; printf "%.2f", int(t * 20 + 1e-6) / 20 }')
     ts=${SNAP[$mode]}
     a=$(value "$dir/timeseries.dat" "$ts" dc) b=$(value "$ref/timeseries.dat" "$ts" dc)
