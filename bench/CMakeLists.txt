@@ -23,7 +23,7 @@ add_custom_target(bench-step
 add_custom_target(bench-step-full
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step.sh $<TARGET_FILE:pfcell> full
   DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
-  COMMENT "Fig. 2 step benchmark (to t = 2) into reports/bench/step.dat")
+  COMMENT "Fig. 2 step benchmark (to t = 2) into reports/bench/step_full.dat")
 # make bench-stability: the stability map, dt against h_int for both time schemes (bench/stability.sh)
 add_custom_target(bench-stability
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability.sh $<TARGET_FILE:pfcell>

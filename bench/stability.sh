@@ -36,9 +36,10 @@ classify() {
     *)
       log "$(basename "$dir"): $*"
       local rc=0
+      # the plain step (no sub-stepped start), as the map has always measured it (decisions 23)
       "$pfcell" run "$root/data/scenes/fig2.ini" init.concentration=mode init.amplitude=0.9 "numerics.t_end=$T" \
         output.table_interval=0.01 "output.field_interval=$T" "output.checkpoint_interval=$T" \
-        guards.courant_action=warn "$@" --out "$dir" --quiet > "$dir.log" 2>&1 || rc=$?
+        guards.courant_action=warn numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 "$@" --out "$dir" --quiet > "$dir.log" 2>&1 || rc=$?
       [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "stability.sh: $dir: pfcell failed (status $rc), see $dir.log" >&2; exit 1; }
       first=$(head -1 "$dir/run_status.txt")
       ;;

@@ -11,11 +11,14 @@ today(x) = a1 * x**b1
 new(x) = a2 * x**b2
 a1 = 1e-3; b1 = 1.2; a2 = 1e-3; b2 = 1.2
 set fit quiet logfile '/dev/null'
-fit log(today(x)) dat u 5:(strcol(2) eq "today" ? log($16) : 1/0) via a1, b1
-fit log(new(x)) dat u 5:(strcol(2) eq "new" ? log($16) : 1/0) via a2, b2
+# the fits take the rows at dt 0.01 (coarse_dt01, default, scale): cost per time unit scales with 1/dt
+fit log(today(x)) dat u 5:(strcol(2) eq "today" && abs($4 - 0.01) < 1e-9 ? log($16) : 1/0) via a1, b1
+fit log(new(x)) dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) < 1e-9 ? log($16) : 1/0) via a2, b2
 set title "Fig. 2 time step: cost against size (bench/step.sh)"
-plot dat u 5:(strcol(2) eq "today" ? $16 : 1/0) w p pt 7 ps 1.5 lc rgb "#c0392b" t "today", \
-     dat u 5:(strcol(2) eq "new" ? $16 : 1/0) w p pt 5 ps 1.5 lc rgb "#2471a3" t "new", \
+plot dat u 5:(strcol(2) eq "today" && abs($4 - 0.01) < 1e-9 ? $16 : 1/0) w p pt 7 ps 1.5 lc rgb "#c0392b" t "today (dt 0.01)", \
+     dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) < 1e-9 ? $16 : 1/0) w p pt 5 ps 1.5 lc rgb "#2471a3" t "new (dt 0.01)", \
+     dat u 5:(strcol(2) eq "today" && abs($4 - 0.01) >= 1e-9 ? $16 : 1/0) w p pt 6 ps 1.5 lc rgb "#c0392b" t "today (coarse, dt 0.02)", \
+     dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) >= 1e-9 ? $16 : 1/0) w p pt 4 ps 1.5 lc rgb "#2471a3" t "new (coarse, dt 0.02)", \
      today(x) w l lc rgb "#c0392b" dt 2 t sprintf("today: exponent %.2f", b1), \
      new(x) w l lc rgb "#2471a3" dt 2 t sprintf("new: exponent %.2f", b2), \
-     dat u 5:16:1 w labels offset 0,1 font ",9" notitle
+     dat u 5:16:1 w labels offset 0,1 font ",9" noenhanced notitle

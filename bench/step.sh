@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
 # step.sh PFCELL [quick|full]: seconds per step and per simulated time unit of the Fig. 2 scene,
 # today's method against the new one, one run after the other, with their accuracy against a
-# reference run of the same rung.  Writes reports/bench/step.dat and step.png (bench/step.gp).
+# reference run of the same rung.  Writes reports/bench/step.dat and step.png (quick) or
+# step_full.dat and step_full.png (full) (bench/step.gp).
 #
 # Scene: data/scenes/fig2.ini from the polarised start c = 1 + 0.9 cos(theta), to T = 0.5
-# (quick) or 2 (full).  Rungs (eps, dt): coarse (0.04, 0.02) and default (0.02, 0.01).
+# (quick) or 2 (full).  Rungs (eps, dt): coarse (0.04, 0.02), coarse_dt01 (0.04, 0.01) and default
+# (0.02, 0.01).  From this start dt 0.02 is beyond the split step's stable step at eps 0.04 (u_cell
+# rings between +0.4 and -1.6 with both methods, notes/2026-12-20-performance-5.md), so the coarse
+# rung's accuracy is compared at dt 0.01 as well.
 # Methods, as scene overrides on top of the rung:
-#   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2
+#   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2,
+#          remesh_mass interpolate, no sub-stepped start (pinned: fig2.ini runs the new method)
 #   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO on $NEW_THREADS threads (OMP_NUM_THREADS:
 #          Cahn-Hilliard beside the Stokes matrix, solver/step.c; bitwise the one-thread result)
 #          (docs/time-stepping.md, notes/2026-12-16-performance.md); NEW_METHOD defaults to
-#          numerics.solver = direct with numerics.remesh_mass = conserve (decisions 22)
+#          numerics.solver = direct with numerics.remesh_mass = conserve (decisions 22), the
+#          fine band reaching 1 eps beyond the interface instead of 2 (adapt_margin) and the
+#          steps before t = 0.5 taken as two sub-steps each (start_time, start_substeps;
+#          docs/time-stepping.md 2b, notes/2026-12-20-performance-5.md); the sub-steps are in the
+#          seconds of every measure (s_step and s_per_time count the steps, not the sub-steps)
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
@@ -28,11 +37,11 @@ root=$(cd "$here/.." && pwd)
 [ $# -ge 1 ] || { echo "usage: $0 PFCELL [quick|full]" >&2; exit 2; }
 pfcell=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 variant=${2:-quick}
-case $variant in quick) T=0.5 ;; full) T=2 ;; *) echo "step.sh: variant must be quick or full" >&2; exit 2 ;; esac
+case $variant in quick) T=0.5 base=step ;; full) T=2 base=step_full ;; *) echo "step.sh: variant must be quick or full" >&2; exit 2 ;; esac
 T=${BENCH_T:-$T} # a shorter end time, only to check the script itself
 runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
-NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve}
+NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2 numerics.adapt_margin=1}
 NEW_THREADS=${NEW_THREADS:-2}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
@@ -60,19 +69,22 @@ run() {
 }
 
 half() { awk -v a="$1" 'BEGIN {print a / 2}'; }
+# today's method, every key it depends on pinned (fig2.ini itself runs the new one since 2026-12-20)
+today=(numerics.solver=direct numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0)
 
 # rung NAME EPS DT
 declare -A EPS DT
 EPS[coarse]=0.04; DT[coarse]=0.02
+EPS[coarse_dt01]=0.04; DT[coarse_dt01]=0.01
 EPS[default]=0.02; DT[default]=0.01
-for r in coarse default; do
+for r in coarse coarse_dt01 default; do
   e=${EPS[$r]} dt=${DT[$r]}
-  run "${r}_today" "model.eps=$e" "numerics.h_int=$(half "$e")" "numerics.dt=$dt" numerics.solver=direct
+  run "${r}_today" "model.eps=$e" "numerics.h_int=$(half "$e")" "numerics.dt=$dt" "${today[@]}"
   # shellcheck disable=SC2086
   RUN_THREADS=$NEW_THREADS run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
 done
-run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 numerics.solver=direct numerics.time_scheme=bdf2
-run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 numerics.solver=direct
+run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 "${today[@]}" numerics.time_scheme=bdf2
+run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 "${today[@]}"
 # shellcheck disable=SC2086
 RUN_THREADS=$NEW_THREADS run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
 
@@ -114,7 +126,7 @@ ref_default=$root/reports/fig2/ladder_polar/bdf2_eps0.02_h0.02_dt0.00125/timeser
 if ! awk -v T="$T" '!/^#/ {t = $2} END {exit !(t >= T - 1e-9)}' "$ref_default" 2> /dev/null; then
   ref_default=$root/reports/fig2/ladder_polar/eps0.02_h0.01_dt0.0025/timeseries.dat
 fi
-tmp=$out/step.dat.tmp
+tmp=$out/$base.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
   echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
@@ -125,13 +137,15 @@ tmp=$out/step.dat.tmp
   echo "# scene method h_int dt ndof steps s_step ch assemble factor solve extension concentration adapt output s_per_time fact its u_mean u_ref err_u dc dc_ref err_dc V_drift m_drift"
   row coarse_today coarse today "$runs/coarse_ref/timeseries.dat"
   row coarse_new coarse new "$runs/coarse_ref/timeseries.dat"
+  row coarse_dt01_today coarse_dt01 today "$runs/coarse_ref/timeseries.dat"
+  row coarse_dt01_new coarse_dt01 new "$runs/coarse_ref/timeseries.dat"
   row default_today default today "$ref_default"
   row default_new default new "$ref_default"
   row scale_today scale today "$ref_default"
   row scale_new scale new "$ref_default"
 } > "$tmp"
-mv "$tmp" "$out/step.dat"
-log "wrote $out/step.dat"
+mv "$tmp" "$out/$base.dat"
+log "wrote $out/$base.dat"
 if command -v gnuplot > /dev/null; then
-  gnuplot -e "dat='$out/step.dat'; png='$out/step.png'" "$here/step.gp" && log "wrote $out/step.png"
+  gnuplot -e "dat='$out/$base.dat'; png='$out/$base.png'" "$here/step.gp" && log "wrote $out/$base.png"
 fi

@@ -44,7 +44,7 @@ function(fig2_reproduce target dir)
     DEPENDS fig2 ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 endfunction()
 
-# Fig. 2: two seeds of data/scenes/fig2.ini (about 2 hours per case, the two side by side)
+# Fig. 2: two seeds of data/scenes/fig2.ini (about a quarter of an hour per case, the two side by side)
 add_executable(fig2 fig2.c)
 target_link_libraries(fig2 PRIVATE pfensemble)
 fig2_reproduce(reproduce-fig2 reports/fig2)

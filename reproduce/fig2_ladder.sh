@@ -15,9 +15,10 @@
 #     speed at T is still growing exponentially, so it magnifies small changes of the growth
 #     rate; the eps 0.02 rungs finer than the default need 3.5 to 6 hours to t = 15.  Runs:
 #     OUTDIR/ladder/, table OUTDIR/convergence_noise.dat (T = 15) or convergence_noise_tT.dat,
-#     u_cell_end = u_cell at T.  The rung at fig2.ini's resolution and the one at
-#     fig2-coarse.ini's are the figures' case I runs (OUTDIR/caseI and
-#     OUTDIR/../fig2-coarse/caseI), used as they are when they have reached T.
+#     u_cell_end = u_cell at T.  The rung eps 0.02, h_int 0.01, dt 0.01 is the figure's case I
+#     as it was run until 2026-12-20 (OUTDIR/h0.01/caseI; the figure now runs the method of
+#     docs/decisions.md 23), the one at fig2-coarse.ini's resolution is OUTDIR/../fig2-coarse/caseI;
+#     both are used as they are when they have reached T.
 # The channel-length check: one rung (CHANNEL_RES, "eps h_int dt") rerun with other channel
 # ends and lengths (CHANNEL_CASES, lines "ends length"), against the rung itself (open ends,
 # length 12): table OUTDIR/channel_polar.dat (polar; default rung 0.02 0.01 0.01, cases open 24,
@@ -142,13 +143,16 @@ run_rung() {
 # the directory of a rung: from noise, the figure's own case I run where it is the same computation
 rung_dir() {
   local eps=$1 h=$2 dt=$3 r="$START $1 $2 $3"
-  if [ "$r" = "noise 0.02 0.01 0.01" ] && reached "$OUT/caseI" "$dt"; then echo "$OUT/caseI"
+  if [ "$r" = "noise 0.02 0.01 0.01" ] && reached "$OUT/h0.01/caseI" "$dt"; then echo "$OUT/h0.01/caseI"
   elif [ "$r" = "noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
     echo "$OUT/../fig2-coarse/caseI"
   else echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"; fi
 }
 
-common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" ${INIT[@]+"${INIT[@]}"})
+# the step as every committed rung ran it (fig2.ini's own method since 2026-12-20 adds a
+# sub-stepped start, adapt_margin 1 and remesh_mass conserve: docs/decisions.md 23)
+common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" numerics.adapt_margin=2
+        numerics.remesh_mass=interpolate numerics.start_time=0 ${INIT[@]+"${INIT[@]}"})
 read -r ceps ch cdt <<< "${CHANNEL_RES:-$CRES}"
 CCASES=${CHANNEL_CASES:-$CCASES}
 # the run directory of a channel case: chan_dir ENDS LENGTH (open ends: lengthL_..., as before)

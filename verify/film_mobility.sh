@@ -46,9 +46,10 @@ mobility() {
   for amp in $A 0; do
     dir="$work/${tag}_A$amp"
     [ -f "$dir/profiles/surface_00000001.dat" ] && continue
+    # one plain step (no sub-stepped start) on the mesh the committed table was made with
     "$PFCELL" run "$SRC/data/scenes/fig2.ini" "model.eps=$eps" "numerics.h_int=$h" "cell.height=$height" \
       init.concentration=mode "init.amplitude=$amp" numerics.dt=0.01 numerics.t_end=0.01 output.table_interval=0.01 \
-      output.field_interval=1 output.checkpoint_interval=1 --out "$dir" --quiet
+      output.field_interval=1 output.checkpoint_interval=1 numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 --out "$dir" --quiet
   done
   local sa s0
   sa=$(side "$work/${tag}_A$A/profiles/surface_00000001.dat") || { echo "FAIL $tag: no side points (A = $A)"; exit 1; }
