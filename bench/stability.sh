@@ -15,6 +15,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
+. "$root/scripts/old_step.sh"
 [ $# -ge 1 ] || { echo "usage: $0 PFCELL" >&2; exit 2; }
 pfcell=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 T=${STAB_T:-0.5}
@@ -39,7 +40,7 @@ classify() {
       # the plain step (no sub-stepped start), as the map has always measured it (decisions 23)
       "$pfcell" run "$root/data/scenes/fig2.ini" init.concentration=mode init.amplitude=0.9 "numerics.t_end=$T" \
         output.table_interval=0.01 "output.field_interval=$T" "output.checkpoint_interval=$T" \
-        guards.courant_action=warn numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 "$@" --out "$dir" --quiet > "$dir.log" 2>&1 || rc=$?
+        guards.courant_action=warn "${OLD_STEP[@]}" "$@" --out "$dir" --quiet > "$dir.log" 2>&1 || rc=$?
       [ $rc -eq 0 ] || [ $rc -eq 3 ] || { echo "stability.sh: $dir: pfcell failed (status $rc), see $dir.log" >&2; exit 1; }
       first=$(head -1 "$dir/run_status.txt")
       ;;

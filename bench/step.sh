@@ -70,7 +70,8 @@ run() {
 
 half() { awk -v a="$1" 'BEGIN {print a / 2}'; }
 # today's method, every key it depends on pinned (fig2.ini itself runs the new one since 2026-12-20)
-today=(numerics.solver=direct numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0)
+. "$root/scripts/old_step.sh"
+today=(numerics.solver=direct "${OLD_STEP[@]}")
 
 # rung NAME EPS DT
 declare -A EPS DT

@@ -151,8 +151,9 @@ rung_dir() {
 
 # the step as every committed rung ran it (fig2.ini's own method since 2026-12-20 adds a
 # sub-stepped start, adapt_margin 1 and remesh_mass conserve: docs/decisions.md 23)
-common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" numerics.adapt_margin=2
-        numerics.remesh_mass=interpolate numerics.start_time=0 ${INIT[@]+"${INIT[@]}"})
+. "$HERE/../scripts/old_step.sh"
+common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" "${OLD_STEP[@]}"
+        ${INIT[@]+"${INIT[@]}"})
 read -r ceps ch cdt <<< "${CHANNEL_RES:-$CRES}"
 CCASES=${CHANNEL_CASES:-$CCASES}
 # the run directory of a channel case: chan_dir ENDS LENGTH (open ends: lengthL_..., as before)

@@ -22,6 +22,7 @@ set -euo pipefail
 usage="usage: film_mobility.sh PFCELL SOURCE_DIR OUT_DIR [WORK_DIR] | --check SOURCE_DIR DIR"
 PFCELL=${1:?$usage}
 SRC=${2:?$usage}
+. "$SRC/scripts/old_step.sh"
 OUT=${3:?$usage}
 GNUPLOT=${GNUPLOT:-gnuplot}
 EPS=${MOBILITY_EPS:-"0.04 0.02 0.01"}
@@ -49,7 +50,7 @@ mobility() {
     # one plain step (no sub-stepped start) on the mesh the committed table was made with
     "$PFCELL" run "$SRC/data/scenes/fig2.ini" "model.eps=$eps" "numerics.h_int=$h" "cell.height=$height" \
       init.concentration=mode "init.amplitude=$amp" numerics.dt=0.01 numerics.t_end=0.01 output.table_interval=0.01 \
-      output.field_interval=1 output.checkpoint_interval=1 numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 --out "$dir" --quiet
+      output.field_interval=1 output.checkpoint_interval=1 "${OLD_STEP[@]}" --out "$dir" --quiet
   done
   local sa s0
   sa=$(side "$work/${tag}_A$A/profiles/surface_00000001.dat") || { echo "FAIL $tag: no side points (A = $A)"; exit 1; }
