@@ -62,10 +62,11 @@ target_link_libraries(fig2_column PRIVATE pfcell_core)
 fig2_reproduce(reproduce-fig2-noise0.5 reports/fig2-noise0.5 init.noise_length=0.5)
 
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
-# default rung with other channel ends and lengths (about 5 core-hours; LADDER_START=noise in the
-# environment: from noise to t = 15 with the channel-length check on the coarse rung, about 25
-# core-hours); resumable: every run keeps its checkpoint under
-# reports/fig2/ladder_polar/ (or ladder/)
+# figure's rung with other channel ends and lengths, with the figures' method (docs/decisions.md
+# 23; about 1.5 core-hours, runs under reports/fig2/ladder_polar_d23/); LADDER_METHOD=old in the
+# environment: the step of the committed ladder_polar/ (about 5 core-hours); LADDER_START=noise:
+# from noise to t = 15 (old: with the channel-length check on the coarse rung, about 25
+# core-hours; figures: the figure's case I).  Resumable: every run keeps its checkpoint
 add_custom_target(reproduce-fig2-ladder
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig2_ladder.sh $<TARGET_FILE:pfcell> ${FIG_DIR}/fig2 ${GNUPLOT}
           $<TARGET_FILE:fig2_column>

@@ -2,6 +2,14 @@
 # Speed against accuracy for Fig. 2 (make reproduce-fig2-ladder): the fig2.ini scene at a ladder
 # of resolutions, then a table of the speed at each rung against the finest, and its chart.
 #   usage: fig2_ladder.sh PFCELL OUTDIR [GNUPLOT [FIG2_COLUMN]]
+# Two methods (LADDER_METHOD):
+#   figures (default): fig2.ini as it is, the figures' method (docs/decisions.md 23: h_int = eps,
+#     adapt_margin 1, remesh_mass conserve, two sub-steps per step before t = 0.5); its rungs
+#     refine h_int from eps to eps/2.9 and its runs and tables carry the suffix _d23
+#     (ladder_polar_d23/, convergence_d23.dat, channel_polar_d23.dat); polar start only
+#   old: the step every rung ran until 2026-12-20 (scripts/old_step.sh pinned: adapt_margin 2,
+#     remesh_mass interpolate, no sub-stepped start), the committed ladder_polar/, ladder/,
+#     convergence.dat, convergence_noise.dat and channel*.dat
 # Two protocols (LADDER_START):
 #   polar (default): the paper's own eps study (its appendix): every rung starts from the same
 #     polarised 1-mode concentration c = 1 + A cos(theta) (A = LADDER_AMP, default 0.9; the
@@ -67,6 +75,12 @@ closed 24"
     WHAT="from noise: cell speed at t = $T" ;;
   *) echo "fig2_ladder.sh: LADDER_START is '$START'; expected polar or noise" >&2; exit 2 ;;
 esac
+METHOD=${LADDER_METHOD:-figures}
+case "$METHOD" in
+  figures) SUF=_d23 RUNS=$RUNS$SUF TAB=$TAB$SUF CHT=$CHT$SUF ;;
+  old) SUF="" ;;
+  *) echo "fig2_ladder.sh: LADDER_METHOD is '$METHOD'; expected figures or old" >&2; exit 2 ;;
+esac
 HERE=$(cd "$(dirname "$0")" && pwd)
 # relative to the working directory, so the runs' scene.ini (committed) names no machine path
 SCENE=$(realpath --relative-to=. "$HERE/../data/scenes/fig2.ini")
@@ -80,7 +94,25 @@ mkdir -p "$OUT/$RUNS"
 # start is unstable with them (dt > h_int; docs/decisions.md, 13): dt 0.02 at eps 0.02
 # (h_int 0.01), and eps 0.01 (h_int 0.005, the paper's smallest eps, its Fig. 7) at dt 0.01,
 # which blows up within 10 steps; eps 0.01 is stable at dt 0.0025 but costs about 16 s per step.
-if [ "$START" = polar ]; then
+# The figures' method (decisions 23) runs h_int = eps: its polar ladder refines h_int from eps to
+# eps/2.9 at dt 0.01 and dt from 0.01 to 0.0025 at h_int = eps, at eps 0.04, 0.03, 0.02; its
+# channel rung is the figure's own (0.02 0.02 0.01).  The noise ladder is the old method's only
+# (its finer rungs cost 1 to 6 core-hours each to t = 15; the figure's own runs, reports/fig2/caseI
+# and caseII, are the figures' method at its rung).
+if [ "$METHOD" = figures ]; then
+  if [ "$START" = noise ]; then
+    echo "fig2_ladder.sh: the noise ladder runs the old step only (LADDER_METHOD=old); the figures' method runs the polar ladder" >&2
+    exit 2
+  fi
+  CRES="0.02 0.02 0.01"
+  LADDER=${LADDER:-"0.04 0.04 0.01
+0.03 0.03 0.01
+0.02 0.02 0.01
+0.02 0.02 0.005
+0.02 0.02 0.0025
+0.02 0.01 0.01
+0.02 0.0069 0.01"}
+elif [ "$START" = polar ]; then
   LADDER=${LADDER:-"0.04 0.02 0.02
 0.03 0.015 0.01
 0.02 0.01 0.01
@@ -113,7 +145,9 @@ run_stats() {
 }
 
 RUN=${LADDER_RUN:-1}
-JOBS=${LADDER_JOBS:-2} # runs side by side (each solver process is single-threaded apart from BLAS)
+JOBS=${LADDER_JOBS:-2} # runs side by side, each single-threaded (the two-thread step is bitwise the
+# one-thread step, solver/step.c; wall_s is then the one-thread cost)
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 
 # failed DIR: the run's run_status.txt (solver/run.h) says a guard stopped it or it failed
 failed() { [ -f "$1/run_status.txt" ] && head -n 1 "$1/run_status.txt" | grep -qE '^(stopped|error)'; }
@@ -143,16 +177,18 @@ run_rung() {
 # the directory of a rung: from noise, the figure's own case I run where it is the same computation
 rung_dir() {
   local eps=$1 h=$2 dt=$3 r="$START $1 $2 $3"
-  if [ "$r" = "noise 0.02 0.01 0.01" ] && reached "$OUT/h0.01/caseI" "$dt"; then echo "$OUT/h0.01/caseI"
-  elif [ "$r" = "noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
+  if [ "$METHOD $r" = "old noise 0.02 0.01 0.01" ] && reached "$OUT/h0.01/caseI" "$dt"; then echo "$OUT/h0.01/caseI"
+  elif [ "$METHOD $r" = "old noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
     echo "$OUT/../fig2-coarse/caseI"
   else echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"; fi
 }
 
-# the step as every committed rung ran it (fig2.ini's own method since 2026-12-20 adds a
-# sub-stepped start, adapt_margin 1 and remesh_mass conserve: docs/decisions.md 23)
-. "$HERE/../scripts/old_step.sh"
-common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" "${OLD_STEP[@]}"
+# LADDER_METHOD=old pins the step the rungs of ladder_polar/ and ladder/ ran (fig2.ini's own
+# method since 2026-12-20 adds a sub-stepped start, adapt_margin 1 and remesh_mass conserve:
+# docs/decisions.md 23); the figures' method is fig2.ini's own
+STEP=()
+if [ "$METHOD" = old ]; then . "$HERE/../scripts/old_step.sh"; STEP=("${OLD_STEP[@]}"); fi
+common=("output.field_interval=$T" "output.table_interval=0.1" "numerics.t_end=$T" ${STEP[@]+"${STEP[@]}"}
         ${INIT[@]+"${INIT[@]}"})
 read -r ceps ch cdt <<< "${CHANNEL_RES:-$CRES}"
 CCASES=${CHANNEL_CASES:-$CCASES}
@@ -209,6 +245,7 @@ fin=$(printf '%s\n' "${rows[@]}" | tail -n 1 | awk '{print $6}')
 tmp="$OUT/$TAB.dat.tmp"
 {
   echo "$DESC"
+  echo "# method: $METHOD (LADDER_METHOD; figures: fig2.ini as it is, docs/decisions.md 23; old: scripts/old_step.sh pinned)"
   if [ "${#short[@]}" -gt 0 ]; then
     echo "# PARTIAL LADDER: the reference is the finest rung that has reached t = $T, not the ladder's finest"
     printf '%s\n' "${short[@]}"
@@ -220,7 +257,7 @@ tmp="$OUT/$TAB.dat.tmp"
 mv "$tmp" "$OUT/$TAB.dat"
 
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
-if reached "$c12" "$cdt"; then
+if [ -n "$CCASES" ] && reached "$c12" "$cdt"; then
   u12=$(run_stats "$c12" "$cdt" | awk '{print $3}')
   crow=() cshort=0 cdirs=("$c12")
   while read -r ends len; do
@@ -232,7 +269,7 @@ if reached "$c12" "$cdt"; then
     else cshort=1; fi
   done <<< "$CCASES"
   {
-    echo "# Fig. 2 channel ends and length: the rung eps $ceps, h_int $ch, dt $cdt; u_cell_end as in $TAB.dat (reproduce/fig2_ladder.sh)"
+    echo "# Fig. 2 channel ends and length: the rung eps $ceps, h_int $ch, dt $cdt; u_cell_end as in $TAB.dat (reproduce/fig2_ladder.sh); method: $METHOD"
     [ "$cshort" = 0 ] || echo "# PARTIAL: a channel case has not reached t = $T"
     echo "# ends length u_cell_end rel_diff_to_open_12"
     echo "open 12 $u12 0"
