@@ -18,7 +18,7 @@ set title "Fig. 2 time step: cost against size (bench/step.sh)"
 plot dat u 5:(strcol(2) eq "today" && abs($4 - 0.01) < 1e-9 ? $16 : 1/0) w p pt 7 ps 1.5 lc rgb "#c0392b" t "today (dt 0.01)", \
      dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) < 1e-9 ? $16 : 1/0) w p pt 5 ps 1.5 lc rgb "#2471a3" t "new (dt 0.01)", \
      dat u 5:(strcol(2) eq "today" && abs($4 - 0.01) >= 1e-9 ? $16 : 1/0) w p pt 6 ps 1.5 lc rgb "#c0392b" t "today (coarse, dt 0.02)", \
-     dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) >= 1e-9 ? $16 : 1/0) w p pt 4 ps 1.5 lc rgb "#2471a3" t "new (coarse, dt 0.02)", \
+     dat u 5:(strcol(2) eq "new" && abs($4 - 0.01) >= 1e-9 ? $16 : 1/0) w p pt 4 ps 1.5 lc rgb "#2471a3" t "new (coarse, dt 0.02 and 0.005)", \
      today(x) w l lc rgb "#c0392b" dt 2 t sprintf("today: exponent %.2f", b1), \
      new(x) w l lc rgb "#2471a3" dt 2 t sprintf("new: exponent %.2f", b2), \
      dat u 5:16:1 w labels offset 0,1 font ",9" noenhanced notitle

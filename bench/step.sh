@@ -8,7 +8,8 @@
 # (quick) or 2 (full).  Rungs (eps, dt): coarse (0.04, 0.02), coarse_dt01 (0.04, 0.01) and default
 # (0.02, 0.01).  From this start dt 0.02 is beyond the split step's stable step at eps 0.04 (u_cell
 # rings between +0.4 and -1.6 with both methods, notes/2026-12-20-performance-5.md), so the coarse
-# rung's accuracy is compared at dt 0.01 as well.
+# rung's accuracy is compared at dt 0.01 as well; the new method also runs it at dt 0.005
+# (coarse_dt005: about today's cost per time unit at dt 0.01, an equal-cost comparison).
 # Methods, as scene overrides on top of the rung:
 #   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2,
 #          remesh_mass interpolate, no sub-stepped start (pinned: fig2.ini runs the new method)
@@ -84,6 +85,8 @@ for r in coarse coarse_dt01 default; do
   # shellcheck disable=SC2086
   RUN_THREADS=$NEW_THREADS run "${r}_new" "model.eps=$e" "numerics.h_int=$(awk -v a="$e" -v k="$NEW_H_RATIO" 'BEGIN {print a * k}')" "numerics.dt=$dt" $NEW_METHOD
 done
+# shellcheck disable=SC2086
+RUN_THREADS=$NEW_THREADS run coarse_dt005_new model.eps=0.04 "numerics.h_int=$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.04 * k}')" numerics.dt=0.005 $NEW_METHOD
 run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 "${today[@]}" numerics.time_scheme=bdf2
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 "${today[@]}"
 # shellcheck disable=SC2086
@@ -140,6 +143,7 @@ tmp=$out/$base.dat.tmp
   row coarse_new coarse new "$runs/coarse_ref/timeseries.dat"
   row coarse_dt01_today coarse_dt01 today "$runs/coarse_ref/timeseries.dat"
   row coarse_dt01_new coarse_dt01 new "$runs/coarse_ref/timeseries.dat"
+  row coarse_dt005_new coarse_dt005 new "$runs/coarse_ref/timeseries.dat"
   row default_today default today "$ref_default"
   row default_new default new "$ref_default"
   row scale_today scale today "$ref_default"

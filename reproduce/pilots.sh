@@ -66,9 +66,10 @@ line() { # NAME MODE RUNG OVERRIDES...
   # cheapest answers first: the short modes (to t = 3) at r04, then at the converged rung r02 with
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
   # not polarise, so t = 3 for every cue), the short modes at r02e and r03 (which completes the
-  # short modes at every rung), then the long modes (friction, viscosity, slant) at r02, r02e, r04
-  # and r03
-  for stage in "r04 short" "r02 short" "r02e short" "r03 short" "r02 long" "r02e long" "r04 long" "r03 long"; do
+  # short modes at every rung), then the long modes (friction, viscosity, slant) at r02e (the
+  # candidate rung, about 20 minutes per run), r02 (about 70), r04 and r03.  A run is the unit
+  # that survives an interrupted session (its checkpoint may not), so the short runs come first.
+  for stage in "r04 short" "r02 short" "r02e short" "r03 short" "r02e long" "r02 long" "r04 long" "r03 long"; do
     read -r rung group <<< "$stage"
     for mode in $modes; do
       long=0; [ "${TEND[$mode]}" != "$T" ] && long=1
