@@ -277,9 +277,15 @@ if [ -n "$CCASES" ] && reached "$c12" "$cdt"; then
   } > "$OUT/$CHT.dat.tmp"
   mv "$OUT/$CHT.dat.tmp" "$OUT/$CHT.dat"
   echo "ladder: $OUT/$CHT.dat" >&2
-  if [ -n "$COLUMN" ]; then
+  # the column table reads each run's fields.h5, which git does not keep: on a fresh clone the
+  # committed table stays as it is until the channel runs are made again
+  nofields=""
+  for d in "${cdirs[@]}"; do [ -f "$d/fields.h5" ] || nofields=$d; done
+  if [ -n "$COLUMN" ] && [ -z "$nofields" ]; then
     "$COLUMN" "$OUT/${CHT}_column.dat" "${cdirs[@]}"
     echo "ladder: $OUT/${CHT}_column.dat" >&2
+  elif [ -n "$COLUMN" ]; then
+    echo "ladder: $nofields has no fields.h5 (not kept in git): ${CHT}_column.dat not rewritten" >&2
   fi
 else
   echo "ladder: channel check: the rung eps $ceps h_int $ch dt $cdt has not reached t = $T, no $CHT.dat" >&2
