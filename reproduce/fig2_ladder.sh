@@ -77,8 +77,8 @@ closed 24"
 esac
 METHOD=${LADDER_METHOD:-figures}
 case "$METHOD" in
-  figures) SUF=_d23 RUNS=$RUNS$SUF TAB=$TAB$SUF CHT=$CHT$SUF ;;
-  old) SUF="" ;;
+  figures) RUNS=${RUNS}_d23 TAB=${TAB}_d23 CHT=${CHT}_d23 ;;
+  old) ;;
   *) echo "fig2_ladder.sh: LADDER_METHOD is '$METHOD'; expected figures or old" >&2; exit 2 ;;
 esac
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -177,8 +177,8 @@ run_rung() {
 # the directory of a rung: from noise, the figure's own case I run where it is the same computation
 rung_dir() {
   local eps=$1 h=$2 dt=$3 r="$START $1 $2 $3"
-  if [ "$METHOD $r" = "old noise 0.02 0.01 0.01" ] && reached "$OUT/h0.01/caseI" "$dt"; then echo "$OUT/h0.01/caseI"
-  elif [ "$METHOD $r" = "old noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
+  if [ "$r" = "noise 0.02 0.01 0.01" ] && reached "$OUT/h0.01/caseI" "$dt"; then echo "$OUT/h0.01/caseI"
+  elif [ "$r" = "noise 0.04 0.02 0.02" ] && reached "$OUT/../fig2-coarse/caseI" "$dt"; then
     echo "$OUT/../fig2-coarse/caseI"
   else echo "$OUT/$RUNS/eps${eps}_h${h}_dt${dt}"; fi
 }
@@ -257,7 +257,7 @@ tmp="$OUT/$TAB.dat.tmp"
 mv "$tmp" "$OUT/$TAB.dat"
 
 c12=$(rung_dir "$ceps" "$ch" "$cdt")
-if [ -n "$CCASES" ] && reached "$c12" "$cdt"; then
+if reached "$c12" "$cdt"; then
   u12=$(run_stats "$c12" "$cdt" | awk '{print $3}')
   crow=() cshort=0 cdirs=("$c12")
   while read -r ends len; do
