@@ -26,7 +26,8 @@
 # identity).
 # Writes OUT/manifest.txt, runs it with the ensemble runner (resumable: finished runs are
 # skipped, interrupted ones continue from their checkpoints; -j $PILOT_JOBS, default every core),
-# then OUT/pilots.dat (one row per run), OUT/rungs.dat (each cheaper rung against r02) and, with
+# then OUT/pilots.dat (one row per run), OUT/rungs.dat (each cheaper rung against r02),
+# OUT/mirrors.dat (each run against its mirror: the cue's part and the scheme's bias) and, with
 # gnuplot, OUT/pilots.png (u_cell against t).
 # PILOT_MODES restricts the modes (default: all six); PILOT_RUN=0 only tabulates existing runs.
 set -euo pipefail
@@ -99,9 +100,13 @@ runs() { # one line per run of the manifest: name mode kind rung dir
   done < "$out/manifest.txt"
 }
 
-# pilots.dat: one row per run that has a table
-tmp=$out/pilots.dat.tmp
-{
+write_table() { # NAME FUNCTION: OUT/NAME from FUNCTION's output, replaced whole (no half-written table)
+  "$2" > "$out/$1.tmp"
+  mv "$out/$1.tmp" "$out/$1"
+  echo "pilots: wrote $out/$1"
+}
+
+pilots_table() { # pilots.dat: one row per run that has a table
   echo "# guidance pilots (reproduce/pilots.sh, make pilots): uniform start, dt 0.01, to t = $T (friction, viscosity, slant: ${TEND[friction]})"
   echo "# t_snap: the paper's snapshot time of the mode; at t_snap: u_left, u_right (cell-end velocities: the end that"
   echo "#   contracts faster moves faster towards the centre), dc = c_right - c_left; u_cell at t = 1, 2, 3;"
@@ -131,9 +136,8 @@ tmp=$out/pilots.dat.tmp
           ul, ur, dc, u1, u2, u3, ul_last, dc_last, dir, tl, V, steps ? tot / steps : 0, steps ? nd / steps : 0
       }' "$dir/timeseries.dat"
   done < <(runs)
-} > "$tmp"
-mv "$tmp" "$out/pilots.dat"
-echo "pilots: wrote $out/pilots.dat"
+}
+write_table pilots.dat pilots_table
 
 # rungs.dat: every cheaper rung against r02 for the same mode and kind, at the paper's snapshot
 # time and at the last time both runs reached (rows every 0.05: times are matched to 0.0025)
@@ -142,8 +146,7 @@ value() { # FILE T QUANTITY: u_cell (u) or c_right - c_left (dc) at time T
   awk -v T="$2" -v q="$3" '!/^#/ && $2 - T < 0.0025 && T - $2 < 0.0025 { v = (q == "u") ? $5 : $11 - $10 }
     END { if (v == "") print "nan"; else printf "%.6e\n", v }' "$1"
 }
-tmp=$out/rungs.dat.tmp
-{
+rungs_table() {
   echo "# guidance pilots: each cheaper rung against the converged one (r02) for the same mode and kind (reproduce/pilots.sh)"
   echo "# t_snap: the paper's snapshot time; t_cmp: the last time both runs reached; u: u_cell, dc: c_right - c_left;"
   echo "#   rel_*: (rung - r02) / abs(r02); same_dir: 1 if u_cell has the sign of r02's at t_cmp"
@@ -164,9 +167,33 @@ tmp=$out/rungs.dat.tmp
       BEGIN { same = (u == "nan" || ur == "nan") ? "nan" : ((u > 0) == (ur > 0)) ? 1 : 0
         print m, k, r, ts, a, b, rel(a, b), tc, u, ur, rel(u, ur), d, dr, rel(d, dr), same }'
   done < <(runs)
-} > "$tmp"
-mv "$tmp" "$out/rungs.dat"
-echo "pilots: wrote $out/rungs.dat"
+}
+write_table rungs.dat rungs_table
+
+# mirrors.dat: each mode's run and its mirror at the same rung, split into the cue's part (the
+# half-difference, which a reflection flips) and the scheme's own left-right bias (the half-sum,
+# which it keeps; zero for an exactly mirror-symmetric discretisation), at the last time both
+# reached, with the largest |bias| over the common rows
+mirrors_table() {
+  echo "# guidance pilots: a run and its mirror at one rung (reproduce/pilots.sh); u: u_cell, dc: c_right - c_left"
+  echo "# t_cmp: the last time both reached; cue = (fwd - mir) / 2, bias = (fwd + mir) / 2 at t_cmp;"
+  echo "#   bias_max: the largest |(u_fwd + u_mir) / 2| over the common rows (every 0.05), at t_bias_max"
+  echo "# mode rung t_cmp u_fwd u_mir u_cue u_bias dc_cue dc_bias bias_max t_bias_max"
+  while read -r name mode kind rung dir; do
+    [ "$kind" = fwd ] || continue
+    mir=$out_rel/runs/${mode}_mir_${rung}
+    [ -f "$dir/timeseries.dat" ] && [ -f "$mir/timeseries.dat" ] || continue
+    awk -v m="$mode" -v r="$rung" '
+      !/^#/ { k = sprintf("%.2f", $2); u = $5; d = $11 - $10 }
+      !/^#/ && FNR == NR { uf[k] = u; df[k] = d; next }
+      !/^#/ && (k in uf) { t = k; um = u; dm = d; b = (uf[k] + u) / 2; if (b < 0) b = -b
+        if (b > bm) { bm = b; tb = k } }
+      END { if (t == "") exit
+        printf "%s %s %s %.6e %.6e %.6e %.6e %.6e %.6e %.3e %s\n", m, r, t, uf[t], um, (uf[t] - um) / 2,
+          (uf[t] + um) / 2, (df[t] - dm) / 2, (df[t] + dm) / 2, bm, tb }' "$dir/timeseries.dat" "$mir/timeseries.dat"
+  done < <(runs)
+}
+write_table mirrors.dat mirrors_table
 if [ -n "$gp" ] && command -v "$gp" > /dev/null; then
   "$gp" -e "dir='$out'" "$here/pilots.gp" && echo "pilots: wrote $out/pilots.png"
 fi
