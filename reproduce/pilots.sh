@@ -17,7 +17,7 @@
 #           pressure   fig4-pressure.ini   p 5 | 0, mirror 0 | 5                      3
 #           slant      fig5.ini            1 degree wider on the right, mirror -1     0.75
 #           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
-# Friction and viscosity run to t = 12 (at r03 and r04: 6, see TEND_WIDE): from the uniform start their asymmetry is still of order
+# Friction and viscosity run to t = 12 (at r03 6, at r04 3: see TEND_WIDE): from the uniform start their asymmetry is still of order
 # 1e-4 to 1e-3 in u_cell at t = 3 and changes sign between t = 2 and 3 (r04, notes/
 # 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  The slant runs to
 # t = 12 too: at eps 0.02 the cell still moves to the narrow side at t = 3 with its polarity
@@ -52,14 +52,15 @@ SCENE[pressure]=fig4-pressure;  FWD[pressure]="";  MIR[pressure]="boundary.p_lef
 SCENE[slant]=fig5;              FWD[slant]="";     MIR[slant]="domain.slant_deg=-1"
 SCENE[twocell]=fig6;            FWD[twocell]="";   MIR[twocell]=""
 SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[slant]=0.75 SNAP[twocell]=0.9
-# The long modes at the wide rungs (r03, r04) stop at t = 6: by t = 3 each of them has already
-# parted from r02 in sign or size where they have been run (r04: friction and viscosity reverse,
-# the slant turns to the wide side at t = 0.8 where r02 still goes the other way at t = 3), and the
-# width's cost (185 and 128 s per time unit against r02e's 55 to 92) rules them out as the
-# figures' rung whatever they do later; t = 6 is twice the issue's t = 3 and past r02e's slant
-# reversal (t = 4 to 4.5).
+# The long modes at the wide rungs stop early: r03 at t = 6, r04 at the issue's t = 3.  By t = 3
+# each long mode at r04 has parted from r02 in sign (friction and viscosity reverse between t = 2
+# and 3, the slant turns to the wide side at t = 0.8 where r02 still goes the other way at t = 3),
+# and the width's cost (r03 185, r04 128 s per time unit against r02e's 55 to 92) rules both out as
+# a figure's rung whatever they do later; r03, with no long rows yet, runs to twice the issue's
+# t = 3, past r02e's slant reversal (t = 4 to 4.5).  (friction at r04 once ran to t = 8.45:
+# notes/2026-12-20-pilots.md.)
 declare -A TEND_WIDE
-TEND_WIDE[r03]=6 TEND_WIDE[r04]=6
+TEND_WIDE[r03]=6 TEND_WIDE[r04]=3
 declare -A EPS HINT
 EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02 EPS[r02e]=0.02 HINT[r02e]=0.02
 common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
@@ -78,8 +79,8 @@ line() { # NAME MODE RUNG OVERRIDES...
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
   # not polarise, so t = 3 for every cue), the short modes at r02e and r03 (which completes the
   # short modes at every rung), then the long modes (friction, viscosity, slant) at r02e (the
-  # candidate rung, about 20 minutes per run), r02 (about 70), r03 and r04 (to t = 6; r04 has
-  # its short rows to t = 3 from the first stage, r03 none).  A run is the unit
+  # candidate rung, about 20 minutes per run), r02 (about 70), r03 (to t = 6) and r04 (to t = 3,
+  # the first stage's rows).  A run is the unit
   # that survives an interrupted session (its checkpoint may not), so the short runs come first.
   for stage in "r04 short" "r02 short" "r02e short" "r03 short" "r02e long" "r02 long" "r03 long" "r04 long"; do
     read -r rung group <<< "$stage"
