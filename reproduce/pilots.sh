@@ -11,13 +11,16 @@
 #           of issue 17's new method, a third of r02's unknowns; for Fig. 2 its u_cell is within
 #           1e-3 of h_int eps/2 (the ladder), so it asks whether the width or the mesh sets the
 #           difference between the rungs
+#           r02f: r02e with the rest of the figures' method (docs/decisions.md 23: adapt_margin 1,
+#           remesh_mass conserve, two sub-steps per step before t = 0.5), each mode once (no
+#           mirror: mirrors.dat measures the bias at r02e): does the figures' method reproduce r02?
 #   modes   friction   fig3-friction.ini   k 0 -> 1000, mirror 1000 -> 0     snapshot t = 1.65
 #           viscosity  fig3-viscosity.ini  eta_0 0.25 -> 1, mirror 1 -> 0.25  1.65
 #           inflow     fig4-inflow.ini     u_in 0.1, mirror -0.1 (flow to the left)   3
 #           pressure   fig4-pressure.ini   p 5 | 0, mirror 0 | 5                      3
 #           slant      fig5.ini            1 degree wider on the right, mirror -1     0.75
 #           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
-# Friction and viscosity run to t = 12 (at r03 6, at r04 3: see TEND_WIDE): from the uniform start their asymmetry is still of order
+# Friction and viscosity run to t = 12 (at r03 and r04: 3, see TEND_WIDE): from the uniform start their asymmetry is still of order
 # 1e-4 to 1e-3 in u_cell at t = 3 and changes sign between t = 2 and 3 (r04, notes/
 # 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  The slant runs to
 # t = 12 too: at eps 0.02 the cell still moves to the narrow side at t = 3 with its polarity
@@ -52,17 +55,18 @@ SCENE[pressure]=fig4-pressure;  FWD[pressure]="";  MIR[pressure]="boundary.p_lef
 SCENE[slant]=fig5;              FWD[slant]="";     MIR[slant]="domain.slant_deg=-1"
 SCENE[twocell]=fig6;            FWD[twocell]="";   MIR[twocell]=""
 SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[slant]=0.75 SNAP[twocell]=0.9
-# The long modes at the wide rungs stop early: r03 at t = 6, r04 at the issue's t = 3.  By t = 3
-# each long mode at r04 has parted from r02 in sign (friction and viscosity reverse between t = 2
-# and 3, the slant turns to the wide side at t = 0.8 where r02 still goes the other way at t = 3),
-# and the width's cost (r03 185, r04 128 s per time unit against r02e's 55 to 92) rules both out as
-# a figure's rung whatever they do later; r03, with no long rows yet, runs to twice the issue's
-# t = 3, past r02e's slant reversal (t = 4 to 4.5).  (friction at r04 once ran to t = 8.45:
-# notes/2026-12-20-pilots.md.)
+# The long modes at the wide rungs (r03, r04) stop at the issue's t = 3.  By then each long mode
+# at r04 has parted from r02 in sign (friction and viscosity reverse between t = 2 and 3, the
+# slant turns to the wide side at t = 0.8 where r02 still goes the other way at t = 3), both wide
+# rungs miss r02's speed by 10% to 87% in the short modes, and they cost more per time unit than
+# r02e (185 and 128 s against 55 to 92), which reproduces r02 there: neither can be a figure's
+# rung whatever it does later.  (Friction at r04 once ran to t = 8.45: notes/2026-12-20-pilots.md.)
 declare -A TEND_WIDE
-TEND_WIDE[r03]=6 TEND_WIDE[r04]=3
-declare -A EPS HINT
+TEND_WIDE[r03]=$T TEND_WIDE[r04]=$T
+declare -A EPS HINT METHOD
 EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02 EPS[r02e]=0.02 HINT[r02e]=0.02
+EPS[r02f]=0.02 HINT[r02f]=0.02
+METHOD[r02f]="numerics.adapt_margin=1 numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2"
 common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
 
 line() { # NAME MODE RUNG OVERRIDES...
@@ -70,7 +74,7 @@ line() { # NAME MODE RUNG OVERRIDES...
   shift 3
   local tend=${TEND[$mode]}
   [ "$tend" != "$T" ] && [ -n "${TEND_WIDE[$rung]:-}" ] && tend=${TEND_WIDE[$rung]}
-  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${LINE_TEND:-$tend} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} $*"
+  echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${LINE_TEND:-$tend} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} ${METHOD[$rung]:-} $*"
 }
 {
   echo "# guidance pilots (reproduce/pilots.sh): mode, mirror, rung; uniform start to t = $T (friction, viscosity, slant: ${TEND[friction]})"
@@ -79,10 +83,10 @@ line() { # NAME MODE RUNG OVERRIDES...
   # its passive droplets (the reference the cheaper rungs are judged against; passive droplets do
   # not polarise, so t = 3 for every cue), the short modes at r02e and r03 (which completes the
   # short modes at every rung), then the long modes (friction, viscosity, slant) at r02e (the
-  # candidate rung, about 20 minutes per run), r02 (about 70), r03 (to t = 6) and r04 (to t = 3,
-  # the first stage's rows).  A run is the unit
+  # candidate rung, about 20 minutes per run), r02 (about 70), r02f (every mode, no mirror), r03 and
+  # r04 (to t = 3; r04 has the first stage's rows).  A run is the unit
   # that survives an interrupted session (its checkpoint may not), so the short runs come first.
-  for stage in "r04 short" "r02 short" "r02e short" "r03 short" "r02e long" "r02 long" "r03 long" "r04 long"; do
+  for stage in "r04 short" "r02 short" "r02e short" "r03 short" "r02e long" "r02 long" "r02f short" "r02f long" "r03 long" "r04 long"; do
     read -r rung group <<< "$stage"
     for mode in $modes; do
       long=0; [ "${TEND[$mode]}" != "$T" ] && long=1
@@ -91,7 +95,7 @@ line() { # NAME MODE RUNG OVERRIDES...
       # shellcheck disable=SC2086
       line "${mode}_fwd_$rung" "$mode" "$rung" ${FWD[$mode]}
       # shellcheck disable=SC2086
-      [ -n "${MIR[$mode]}" ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
+      [ -n "${MIR[$mode]}" ] && [ "$rung" != r02f ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
     done
     [ "$stage" = "r02 short" ] || continue
     for mode in $modes; do
