@@ -73,8 +73,10 @@ add_custom_target(reproduce-fig2-ladder
   DEPENDS pfcell fig2_column WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
 # make pilots (reproduce/pilots.sh): every guidance mode of Figs. 3 to 6 and its mirror from a
-# uniform start to t = 3 at eps 0.02, 0.03, 0.04, plus passive droplets (38 runs, about 8
-# core-hours; resumable), tabulated in reports/pilots/pilots.dat and drawn in pilots.png
+# uniform start to t = 3 (friction, viscosity, slant to 12 at eps 0.02) at eps 0.02 (h_int eps/2,
+# eps, and eps with the figures' method), 0.03, 0.04, plus passive droplets (55 runs, 20.7 core-
+# hours as their timing tables recorded them; resumable), tabulated in reports/pilots/pilots.dat,
+# rungs.dat and mirrors.dat and drawn in pilots.png
 add_custom_target(pilots
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pilots.sh $<TARGET_FILE:ensemble> ${FIG_DIR}/pilots ${GNUPLOT}
   DEPENDS ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
