@@ -32,13 +32,16 @@ mkdir -p "$runs" "$out"
 log() { echo "[bench-stability] $*" >&2; }
 DTS=(0.0025 0.005 0.01 0.02 0.04)
 
+tend_of() { if [ "$1" = figures ]; then echo "$T_FIG"; else echo "$T"; fi; } # SCHEME: its t_end
+
 # classify DIR SCHEME OVERRIDES...: prints "stable" or "unstable", running the case first unless it
 # has a final status
 classify() {
-  local dir=$1 scheme=$2 t_end=$T
+  local dir=$1 scheme=$2 t_end
+  t_end=$(tend_of "$2")
   shift 2
   local step=("${OLD_STEP[@]}" "numerics.time_scheme=$scheme")
-  [ "$scheme" = figures ] && step=(numerics.time_scheme=euler) t_end=$T_FIG
+  [ "$scheme" = figures ] && step=(numerics.time_scheme=euler)
   local first=""
   [ -f "$dir/run_status.txt" ] && first=$(head -1 "$dir/run_status.txt")
   case $first in
@@ -100,7 +103,7 @@ tmp=$out/stability.dat.tmp
     h=${b#*_h}; h=${h%%_*}
     s=$(echo "$b" | cut -d_ -f3)
     dt=${b##*_dt}
-    te=$T; [ "$s" = figures ] && te=$T_FIG
+    te=$(tend_of "$s")
     awk -v e="$e" -v h="$h" -v s="$s" -v dt="$dt" -v te="$te" -v status="$(head -1 "$d/run_status.txt")" '
       !/^#/ { c = $15 + 0; if (c > cmax) cmax = c; u = $5; dc = $11 - $10; sec += $NF; n++ }
       END {

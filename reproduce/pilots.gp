@@ -11,11 +11,12 @@ set grid
 set key off
 col(k, r) = r eq 'r02f' ? '#e07b00' : k eq 'fwd' ? '#1f5fbf' : k eq 'mir' ? '#2a9d3a' : '#888888'
 dt(r) = r eq 'r02' ? 1 : (r eq 'r02e' || r eq 'r02f') ? 4 : r eq 'r03' ? 2 : 3
+field(f, n) = system(sprintf("basename %s | cut -d_ -f%d", f, n)) # of a run's name: 2 kind, 3 rung
 do for [mode in "friction viscosity inflow pressure slant twocell"] {
   set title mode
   files = system("ls -d ".dir."/runs/".mode."_* 2>/dev/null")
   if (strlen(files) == 0) { set label 1 "no runs yet" at graph 0.4, 0.5; plot [0:12] NaN; unset label 1; continue }
   plot for [f in files] f.'/timeseries.dat' using 2:5 with lines \
-    lc rgb col(system("basename ".f." | cut -d_ -f2"), system("basename ".f." | cut -d_ -f3")) dt dt(system("basename ".f." | cut -d_ -f3")) lw 1.5
+    lc rgb col(field(f, 2), field(f, 3)) dt dt(field(f, 3)) lw 1.5
 }
 unset multiplot

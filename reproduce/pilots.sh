@@ -20,7 +20,7 @@
 #           pressure   fig4-pressure.ini   p 5 | 0, mirror 0 | 5                      3
 #           slant      fig5.ini            1 degree wider on the right, mirror -1     0.75
 #           twocell    fig6.ini            symmetric: no mirror, no droplet           0.9
-# Friction and viscosity run to t = 12 (at r03 and r04: 3, see TEND_WIDE): from the uniform start their asymmetry is still of order
+# Friction and viscosity run to t = 12 (at r03 and r04: 3, see WIDE): from the uniform start their asymmetry is still of order
 # 1e-4 to 1e-3 in u_cell at t = 3 and changes sign between t = 2 and 3 (r04, notes/
 # 2026-12-20-pilots.md); the paper's own outlines (Fig. 3) are at t = 8 to 20.  The slant runs to
 # t = 12 too: at eps 0.02 the cell still moves to the narrow side at t = 3 with its polarity
@@ -61,19 +61,20 @@ SNAP[friction]=1.65 SNAP[viscosity]=1.65 SNAP[inflow]=3 SNAP[pressure]=3 SNAP[sl
 # rungs miss r02's speed by 10% to 87% in the short modes, and they cost more per time unit than
 # r02e (185 and 128 s against 55 to 92), which reproduces r02 there: neither can be a figure's
 # rung whatever it does later.  (Friction at r04 once ran to t = 8.45: notes/2026-12-20-pilots.md.)
-declare -A TEND_WIDE
-TEND_WIDE[r03]=$T TEND_WIDE[r04]=$T
+WIDE="r03 r04"
 declare -A EPS HINT METHOD
 EPS[r02]=0.02 HINT[r02]=0.01 EPS[r03]=0.03 HINT[r03]=0.015 EPS[r04]=0.04 HINT[r04]=0.02 EPS[r02e]=0.02 HINT[r02e]=0.02
 EPS[r02f]=0.02 HINT[r02f]=0.02
 METHOD[r02f]="numerics.adapt_margin=1 numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2"
+FWD_ONLY="r02f" # rungs that run each mode once, without its mirror
+in_list() { case " $2 " in *" $1 "*) return 0 ;; esac; return 1; } # WORD LIST
 common="init.concentration=uniform numerics.dt=0.01 output.table_interval=0.05 output.field_interval=0.75 output.checkpoint_interval=0.25"
 
 line() { # NAME MODE RUNG OVERRIDES...
   local name=$1 mode=$2 rung=$3
   shift 3
   local tend=${TEND[$mode]}
-  [ "$tend" != "$T" ] && [ -n "${TEND_WIDE[$rung]:-}" ] && tend=${TEND_WIDE[$rung]}
+  in_list "$rung" "$WIDE" && tend=$T
   echo "$name data/scenes/${SCENE[$mode]}.ini $out_rel/runs/$name $common numerics.t_end=${LINE_TEND:-$tend} model.eps=${EPS[$rung]} numerics.h_int=${HINT[$rung]} ${METHOD[$rung]:-} $*"
 }
 {
@@ -95,7 +96,7 @@ line() { # NAME MODE RUNG OVERRIDES...
       # shellcheck disable=SC2086
       line "${mode}_fwd_$rung" "$mode" "$rung" ${FWD[$mode]}
       # shellcheck disable=SC2086
-      [ -n "${MIR[$mode]}" ] && [ "$rung" != r02f ] && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
+      [ -n "${MIR[$mode]}" ] && ! in_list "$rung" "$FWD_ONLY" && line "${mode}_mir_$rung" "$mode" "$rung" ${MIR[$mode]}
     done
     [ "$stage" = "r02 short" ] || continue
     for mode in $modes; do
