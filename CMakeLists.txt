@@ -10,7 +10,7 @@ endif()
 option(PFCELL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
-# Debug builds trap floating-point exceptions and fill new arrays with NaN (solver/pf_util.c).
+# Debug builds trap floating-point exceptions and fill new arrays with NaN (solver/base/pf_util.c).
 set(CMAKE_C_FLAGS_DEBUG "-O0 -g -DPF_DEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -DNDEBUG")
 if(PFCELL_SANITIZE)
@@ -24,7 +24,7 @@ pkg_check_modules(GSL REQUIRED IMPORTED_TARGET gsl)
 pkg_check_modules(INIH REQUIRED IMPORTED_TARGET inih)
 pkg_check_modules(CHECK IMPORTED_TARGET check)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
-# The high-level H5LT calls (solver/io_h5.c): Debian's serial build names it hdf5_serial_hl.
+# The high-level H5LT calls (solver/io/io_h5.c): Debian's serial build names it hdf5_serial_hl.
 find_library(HDF5_HL_LIB NAMES hdf5_hl hdf5_serial_hl HINTS ${HDF5_LIBRARY_DIRS} REQUIRED)
 
 # SuiteSparse 5.x ships no .pc files on Debian 12: look the libraries up directly.
@@ -36,23 +36,11 @@ add_library(suitesparse INTERFACE)
 target_include_directories(suitesparse INTERFACE ${SUITESPARSE_INCLUDE_DIR})
 target_link_libraries(suitesparse INTERFACE ${SS_umfpack_LIB} ${SS_cholmod_LIB} ${SS_amd_LIB} ${SS_suitesparseconfig_LIB})
 
-# ---- solver core ----
-file(GLOB PF_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/solver/*.c)
-list(REMOVE_ITEM PF_CORE_SOURCES ${CMAKE_SOURCE_DIR}/solver/main.c)
-add_library(pfcell_core STATIC ${PF_CORE_SOURCES})
-# OpenMP (libgomp, part of gcc): the split step runs Cahn-Hilliard beside the Stokes matrix on
-# two threads (solver/step.c); OMP_NUM_THREADS=1 (the ensemble runner's setting) runs it serially
-find_package(OpenMP REQUIRED COMPONENTS C)
-target_link_libraries(pfcell_core PUBLIC OpenMP::OpenMP_C)
-target_include_directories(pfcell_core PUBLIC ${CMAKE_SOURCE_DIR}/solver)
-target_compile_definitions(pfcell_core PUBLIC PFCELL_VERSION="${PROJECT_VERSION}" _POSIX_C_SOURCE=200809L)
-target_link_libraries(pfcell_core PUBLIC suitesparse PkgConfig::GSL ${HDF5_HL_LIB} PkgConfig::HDF5 PkgConfig::INIH m)
-
-add_executable(pfcell solver/main.c)
-target_link_libraries(pfcell PRIVATE pfcell_core)
+# ---- solver core (solver/CMakeLists.txt: the layers) ----
+enable_testing()
+add_subdirectory(solver)
 
 # ---- verification, benchmarks ----
-enable_testing()
 add_subdirectory(verify)
 add_subdirectory(bench)
 add_subdirectory(reproduce)

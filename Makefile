@@ -5,6 +5,9 @@
 #   make verify       verification studies, tables in $(BUILD)/verify-tables compared with
 #                     reports/verify/ (tolerances: reports/verify/tolerances.ini)
 #   make verify-full  the fine (slow) studies as well
+#   make verify-machines  make test's and make verify's studies with one and two threads, the
+#                     reference BLAS and another processor's OpenBLAS kernels, each against the
+#                     references and against each other (verify/machines.sh; about an hour)
 #   make test-bless, verify-bless, verify-full-bless
 #                     run the same studies and copy their tables over the references (deliberate)
 #   make bench        benchmarks; rewrites reports/bench/
@@ -20,7 +23,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps deps-slurm build run test verify verify-full test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
+.PHONY: all deps deps-slurm build run test verify verify-full verify-machines test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -55,6 +58,9 @@ verify: build
 
 verify-full: deps-slurm build
 	cd $(BUILD) && ctest -L 'verify|full' --output-on-failure
+
+verify-machines: deps build
+	bash verify/machines.sh $(BUILD) . $(BUILD)/machines
 
 # the compare tests (<study>_ref) copy instead of compare; a study failing its own checks is not blessed
 test-bless: build

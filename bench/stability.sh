@@ -4,7 +4,7 @@
 # polarised start c = 1 + 0.9 cos(theta) to T = 0.5 (the figures' method: to 1).  Writes reports/bench/stability.dat and stability.png.
 #
 # A run is stable when it reaches T (run_status.txt: finished) and unstable when a guard stops
-# it (solver/guard.h: non-finite values, volume or surface-mass drift, topology, c < 0), which
+# it (solver/step/guard.h: non-finite values, volume or surface-mass drift, topology, c < 0), which
 # the table records with the step and time; the Courant guard only warns here (it marks a risk,
 # not a blow-up; its largest value is in the table, and a run that reaches T with a Courant number
 # above 2, which the default guard would have stopped, is drawn apart: such runs can be far off,

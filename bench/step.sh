@@ -14,7 +14,7 @@
 #   today  numerics.solver = direct, h_int = eps/2 (the rule until 2026-12), adapt_margin 2,
 #          remesh_mass interpolate, no sub-stepped start (pinned: fig2.ini runs the new method)
 #   new    $NEW_METHOD with h_int = eps * $NEW_H_RATIO on $NEW_THREADS threads (OMP_NUM_THREADS:
-#          Cahn-Hilliard beside the Stokes matrix, solver/step.c; bitwise the one-thread result)
+#          Cahn-Hilliard beside the Stokes matrix, solver/step/step.c; bitwise the one-thread result)
 #          (docs/time-stepping.md, notes/2026-12-16-performance.md); NEW_METHOD defaults to
 #          numerics.solver = direct with numerics.remesh_mass = conserve (decisions 22), the
 #          fine band reaching 1 eps beyond the interface instead of 2 (adapt_margin) and the

@@ -29,37 +29,46 @@ add_test(NAME ensemble_slurm COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_slurm
   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-tables)
 set_tests_properties(ensemble_slurm PROPERTIES LABELS full SKIP_RETURN_CODE 77 TIMEOUT 900)
 
-# fig2_reproduce(TARGET DIR ARGS...): the driver writes DIR/manifest.txt, the runner runs it on
-# every core (resumable: finished cases are skipped, interrupted ones continue from their
-# checkpoints), the driver writes DIR/summary.dat, the runner's summary DIR/runs.dat (speeds at
-# the snapshot times) and DIR/directions.dat, gnuplot draws the PNGs.  Paths stay relative to
-# the source tree, so the manifest names no machine path.
-function(fig2_reproduce target dir)
+# The figure driver (reproduce/figure.c, figure.h): every figure is a description in
+# reproduce/figures/ (its scene, runs, snapshot and profile times, summary columns, gnuplot file)
+# and `figure all` writes its manifest, runs it on every core (resumable: finished runs are
+# skipped, interrupted ones continue from their checkpoints), writes the summary, the runner's
+# summary (runs.dat, directions.dat) and the PNGs.  Paths stay relative to the source tree, so
+# the manifest names no machine path.
+add_executable(figure figure.c figure_lib.c)
+target_compile_definitions(figure PRIVATE _DEFAULT_SOURCE)
+target_link_libraries(figure PRIVATE pfensemble PkgConfig::INIH)
+# figure_reproduce(TARGET DESCRIPTION [--dir DIR] [--scene FILE] [section.key=value ...])
+function(figure_reproduce target description)
   add_custom_target(${target}
-    COMMAND fig2 --manifest ${dir}/manifest.txt --out ${dir} ${ARGN}
-    COMMAND ensemble ${dir}/manifest.txt
-    COMMAND fig2 --summary --out ${dir} ${ARGN}
-    COMMAND ensemble --summary ${dir}/manifest.txt --times 1.36,15 --out ${dir}/runs.dat --stats ${dir}/directions.dat
-    COMMAND ${GNUPLOT} -e "dir='${dir}'" ${CMAKE_CURRENT_SOURCE_DIR}/fig2.gp
-    DEPENDS fig2 ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+    COMMAND figure all ${description} --gnuplot ${GNUPLOT} ${ARGN}
+    DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 endfunction()
 
 # Fig. 2: two seeds of data/scenes/fig2.ini (about a quarter of an hour per case, the two side by side)
-add_executable(fig2 fig2.c)
-target_link_libraries(fig2 PRIVATE pfensemble)
-fig2_reproduce(reproduce-fig2 reports/fig2)
-
+figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
-fig2_reproduce(reproduce-fig2-coarse reports/fig2-coarse --scene data/scenes/fig2-coarse.ini)
+figure_reproduce(reproduce-fig2-coarse reproduce/figures/fig2.ini --dir reports/fig2-coarse
+  --scene data/scenes/fig2-coarse.ini)
+# Fig. 2 with noise of correlation length 0.5 (fig2.ini otherwise; the paper does not give the
+# noise's correlation length): more 1-mode content, an earlier onset; about 2 hours per case
+figure_reproduce(reproduce-fig2-noise0.5 reproduce/figures/fig2.ini --dir reports/fig2-noise0.5
+  init.noise_length=0.5)
+# Fig. 8: the critical Peclet number (reproduce/figures/fig8.ini): the runs and their summary,
+# then the threshold per channel and rung (pe_threshold: threshold.dat) and the panels
+add_executable(pe_threshold pe_threshold.c)
+target_compile_definitions(pe_threshold PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(pe_threshold PRIVATE m)
+add_custom_target(reproduce-fig8
+  COMMAND figure all reproduce/figures/fig8.ini
+  COMMAND pe_threshold reports/fig8/summary.dat reports/fig8/threshold.dat
+  COMMAND ${GNUPLOT} -e "dir='reports/fig8'" ${CMAKE_CURRENT_SOURCE_DIR}/fig8.gp
+  DEPENDS figure ensemble pfcell pe_threshold WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
 # The fluid column of the Fig. 2 channel runs (reproduce/fig2_column.c; used by fig2_ladder.sh)
 add_executable(fig2_column fig2_column.c)
 target_link_libraries(fig2_column PRIVATE pfcell_core)
-
-# Fig. 2 with noise of correlation length 0.5 (fig2.ini otherwise; the paper does not give the
-# noise's correlation length): more 1-mode content, an earlier onset; about 2 hours per case
-fig2_reproduce(reproduce-fig2-noise0.5 reports/fig2-noise0.5 init.noise_length=0.5)
 
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
 # figure's rung with other channel ends and lengths, with the figures' method (docs/decisions.md
@@ -90,7 +99,7 @@ set(NIGHTLY LABEL nightly REF ${CMAKE_SOURCE_DIR}/data/reference NOOUT)
 # Fig. 2: both seeds of fig2-coarse.ini to t = 0.2 (10 steps) through manifest and runner (-j 2)
 pf_study(NAME nightly_fig2 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig2
   TABLES fig2_coarse_short.dat fig2_coarse_short_caseI.dat fig2_coarse_short_caseII.dat
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly_fig2.sh $<TARGET_FILE:fig2> $<TARGET_FILE:ensemble>
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly_fig2.sh $<TARGET_FILE:figure> $<TARGET_FILE:ensemble>
   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/nightly/fig2)
 set_tests_properties(nightly_fig2 PROPERTIES PROCESSORS 2)
 set_tests_properties(nightly_fig2_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)

@@ -84,7 +84,7 @@ static int mkdir_p(const char *dir)
 static void exec_run(const ens_manifest *M, const ens_run *r, int resume)
 {
   char eng[PATH_MAX + 64], log[ENS_PATH + 32], ck[ENS_PATH + 32];
-  const char *argv[ENS_MAXOVER + 12];
+  const char *argv[ENS_MAXOVER + ENS_MAXENGARG + 12];
   int a = 0;
   engine_path(M->engine, eng, sizeof eng);
   snprintf(log, sizeof log, "%s/ensemble.log", r->out);
@@ -105,6 +105,7 @@ static void exec_run(const ens_manifest *M, const ens_run *r, int resume)
   setenv("OPENBLAS_NUM_THREADS", "1", 1);
   setenv("OMP_NUM_THREADS", "1", 1);
   argv[a++] = eng;
+  for (int i = 0; i < M->nengine_arg; i++) argv[a++] = M->engine_arg[i];
   argv[a++] = "run";
   argv[a++] = r->scene;
   for (int i = 0; i < r->nover; i++) argv[a++] = r->over[i];

@@ -4,12 +4,14 @@
  * A manifest is a text file, one run per line:
  *
  *   # comment
- *   engine fig2                         optional, once, before the runs (default: pfcell)
+ *   engine PROGRAM [ARG ...]            optional, once, before the runs (default: pfcell)
  *   NAME SCENE OUT_DIR [section.key=value ...]
  *
  * fields separated by blanks (no quoting: paths and values hold no blanks), NAME of letters,
  * digits and ._- (unique), OUT_DIR unique.  The engine is a program with the command line of
- * `pfcell run`: ENGINE run SCENE [key=value ...] --out DIR [--restart DIR/checkpoint.h5] --quiet.
+ * `pfcell run`: ENGINE [ARG ...] run SCENE [key=value ...] --out DIR [--restart DIR/checkpoint.h5]
+ * --quiet, the ARGs those of the engine line (at most ENS_MAXENGARG; the figure driver's
+ * `engine figure --figure reproduce/figures/fig2.ini`).
  *
  * A run's identity is ens_scene_hash of its fully resolved scene: the section and key lines of
  * scene_write (the comments, which name the source file and document the keys, are not part of
@@ -23,7 +25,7 @@
 
 #include "scene.h"
 
-enum { ENS_MAXOVER = 32, ENS_PATH = 512 };
+enum { ENS_MAXOVER = 32, ENS_PATH = 512, ENS_MAXENGARG = 4 };
 
 typedef struct {
   char name[64], scene[ENS_PATH], out[ENS_PATH];
@@ -35,7 +37,8 @@ typedef struct {
 } ens_run;
 
 typedef struct {
-  char path[ENS_PATH], engine[ENS_PATH];
+  char path[ENS_PATH], engine[ENS_PATH], engine_arg[ENS_MAXENGARG][ENS_PATH];
+  int nengine_arg;
   ens_run *run;
   int n;
 } ens_manifest;
@@ -64,6 +67,9 @@ typedef enum {
  * the status line, the first differing key). */
 ens_state ens_run_state(const ens_run *r, char *why, size_t n);
 const char *ens_state_name(ens_state s);
+
+/* The leading numbers of a table row into v[0..max): returns how many. */
+int ens_row_numbers(const char *line, double *v, int max);
 
 /* The last data row of OUT/timeseries.dat: step, t, and the mean step_seconds of its rows
  * after step 0 (0 when none).  Returns the number of data rows (0: none or no file). */

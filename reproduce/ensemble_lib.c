@@ -67,11 +67,16 @@ int ens_manifest_read(const char *path, ens_manifest *M, char *err, size_t n)
     }
     if (nf == 0 || fld[0][0] == '#') continue;
     if (strcmp(fld[0], "engine") == 0) {
-      if (nf != 2) FAIL("%s:%d: 'engine' takes one word, the program (got %d)", path, ln, nf - 1);
+      if (nf < 2 || nf > 2 + ENS_MAXENGARG)
+        FAIL("%s:%d: 'engine' takes the program and at most %d arguments (got %d words)", path, ln, ENS_MAXENGARG, nf - 1);
       if (M->n > 0) FAIL("%s:%d: 'engine' must come before the first run", path, ln);
-      if (strcmp(M->engine, "pfcell") != 0 || strchr(fld[1], '/'))
-        FAIL("%s:%d: 'engine %s': give it once, as a program name (no directory), e.g. pfcell or fig2", path, ln,
+      if (strcmp(M->engine, "pfcell") != 0 || M->nengine_arg || strchr(fld[1], '/'))
+        FAIL("%s:%d: 'engine %s': give it once, as a program name (no directory), e.g. pfcell or figure", path, ln,
              fld[1]);
+      for (int i = 2; i < nf; i++) {
+        if (strlen(fld[i]) >= ENS_PATH) FAIL("%s:%d: engine argument too long", path, ln);
+        snprintf(M->engine_arg[M->nengine_arg++], ENS_PATH, "%s", fld[i]);
+      }
       snprintf(M->engine, sizeof M->engine, "%s", fld[1]);
       continue;
     }
@@ -173,6 +178,18 @@ static int file_exists(const char *dir, const char *name)
   return stat(path, &sb) == 0;
 }
 
+int ens_row_numbers(const char *line, double *v, int max)
+{
+  int nv = 0;
+  for (const char *q = line; nv < max;) {
+    char *end;
+    v[nv] = strtod(q, &end);
+    if (end == q) break;
+    nv++, q = end;
+  }
+  return nv;
+}
+
 long ens_read_progress(const char *out, ens_progress *p)
 {
   char path[ENS_PATH + 64], line[4096];
@@ -184,13 +201,8 @@ long ens_read_progress(const char *out, ens_progress *p)
   long nsum = 0;
   while (fgets(line, sizeof line, f)) {
     double v[32];
-    int nv = 0;
     if (line[0] == '#') continue;
-    for (char *q = line, *end; nv < 32; q = end) {
-      v[nv] = strtod(q, &end);
-      if (end == q) break;
-      nv++;
-    }
+    int nv = ens_row_numbers(line, v, 32);
     if (nv < 3) continue;
     p->step = lround(v[0]);
     p->t = v[1];

@@ -2,7 +2,7 @@
  * adaptive mesh that resolves it (whole domain and a zoom on the interface).
  * Cell: length 3.24, height 1.84 (cap radius 0.92, cylinder half length 0.70), eps = 0.02,
  * channel z in [-6, 6], R = 1, h_bulk = 0.25, h_int = 5.52e-3 (paper Table I), mesh from
- * repeated interpolate, mark, refine (solver/adapt.h).  Writes gnuplot-ready tables to --out:
+ * repeated interpolate, mark, refine (solver/interface/adapt.h).  Writes gnuplot-ready tables to --out:
  *   phi_grid.dat      z rho phi on a regular grid over the cell (blocks per z)
  *   contour.dat       the phi = 1/2 segments
  *   mesh_edges.dat    every mesh edge as a two-point segment

@@ -146,10 +146,10 @@ run_stats() {
 
 RUN=${LADDER_RUN:-1}
 JOBS=${LADDER_JOBS:-2} # runs side by side, each single-threaded (the two-thread step is bitwise the
-# one-thread step, solver/step.c; wall_s is then the one-thread cost)
+# one-thread step, solver/step/step.c; wall_s is then the one-thread cost)
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1}
 
-# failed DIR: the run's run_status.txt (solver/run.h) says a guard stopped it or it failed
+# failed DIR: the run's run_status.txt (solver/run/run.h) says a guard stopped it or it failed
 failed() { [ -f "$1/run_status.txt" ] && head -n 1 "$1/run_status.txt" | grep -qE '^(stopped|error)'; }
 # reached DIR DT: the run in DIR has not failed and has a table row at t >= T - DT/2
 reached() {

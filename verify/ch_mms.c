@@ -1,4 +1,4 @@
-/* Manufactured solutions of the Cahn-Hilliard step (solver/cahn_hilliard.h) on fixed meshes.
+/* Manufactured solutions of the Cahn-Hilliard step (solver/physics/cahn_hilliard.h) on fixed meshes.
  *
  * Domain z in [-1, 1], rho in [0, 1]; natural boundary conditions everywhere (the exact
  * fields have zero normal derivatives on z = +-1 and rho = 1; on the axis by symmetry):

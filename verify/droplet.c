@@ -12,7 +12,7 @@
  * value; Cahn-Hilliard relaxes that region only at the rate set by M = 1e-3 (a known
  * limitation of the wall condition).  These numbers are from session 2, with the overdetermined
  * wall condition (boundary.wall_phi = overdetermined); the default is now the variational
- * Dirichlet condition (solver/cahn_hilliard.h).  With it (rerun 2026-12-16, --coarse, table
+ * Dirichlet condition (solver/physics/cahn_hilliard.h).  With it (rerun 2026-12-16, --coarse, table
  * reports/verify/droplet_coarse.dat; the same first row as session 4's rerun): h_int 0.02,
  * beta 0.01, 68,636 unknowns: min V/V0 0.99924, V/V0 at t = 4 0.99991, length 3.278 (not 3.502:
  * the cell is no longer squeezed), max|u| 0.103 at the peak and 5.2e-3 at t = 4, |dL/dt| 2.9e-3

@@ -1,4 +1,4 @@
-/* Velocity-extension asymptotics (solver/extension.h, paper Appendix "Asymptotic Analysis"):
+/* Velocity-extension asymptotics (solver/physics/extension.h, paper Appendix "Asymptotic Analysis"):
  * for a prescribed smooth u and a tanh phase field of width eps, the extension v should satisfy
  * v = u on the interface and n . grad v = 0 across it as eps -> 0.
  *   u = (sin z + 0.5 rho^2, 0.5 rho cos z)  (u_rho odd in rho),

@@ -1,7 +1,7 @@
 /* extension_probe: the problem of verify/extension.c (sphere or cigar, u, tanh phi) with each
  * suspect of the eps = 0.01 levelling switchable, one row per run; the diagnostic behind
  * notes/2026-12-19-extension-order.md (not a test).  It assembles its own copy of ext_solve's
- * weak form (solver/extension.c) so that the quadrature, the source of n and a hoop term of
+ * weak form (solver/physics/extension.c) so that the quadrature, the source of n and a hoop term of
  * delta_d on v_rho can be varied:
  *   extension_probe sphere|cigar EPS [key=value ...]
  *     hfac=4 (h_int = eps/hfac)  margin=2 (adapt)  floor=0.1  gcut=1e-4  dm=1e-4  dd=1e-4

@@ -1,5 +1,5 @@
 /* Wall friction (paper, frictiotaxis): f = -chi_wall k(z) u_z e_z, chi_wall = 1 within the
- * layer of thickness d = 0.05 at the wall, k linear in z.  solver/stokes.c integrates the layer
+ * layer of thickness d = 0.05 at the wall, k linear in z.  solver/physics/stokes.c integrates the layer
  * exactly (friction_matrix: each triangle clipped by the layer's inner boundary, sub-triangles).
  *
  * 1. Force (friction_force.dat).  The axial force of a known velocity, F_h = sum_ij K_ij u_j over
@@ -156,7 +156,7 @@ static void force_check(const force_case *c, vc_table *t)
 /* ---- 2. the layer fraction of the old point sampling ---- */
 
 /* The assembly's rule before exact integration: chi k at the points of the degree-8 rule,
- * chi = 1 where R(z) - rho <= d (commit 83e0bda, solver/stokes.c friction()). */
+ * chi = 1 where R(z) - rho <= d (commit 83e0bda, solver/physics/stokes.c friction()). */
 static double force_sampled(const mesh *m, double d)
 {
   const fe_quad *q = fe_quad_degree(8);

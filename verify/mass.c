@@ -1,4 +1,4 @@
-/* Surface-mass conservation of the concentration scheme (solver/concentration.h).
+/* Surface-mass conservation of the concentration scheme (solver/physics/concentration.h).
  *
  * 1. Fixed mesh, alpha = 0, the full model (active surface, extension, Cahn-Hilliard, Stokes):
  *    m(t) = 2 pi int |grad phi|* c rho must stay at m(0) to round-off (test function 1), with

@@ -22,8 +22,11 @@
  * nan matches nan only, inf matches inf of the same sign.
  * Prints one line per entry outside its tolerance (table, row, column, value, reference,
  * difference, tolerance), with REFCMP_ALL=1 one line per compared entry with pass or FAIL (the
- * nightly's checks), then one line per table ending in pass or FAIL; exits 1 if any entry is
- * outside, 2 on a missing file, table or section. */
+ * nightly's checks), with REFCMP_MARGIN=1 one line per compared column, "margin TABLE COLUMN
+ * MAX_DIFF ROW SHARE" (the largest |out - ref| over the rows and the largest share of the tolerance
+ * A + R |ref|, 1 at the tolerance; inf for a differing exact entry; verify/machines.sh), then one
+ * line per table ending in pass or FAIL; exits 1 if any entry is outside, 2 on a missing file,
+ * table or section. */
 #include <errno.h>
 #include <fnmatch.h>
 #include <ini.h>
@@ -40,6 +43,27 @@ typedef struct { const char *want; tol t[MAXTOL]; int n, found, bad; } tol_set;
 
 /* a table: data rows as lines, with the column names of each row */
 typedef struct { char **line; char (*names)[MAXCOL][64]; int *lineno, n, cap; } table;
+
+/* per column: the largest difference and share of the tolerance (REFCMP_MARGIN) */
+enum { MAXMARGIN = 256 };
+typedef struct { char col[64]; double diff, share; int row; } margin;
+typedef struct { margin m[MAXMARGIN]; int n; } margin_set;
+
+static void margin_add(margin_set *M, const char *col, const tol *t, double d, double ref, int ok, int row)
+{
+  if (t->kind == TOL_IGNORE) return;
+  int k = 0;
+  while (k < M->n && strcmp(M->m[k].col, col) != 0) k++;
+  if (k == M->n) {
+    if (M->n == MAXMARGIN) return;
+    snprintf(M->m[k].col, sizeof M->m[k].col, "%s", col);
+    M->m[k].diff = 0, M->m[k].share = 0, M->m[k].row = row, M->n++;
+  }
+  double bound = t->kind == TOL_NUM ? t->abs + t->rel * fabs(ref) : 0;
+  double share = !ok ? INFINITY : isnan(d) || d == 0 ? 0 : bound > 0 ? d / bound : INFINITY;
+  if (!isnan(d) && d > M->m[k].diff) M->m[k].diff = d;
+  if (share > M->m[k].share) M->m[k].share = share, M->m[k].row = row;
+}
 
 static int parse_tol(const char *v, tol *t)
 {
@@ -211,7 +235,8 @@ static int check_names(const char *tolfile, tol_set *s, const table *R)
 }
 
 /* compare one table; returns the number of entries outside tolerance, or -1 */
-static int compare(const char *tolfile, const char *name, const char *refpath, const char *outpath, int all)
+static int compare(const char *tolfile, const char *name, const char *refpath, const char *outpath, int all,
+                   margin_set *M)
 {
   tol_set s = {name, {{"", 0, 0, 0, 0}}, 0, 0, 0};
   int st = ini_parse(tolfile, on_entry, &s);
@@ -242,6 +267,8 @@ static int compare(const char *tolfile, const char *name, const char *refpath, c
       double d;
       nent += t->kind != TOL_IGNORE;
       int ok = entry_ok(fo[j], fr[j], t, &d);
+      double rv;
+      if (M) margin_add(M, col, t, d, as_number(fr[j], &rv) ? rv : NAN, ok, i + 1);
       char tt[64];
       tol_text(t, tt, sizeof tt);
       if (all && t->kind != TOL_IGNORE)
@@ -254,6 +281,8 @@ static int compare(const char *tolfile, const char *name, const char *refpath, c
     }
   }
   if (bad > MAXPRINT) printf("refcmp: %s: ... %d more\n", name, bad - MAXPRINT);
+  for (int k = 0; M && k < M->n; k++)
+    printf("margin %s %s %.3e %d %.3g\n", name, M->m[k].col, M->m[k].diff, M->m[k].row, M->m[k].share);
   printf("refcmp: %s: %d rows, %d entries compared, %d differences: %s\n", name, R.n, nent, bad, bad ? "FAIL" : "pass");
   table_free(&R), table_free(&O);
   return bad;
@@ -296,8 +325,10 @@ int main(int argc, char **argv)
       }
       continue;
     }
-    const char *all = getenv("REFCMP_ALL");
-    int bad = compare(argv[1], argv[k], ref, out, all && strcmp(all, "1") == 0);
+    const char *all = getenv("REFCMP_ALL"), *mg = getenv("REFCMP_MARGIN");
+    static margin_set M;
+    M.n = 0;
+    int bad = compare(argv[1], argv[k], ref, out, all && strcmp(all, "1") == 0, mg && strcmp(mg, "1") == 0 ? &M : NULL);
     if (bad < 0) errors++;
     else failed += bad > 0;
   }

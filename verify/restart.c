@@ -156,7 +156,7 @@ int main(int argc, char **argv)
               "timing.dat segment %ld..%ld: %ld factorisations and %ld Krylov iterations in %ld direct steps", from, to,
               nfac, nits, n);
     /* the phases add up to the wall clock on one thread; on two, Cahn-Hilliard runs beside the
-     * Stokes matrix (solver/step.c) and their seconds overlap */
+     * Stokes matrix (solver/step/step.c) and their seconds overlap */
     double parts = 0, lanes = 1;
 #ifdef _OPENMP
     lanes = omp_get_max_threads() >= 2 ? 2 : 1;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Two threads give bitwise the result of one (solver/step.c runs Cahn-Hilliard beside the Stokes
+# Two threads give bitwise the result of one (solver/step/step.c runs Cahn-Hilliard beside the Stokes
 # matrix): the polarised Fig. 2 cell (inflow ends, so the Dirichlet lifting of nonzero values is
 # exercised too) for 12 steps with OMP_NUM_THREADS 1 and 2; the time series (all columns but the
 # wall-clock step_seconds) and every profile table must be equal byte for byte.

@@ -1,4 +1,4 @@
-/* Adaptive meshes (solver/adapt.h) and field transfer (solver/locate.h). */
+/* Adaptive meshes (solver/interface/adapt.h) and field transfer (solver/fem/locate.h). */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>

@@ -42,7 +42,7 @@ const fe_quad *fe_quad_collapsed(int m)
 {
   if (m < 1) m = 1;
   if (m > 8) m = 8;
-  /* built once, on first use; the step may assemble on two threads at once (solver/step.c) */
+  /* built once, on first use; the step may assemble on two threads at once (solver/step/step.c) */
 #ifdef _OPENMP
 #pragma omp critical(fe_quad_rules)
 #endif

@@ -1,4 +1,4 @@
-/* scene: one table (KEYS) describes every section.key: its type, place in the struct, range,
+/* scene: one table (scene_keys) describes every section.key: its type, place in the struct, range,
  * default and meaning.  Defaults, parsing, range checks, scene_write and docs/scenes.md all
  * follow it.
  *
@@ -23,177 +23,7 @@
 
 #include "pf_util.h"
 
-enum { T_REAL, T_INT, T_CHOICE, T_ETA }; /* T_ETA: real > 0, or the word eta_out */
-
-typedef struct {
-  const char *section, *name;
-  int type;
-  size_t off;                 /* of the value in scene */
-  double lo, hi;              /* allowed range of T_REAL, T_INT, T_ETA */
-  char lo_open, hi_open;      /* 1: the bound itself is excluded */
-  const char *const *choices; /* T_CHOICE: the words, index = enum value, NULL-terminated */
-  double def;                 /* default (T_CHOICE: index) */
-  size_t flag_off;            /* T_ETA: the *_set flag */
-  const char *doc;            /* meaning (scene_write comments) */
-} key_info;
-
-static const char *const W_SHAPE[] = {"cigar", "sphere", NULL};
-static const char *const W_FLOW[] = {"stokes", "off", NULL};
-static const char *const W_INTERFACE[] = {"cahn-hilliard", "frozen", NULL};
-static const char *const W_SURFACE[] = {"active", "passive", "off", NULL};
-static const char *const W_SWITCH[] = {"off", "on", NULL};
-static const char *const W_COUPLING[] = {"split", "monolithic", NULL};
-static const char *const W_LAPLACIAN[] = {"planar", "axisymmetric", NULL};
-static const char *const W_ENDS[] = {"open", "inflow", "pressure", "closed", NULL};
-static const char *const W_WALLPHI[] = {"dirichlet", "overdetermined", "natural", NULL};
-static const char *const W_WALLV[] = {"noslip", "normal", "free", NULL};
-static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
-static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
-static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
-static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
-static const char *const W_TIME[] = {"euler", "bdf2", NULL};
-static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
-static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
-static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
-
-#define OFF(m) offsetof(scene, m)
-#define REAL(sec, key, m, lo, hi, lo_open, hi_open, def, doc) \
-  {sec, key, T_REAL, OFF(m), lo, hi, lo_open, hi_open, NULL, def, 0, doc}
-#define POS(sec, key, m, def, doc) REAL(sec, key, m, 0, INFINITY, 1, 0, def, doc)
-#define NONNEG(sec, key, m, def, doc) REAL(sec, key, m, 0, INFINITY, 0, 0, def, doc)
-#define ANY(sec, key, m, def, doc) REAL(sec, key, m, -INFINITY, INFINITY, 0, 0, def, doc)
-#define INT(sec, key, m, lo, hi, def, doc) {sec, key, T_INT, OFF(m), lo, hi, 0, 0, NULL, def, 0, doc}
-#define CHOICE(sec, key, m, words, def, doc) \
-  {sec, key, T_CHOICE, OFF(m), 0, 0, 0, 0, words, def, 0, doc}
-#define ETA(sec, key, m, flag, doc) {sec, key, T_ETA, OFF(m), 0, INFINITY, 1, 0, NULL, 1, OFF(flag), doc}
-
-static const key_info KEYS[] = {
-  POS("domain", "length", domain.length, 12, "channel length; z in [-length/2, length/2]"),
-  POS("domain", "radius", domain.radius, 1, "wall radius at z = 0 (the length unit R)"),
-  REAL("domain", "slant_deg", domain.slant_deg, -45, 45, 1, 1, 0,
-       "wall opening angle in degrees: R(z) = radius + tan(slant_deg) z, wider on the right if > 0"),
-  CHOICE("cell", "shape", cell.shape, W_SHAPE, SCENE_CIGAR,
-         "initial shape: cigar (cylinder with hemispherical caps) or sphere"),
-  POS("cell", "length", cell.length, 3.24, "cigar: total length, caps included"),
-  POS("cell", "height", cell.height, 1.84, "cigar: diameter; the caps have radius height/2"),
-  POS("cell", "radius", cell.radius, 0.92, "sphere: radius"),
-  ANY("cell", "center", cell.center, 0, "z of the cell centre (count = 2: of the pair)"),
-  INT("cell", "count", cell.count, 0, 2, 1, "number of cells on the axis (0: none, the channel flow alone)"),
-  POS("cell", "spacing", cell.spacing, 4,
-      "count = 2: distance of the two centres (cells at center -/+ spacing/2)"),
-  CHOICE("model", "flow", model.flow, W_FLOW, SCENE_FLOW_STOKES, "stokes: solve for the flow; off: u = 0"),
-  CHOICE("model", "interface", model.interface, W_INTERFACE, SCENE_INTERFACE_CH,
-         "cahn-hilliard: evolve phi; frozen: phi stays as initialised"),
-  CHOICE("model", "surface", model.surface, W_SURFACE, SCENE_SURFACE_ACTIVE,
-         "active: sigma(c) = 2c^2/(c^2+1); passive: sigma = 1 (droplet, c decoupled); off: sigma = 0"),
-  CHOICE("model", "extension", model.extension, W_SWITCH, SCENE_ON,
-         "on: advect phi and c with the extended velocity v; off: with u"),
-  CHOICE("model", "coupling", model.coupling, W_COUPLING, SCENE_COUPLING_SPLIT,
-         "split: paper appendix (phi advected by v^{n-1}); monolithic: phi advected by the new u, "
-         "Cahn-Hilliard and Stokes solved together"),
-  CHOICE("model", "mu_laplacian", model.mu_laplacian, W_LAPLACIAN, SCENE_LAPLACIAN_PLANAR,
-         "operator in div(M grad mu): planar (the paper's, volume preserving) or axisymmetric"),
-  CHOICE("model", "mass_correction", model.mass_correction, W_MASSCORR, SCENE_MASSCORR_RESTORING,
-         "restoring: (alpha/dt)|grad phi|(m0 - m)/A removes a mass error; paper: the printed form"),
-  NONNEG("model", "Pe", model.Pe, 25, "Peclet number (active tension against diffusion)"),
-  NONNEG("model", "nu", model.nu, 1, "surface viscosity ratio eta_s/eta_b"),
-  POS("model", "eta_in", model.eta_in, 1, "viscosity inside the cell, eta_1 R/eta_b"),
-  POS("model", "eta_out", model.eta_out, 1, "viscosity outside the cell, eta_0 R/eta_b"),
-  ETA("model", "eta_out_left", model.eta_out_left, model.eta_out_left_set,
-      "eta_0 at z = -length/2, linear to eta_out_right (viscotaxis); the word eta_out: follow eta_out"),
-  ETA("model", "eta_out_right", model.eta_out_right, model.eta_out_right_set,
-      "eta_0 at z = +length/2; the word eta_out: follow eta_out"),
-  NONNEG("model", "friction_left", model.friction_left, 0, "wall friction k at z = -length/2, linear in z"),
-  NONNEG("model", "friction_right", model.friction_right, 0, "wall friction k at z = +length/2"),
-  POS("model", "friction_layer", model.friction_layer, 0.05, "friction acts within this distance of the wall"),
-  POS("model", "M", model.M, 1e-3, "Cahn-Hilliard mobility"),
-  POS("model", "eps", model.eps, 0.02, "interface thickness epsilon"),
-  NONNEG("model", "beta", model.beta, 0.01, "volume correction"),
-  NONNEG("model", "alpha", model.alpha, 0.25, "surface mass correction"),
-  NONNEG("model", "grad_cut", model.grad_cut, 1e-4, "|grad phi|* = 0 where |grad phi| <= grad_cut"),
-  POS("model", "diffusion_floor", model.diffusion_floor, 0.1,
-      "lower bound of |grad phi| in the diffusion terms of the c and v equations"),
-  CHOICE("boundary", "ends", boundary.ends, W_ENDS, SCENE_ENDS_OPEN,
-         "open: normal stress 0, parallel flow; inflow: Poiseuille inflow of mean speed u_in at the left end; "
-         "pressure: p_left and p_right at the ends; closed: no-slip ends (a closed box)"),
-  CHOICE("boundary", "wall_phi", boundary.wall_phi, W_WALLPHI, SCENE_WALLPHI_DIRICHLET,
-         "phase field on the wall: dirichlet: phi = 0 in place of the mu equation (no flux of mu kept); "
-         "overdetermined: phi = 0 in place of the phi equation and n . grad phi = 0 in the mu equation "
-         "(the paper's printed pair, repels the cell); natural: n . grad phi = 0 only"),
-  CHOICE("boundary", "wall_v", boundary.wall_v, W_WALLV, SCENE_WALLV_FREE,
-         "extension velocity v on the wall: noslip: v = 0; normal: v_rho = 0 only; free: natural "
-         "(no flux of n . grad v)"),
-  ANY("boundary", "u_in", boundary.u_in, 0, "ends = inflow: mean inflow speed at z = -length/2"),
-  ANY("boundary", "p_left", boundary.p_left, 0, "ends = pressure: pressure at z = -length/2"),
-  ANY("boundary", "p_right", boundary.p_right, 0, "ends = pressure: pressure at z = +length/2"),
-  CHOICE("init", "concentration", init.concentration, W_CONC, SCENE_INIT_NOISE,
-         "initial c: noise (c0 + width (U - 1/2)), mode (c0 + amplitude P_mode(cos theta)), uniform (c0)"),
-  NONNEG("init", "c0", init.c0, 1, "base concentration"),
-  NONNEG("init", "width", init.width, 0.1, "noise: c uniform in [c0 - width/2, c0 + width/2)"),
-  INT("init", "mode", init.mode, 1, INT_MAX, 1,
-      "mode: Legendre index of P_mode(cos theta), theta from the +z axis"),
-  ANY("init", "amplitude", init.amplitude, 0.002, "mode: amplitude (|amplitude| <= c0)"),
-  INT("init", "seed", init.seed, 0, INT_MAX, 1, "noise: random seed"),
-  NONNEG("init", "noise_length", init.noise_length, 0,
-         "noise: 0: a value at every P2 node (mesh dependent); > 0: values on a lattice of this spacing, "
-         "interpolated bilinearly (the same field on every mesh)"),
-  POS("numerics", "dt", numerics.dt, 0.01, "time step"),
-  NONNEG("numerics", "t_end", numerics.t_end, 15, "end time"),
-  POS("numerics", "h_int", numerics.h_int, 5.52e-3, "grid size at the interface (0.05 < phi < 0.95)"),
-  POS("numerics", "h_bulk", numerics.h_bulk, 0.25, "grid size away from the interface"),
-  INT("numerics", "adapt_interval", numerics.adapt_interval, 1, INT_MAX, 10,
-      "adapt the mesh every this many steps"),
-  NONNEG("numerics", "adapt_margin", numerics.adapt_margin, 2,
-         "the fine band reaches this many eps beyond the interface"),
-  CHOICE("numerics", "remesh_mass", numerics.remesh_mass, W_REMESH, SCENE_REMESH_INTERPOLATE,
-         "c after a remesh: interpolate (nodal transfer) or conserve (the transferred c scaled so that the surface "
-         "mass is the one before the remesh)"),
-  CHOICE("numerics", "ordering", numerics.ordering, W_ORDER, SCENE_ORDER_DEFAULT,
-         "fill-reducing ordering of the sparse factorisations"),
-  CHOICE("numerics", "solver", numerics.solver, W_SOLVER, SCENE_SOLVER_DIRECT,
-         "linear systems of a step: direct: a new factorisation every step; reuse: FGMRES preconditioned "
-         "by the last factorisation, a new one only when that needs more than krylov_max_its iterations"),
-  CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
-         "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
-         "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),
-  NONNEG("numerics", "start_time", numerics.start_time, 0,
-         "start-up: every step that begins before this time is taken as start_substeps sub-steps"),
-  INT("numerics", "start_substeps", numerics.start_substeps, 1, 64, 1,
-      "start-up: sub-steps per step (of dt / start_substeps) before start_time; euler only"),
-  POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
-  INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
-      "solver = reuse: iterations before the step factorises anew"),
-  POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
-  POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
-  POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),
-  POS("guards", "volume", guards.volume, 0.02, "the volume guard trips when |V/V0 - 1| > volume"),
-  CHOICE("guards", "volume_action", guards.volume_action, W_GUARD, SCENE_GUARD_STOP,
-         "what the volume guard does: off, warn (once) or stop the run"),
-  POS("guards", "mass", guards.mass, 0.02,
-      "the surface-mass guard trips when |m/m0 - 1| > mass (surface = active only)"),
-  CHOICE("guards", "mass_action", guards.mass_action, W_GUARD, SCENE_GUARD_STOP,
-         "what the surface-mass guard does"),
-  CHOICE("guards", "finite_action", guards.finite_action, W_GUARD, SCENE_GUARD_STOP,
-         "what the guard on non-finite values (NaN, inf) in any field does"),
-  POS("guards", "courant", guards.courant, 2,
-      "the Courant guard trips when max |v| dt / h_int over the nodes with 0.05 < phi < 0.95 exceeds courant"),
-  CHOICE("guards", "courant_action", guards.courant_action, W_GUARD, SCENE_GUARD_STOP,
-         "what the Courant guard does"),
-  CHOICE("guards", "topology_action", guards.topology_action, W_GUARD_AUTO, SCENE_GUARD_AUTO,
-         "what the topology guards (cells: number of components of phi > 1/2 other than cell.count; "
-         "axis: a component off the axis) do; auto: stop with one cell, warn with two"),
-  POS("guards", "c_negative", guards.c_negative, 1e-6,
-      "the concentration guard trips when min c < -c_negative on the nodes with 0.05 < phi < 0.95 "
-      "(surface = active only)"),
-  CHOICE("guards", "c_negative_action", guards.c_negative_action, W_GUARD, SCENE_GUARD_WARN,
-         "what the concentration guard does"),
-};
-enum { NKEYS = (int)(sizeof KEYS / sizeof KEYS[0]) };
-_Static_assert(NKEYS == SCENE_NKEYS, "SCENE_NKEYS in scene.h must match the KEYS table");
-_Static_assert(sizeof(scene_shape) == sizeof(int), "choice fields are stored as int");
-
-static const char *const SECTIONS[] = {"domain",   "cell",   "model",  "boundary", "init",
-                                       "numerics", "output", "guards", NULL};
+#include "scene_keys.h"
 
 /* ---- small helpers ---- */
 
@@ -202,21 +32,21 @@ static const char *const SECTIONS[] = {"domain",   "cell",   "model",  "boundary
 
 static double *real_at(scene *s, const key_info *k) { return (double *)((char *)s + k->off); }
 static int *int_at(scene *s, const key_info *k) { return (int *)((char *)s + k->off); }
-static double real_of(const scene *s, int k) { return *(const double *)((const char *)s + KEYS[k].off); }
-static int int_of(const scene *s, int k) { return *(const int *)((const char *)s + KEYS[k].off); }
-static int flag_of(const scene *s, int k) { return *(const int *)((const char *)s + KEYS[k].flag_off); }
+static double real_of(const scene *s, int k) { return *(const double *)((const char *)s + scene_keys[k].off); }
+static int int_of(const scene *s, int k) { return *(const int *)((const char *)s + scene_keys[k].off); }
+static int flag_of(const scene *s, int k) { return *(const int *)((const char *)s + scene_keys[k].flag_off); }
 
 static int key_index(const char *section, const char *name)
 {
-  for (int k = 0; k < NKEYS; k++)
-    if (!strcasecmp(KEYS[k].section, section) && !strcasecmp(KEYS[k].name, name)) return k;
+  for (int k = 0; k < SCENE_NKEYS; k++)
+    if (!strcasecmp(scene_keys[k].section, section) && !strcasecmp(scene_keys[k].name, name)) return k;
   return -1;
 }
 
 static int section_index(const char *section)
 {
-  for (int i = 0; SECTIONS[i]; i++)
-    if (!strcasecmp(SECTIONS[i], section)) return i;
+  for (int i = 0; scene_sections[i]; i++)
+    if (!strcasecmp(scene_sections[i], section)) return i;
   return -1;
 }
 
@@ -246,10 +76,10 @@ static int edit_distance(const char *a, const char *b)
 static int closest_key(const char *section, const char *name)
 {
   int best = -1, best_score = 1000;
-  for (int k = 0; k < NKEYS; k++) {
-    int d = edit_distance(name, KEYS[k].name);
-    if (d > 2 || d >= (int)strlen(KEYS[k].name)) continue;
-    int score = 2 * d + (strcasecmp(KEYS[k].section, section) != 0);
+  for (int k = 0; k < SCENE_NKEYS; k++) {
+    int d = edit_distance(name, scene_keys[k].name);
+    if (d > 2 || d >= (int)strlen(scene_keys[k].name)) continue;
+    int score = 2 * d + (strcasecmp(scene_keys[k].section, section) != 0);
     if (score < best_score) best = k, best_score = score;
   }
   return best;
@@ -258,9 +88,9 @@ static int closest_key(const char *section, const char *name)
 static int closest_section(const char *section)
 {
   int best = -1, best_d = 3;
-  for (int i = 0; SECTIONS[i]; i++) {
-    int d = edit_distance(section, SECTIONS[i]);
-    if (d < best_d && d < (int)strlen(SECTIONS[i])) best = i, best_d = d;
+  for (int i = 0; scene_sections[i]; i++) {
+    int d = edit_distance(section, scene_sections[i]);
+    if (d < best_d && d < (int)strlen(scene_sections[i])) best = i, best_d = d;
   }
   return best;
 }
@@ -366,7 +196,7 @@ static void resolve_eta(scene *s)
 /* Key k = text; where ("FILE:LINE" or "command line") starts every message. */
 static int set_value(scene *s, int k, const char *text, const char *where)
 {
-  const key_info *K = &KEYS[k];
+  const key_info *K = &scene_keys[k];
   char need[256];
   int st = PF_OK, r, v;
   double x;
@@ -405,17 +235,17 @@ static int assign(scene *s, const char *section, const char *name, const char *v
 {
   int st = PF_OK, k, i;
   char sections[200];
-  join_words(SECTIONS, sections, sizeof sections);
+  join_words(scene_sections, sections, sizeof sections);
   if (!*section) {
     k = closest_key("", name);
     PF_CHECK(0, PF_ERR_INPUT, "%s: %s = %s: key outside any section%s%s%s%s%s", where, name, SHOW(value),
-             k >= 0 ? " (did you mean " : "", k >= 0 ? KEYS[k].section : "", k >= 0 ? "." : "",
-             k >= 0 ? KEYS[k].name : "", k >= 0 ? "?)" : "");
+             k >= 0 ? " (did you mean " : "", k >= 0 ? scene_keys[k].section : "", k >= 0 ? "." : "",
+             k >= 0 ? scene_keys[k].name : "", k >= 0 ? "?)" : "");
   }
   if (section_index(section) < 0) {
     i = closest_section(section);
     PF_CHECK(0, PF_ERR_INPUT, "%s: %s.%s = %s: unknown section [%s]%s%s%s; sections: %s", where, section,
-             name, SHOW(value), section, i >= 0 ? " (did you mean [" : "", i >= 0 ? SECTIONS[i] : "",
+             name, SHOW(value), section, i >= 0 ? " (did you mean [" : "", i >= 0 ? scene_sections[i] : "",
              i >= 0 ? "]?)" : "", sections);
   }
   PF_CHECK(*name, PF_ERR_INPUT, "%s: [%s] = %s: missing key name before '='", where, section, SHOW(value));
@@ -423,11 +253,11 @@ static int assign(scene *s, const char *section, const char *name, const char *v
   if (k < 0) {
     k = closest_key(section, name);
     PF_CHECK(0, PF_ERR_INPUT, "%s: %s.%s = %s: unknown key in [%s]%s%s%s%s%s", where, section, SHOW(name),
-             SHOW(value), section, k >= 0 ? " (did you mean " : "", k >= 0 ? KEYS[k].section : "",
-             k >= 0 ? "." : "", k >= 0 ? KEYS[k].name : "", k >= 0 ? "?)" : "");
+             SHOW(value), section, k >= 0 ? " (did you mean " : "", k >= 0 ? scene_keys[k].section : "",
+             k >= 0 ? "." : "", k >= 0 ? scene_keys[k].name : "", k >= 0 ? "?)" : "");
   }
   PF_CHECK(line < 0 || s->line[k] <= 0, PF_ERR_INPUT, "%s: %s.%s = %s: duplicate key, already set on line %d",
-           where, KEYS[k].section, KEYS[k].name, SHOW(value), s->line[k]);
+           where, scene_keys[k].section, scene_keys[k].name, SHOW(value), s->line[k]);
   PASS(set_value(s, k, value, where));
   s->line[k] = line;
 done:
@@ -468,9 +298,9 @@ static int check_line(const load_ctx *c, const char *p)
              "%s:%d: syntax error: %s: text after the section name", c->path, c->line, text);
     trim_copy(name, sizeof name, p + 1, (size_t)(end - p - 1));
     int i = section_index(name), j = closest_section(name);
-    join_words(SECTIONS, sections, sizeof sections);
+    join_words(scene_sections, sections, sizeof sections);
     PF_CHECK(i >= 0, PF_ERR_INPUT, "%s:%d: [%s]: unknown section%s%s%s; sections: %s", c->path, c->line,
-             name, j >= 0 ? " (did you mean [" : "", j >= 0 ? SECTIONS[j] : "", j >= 0 ? "]?)" : "", sections);
+             name, j >= 0 ? " (did you mean [" : "", j >= 0 ? scene_sections[j] : "", j >= 0 ? "]?)" : "", sections);
   } else {
     PF_CHECK(strpbrk(p, "=:"), PF_ERR_INPUT, "%s:%d: syntax error: \"%s\" is neither [section] nor key = value",
              c->path, c->line, text);
@@ -541,8 +371,8 @@ int scene_defaults(scene *s)
   int st = PF_OK;
   PF_CHECK(s, PF_ERR_ARG, "scene_defaults: s is NULL");
   memset(s, 0, sizeof *s);
-  for (int k = 0; k < NKEYS; k++) {
-    const key_info *K = &KEYS[k];
+  for (int k = 0; k < SCENE_NKEYS; k++) {
+    const key_info *K = &scene_keys[k];
     if (K->type == T_INT || K->type == T_CHOICE) *int_at(s, K) = (int)K->def;
     else *real_at(s, K) = K->def;
   }
@@ -598,7 +428,7 @@ done:
 
 static int is_default(const scene *s, int k)
 {
-  const key_info *K = &KEYS[k];
+  const key_info *K = &scene_keys[k];
   if (K->type == T_INT || K->type == T_CHOICE) return int_of(s, k) == (int)K->def;
   if (K->type == T_ETA) return !flag_of(s, k);
   return real_of(s, k) == K->def;
@@ -617,7 +447,7 @@ static const char *origin(const scene *s, int k, char *buf, size_t n)
 
 static const char *value_text(const scene *s, int k, char *buf, size_t n)
 {
-  const key_info *K = &KEYS[k];
+  const key_info *K = &scene_keys[k];
   if (K->type == T_CHOICE) snprintf(buf, n, "%s", choice_word(K, int_of(s, k)));
   else if (K->type == T_INT) snprintf(buf, n, "%d", int_of(s, k));
   else snprintf(buf, n, "%g", real_of(s, k));
@@ -630,14 +460,14 @@ static const char *also(const scene *s, int k, char *buf, size_t n)
   char v[64], o[SCENE_SOURCE_MAX + 32];
   if (s->line[k] == 0 && is_default(s, k)) snprintf(o, sizeof o, "default");
   else origin(s, k, o, sizeof o);
-  snprintf(buf, n, "%s.%s = %s (%s)", KEYS[k].section, KEYS[k].name, value_text(s, k, v, sizeof v), o);
+  snprintf(buf, n, "%s.%s = %s (%s)", scene_keys[k].section, scene_keys[k].name, value_text(s, k, v, sizeof v), o);
   return buf;
 }
 
 /* Each key alone: type, range, choice. */
 static int validate_key(const scene *s, int k)
 {
-  const key_info *K = &KEYS[k];
+  const key_info *K = &scene_keys[k];
   char o[SCENE_SOURCE_MAX + 32], v[64], need[256];
   int st = PF_OK, ok;
   allowed_text(K, need, sizeof need);
@@ -667,7 +497,7 @@ done:
     char o_[SCENE_SOURCE_MAX + 32], v_[64], m_[1024];                                               \
     snprintf(m_, sizeof m_, __VA_ARGS__);                                                            \
     st = pf_error(PF_ERR_INPUT, __FILE__, __LINE__, "%s: %s.%s = %s%s", origin(s, k, o_, sizeof o_),  \
-                  KEYS[k].section, KEYS[k].name, value_text(s, k, v_, sizeof v_), m_);               \
+                  scene_keys[k].section, scene_keys[k].name, value_text(s, k, v_, sizeof v_), m_);               \
     goto done;                                                                                       \
   } while (0)
 
@@ -773,7 +603,7 @@ int scene_validate(const scene *s)
 {
   int st = PF_OK;
   PF_CHECK(s, PF_ERR_ARG, "scene_validate: s is NULL");
-  for (int k = 0; k < NKEYS; k++) PASS(validate_key(s, k));
+  for (int k = 0; k < SCENE_NKEYS; k++) PASS(validate_key(s, k));
   PASS(validate_channel(s));
   PASS(validate_mesh(s));
   PASS(validate_cells(s));
@@ -797,13 +627,13 @@ static void format_real(double x, char *buf, size_t n)
 
 const char *scene_ends_name(scene_ends e)
 {
-  return e >= SCENE_ENDS_OPEN && e <= SCENE_ENDS_CLOSED ? W_ENDS[e] : "?";
+  return e >= SCENE_ENDS_OPEN && e <= SCENE_ENDS_CLOSED ? scene_ends_words[e] : "?";
 }
 
 /* The value of key k as scene_write writes it (exact; value_text above is for messages). */
 static void written_value(const scene *s, int k, char *v, size_t n)
 {
-  const key_info *K = &KEYS[k];
+  const key_info *K = &scene_keys[k];
   if (K->type == T_CHOICE) snprintf(v, n, "%s", choice_word(K, int_of(s, k)));
   else if (K->type == T_INT) snprintf(v, n, "%d", int_of(s, k));
   else if (K->type == T_ETA && !flag_of(s, k)) snprintf(v, n, "eta_out");
@@ -812,8 +642,8 @@ static void written_value(const scene *s, int k, char *v, size_t n)
 
 int scene_first_difference(const scene *a, const scene *b, const char *const *skip, char *buf, size_t n)
 {
-  for (int k = 0; k < NKEYS; k++) {
-    const key_info *K = &KEYS[k];
+  for (int k = 0; k < SCENE_NKEYS; k++) {
+    const key_info *K = &scene_keys[k];
     char name[128], va[64], vb[64];
     snprintf(name, sizeof name, "%s.%s", K->section, K->name);
     int skipped = 0;
@@ -857,14 +687,14 @@ int scene_write(const scene *s, FILE *f)
   int st = PF_OK, bad = 0, overrides = 0;
   char v[64], need[256], def[64], text[1024];
   PF_CHECK(s && f, PF_ERR_ARG, "scene_write: NULL argument");
-  for (int k = 0; k < NKEYS; k++) overrides |= s->line[k] < 0;
+  for (int k = 0; k < SCENE_NKEYS; k++) overrides |= s->line[k] < 0;
   snprintf(text, sizeof text, "pfcell scene, fully resolved%s%s%s. Every key with its meaning, allowed values "
            "and default (docs/scenes.md); loading this file gives the same scene.", *s->source ? " from " : "",
            s->source, overrides ? " and command-line overrides" : "");
   bad |= write_comment(f, text);
-  for (int k = 0; k < NKEYS; k++) {
-    const key_info *K = &KEYS[k];
-    if (k == 0 || strcmp(K->section, KEYS[k - 1].section)) bad |= fprintf(f, "\n[%s]\n", K->section) < 0;
+  for (int k = 0; k < SCENE_NKEYS; k++) {
+    const key_info *K = &scene_keys[k];
+    if (k == 0 || strcmp(K->section, scene_keys[k - 1].section)) bad |= fprintf(f, "\n[%s]\n", K->section) < 0;
     allowed_text(K, need, sizeof need);
     written_value(s, k, v, sizeof v);
     if (K->type == T_CHOICE) snprintf(def, sizeof def, "%s", K->choices[(int)K->def]);

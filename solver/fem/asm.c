@@ -36,14 +36,11 @@ static int field_of(const asm_system *s, int i)
   return f;
 }
 
-int asm_create(const mesh *m, int nfield, const fe_order *order, const int *couple, asm_system **out)
+/* The fields' global and local offsets. */
+static int asm_layout(asm_system *s, const mesh *m, int nfield, const fe_order *order)
 {
-  int st = PF_OK, nt = m->nt;
-  asm_system *s = NULL;
-  int *cnt = NULL, *e2 = NULL, *mark = NULL, *colp = NULL, g[ASM_MAXLOC];
-  *out = NULL;
+  int st = PF_OK;
   PF_CHECK(nfield >= 1 && nfield <= ASM_MAXFIELD, PF_ERR_ARG, "asm_create: nfield = %d", nfield);
-  PF_CALLOC(s, 1);
   s->m = m;
   s->nfield = nfield;
   for (int f = 0; f < nfield; f++) {
@@ -54,11 +51,17 @@ int asm_create(const mesh *m, int nfield, const fe_order *order, const int *coup
   s->n = s->offset[nfield];
   s->nloc = s->loff[nfield];
   PF_CHECK(s->nloc <= ASM_MAXLOC, PF_ERR_ARG, "asm_create: %d local unknowns exceed %d", s->nloc, ASM_MAXLOC);
-  int n = s->n, nl = s->nloc;
+done:
+  return st;
+}
 
-  /* dof -> elements (CSR) */
+/* dof -> elements in CSR form: the elements of dof j are e2[cnt[j] .. cnt[j+1]). */
+static int asm_dof_elements(const asm_system *s, int **cnt_out, int **e2_out)
+{
+  int st = PF_OK, n = s->n, nl = s->nloc, g[ASM_MAXLOC];
+  int *cnt = NULL, *e2 = NULL, *colp = NULL;
   PF_CALLOC(cnt, n + 1);
-  for (int t = 0; t < nt; t++) {
+  for (int t = 0; t < s->m->nt; t++) {
     asm_local_dofs(s, t, g);
     for (int i = 0; i < nl; i++) cnt[g[i] + 1]++;
   }
@@ -66,18 +69,30 @@ int asm_create(const mesh *m, int nfield, const fe_order *order, const int *coup
   PF_ALLOC(e2, cnt[n]);
   PF_ALLOC(colp, n + 1);
   memcpy(colp, cnt, sizeof(int) * (size_t)(n + 1));
-  for (int t = 0; t < nt; t++) {
+  for (int t = 0; t < s->m->nt; t++) {
     asm_local_dofs(s, t, g);
     for (int i = 0; i < nl; i++) e2[colp[g[i]]++] = t;
   }
+  *cnt_out = cnt, *e2_out = e2;
+  cnt = e2 = NULL;
+done:
+  free(cnt);
+  free(e2);
+  free(colp);
+  return st;
+}
 
-  /* Column j holds the rows i of every element containing j whose field couples to j's field.
-   * Two passes (count, fill) with a marker.  Built here, not by umfpack_di_triplet_to_col with
-   * its Map (which would give pos at once): that route goes through several arrays of
-   * nt * nloc^2 ints and took 2.5 times as long (Stokes, 29k unknowns) to 5 times (149k). */
+/* The sparsity pattern: column j holds the rows i of every element containing j whose field
+ * couples to j's field.  Two passes (count, fill) with a marker.  Built here, not by
+ * umfpack_di_triplet_to_col with its Map (which would give pos at once): that route goes through
+ * several arrays of nt * nloc^2 ints and took 2.5 times as long (Stokes, 29k unknowns) to 5 times
+ * (149k). */
+static int asm_pattern(asm_system *s, const int *couple, const int *cnt, const int *e2)
+{
+  int st = PF_OK, n = s->n, nl = s->nloc, nfield = s->nfield, g[ASM_MAXLOC];
+  int *mark = NULL, *Ap = NULL, *Ai = NULL;
   PF_ALLOC(mark, n);
   for (int i = 0; i < n; i++) mark[i] = -1;
-  int *Ap = NULL, *Ai = NULL;
   for (int pass = 0; pass < 2; pass++) {
     long long nnz = 0;
     for (int j = 0; j < n; j++) {
@@ -108,9 +123,17 @@ int asm_create(const mesh *m, int nfield, const fe_order *order, const int *coup
       Ap[n] = (int)nnz;
     }
   }
+done:
+  free(mark);
+  return st;
+}
 
-  PF_ALLOC(s->pos, (size_t)nt * nl * nl);
-  for (int t = 0; t < nt; t++) {
+/* pos[t][i][j]: the place of element t's local entry (i, j) in A->Ax, -1 where the fields do not couple. */
+static int asm_positions(asm_system *s, const int *couple)
+{
+  int st = PF_OK, nl = s->nloc, nfield = s->nfield, g[ASM_MAXLOC];
+  PF_ALLOC(s->pos, (size_t)s->m->nt * nl * nl);
+  for (int t = 0; t < s->m->nt; t++) {
     int *p = s->pos + (size_t)t * nl * nl;
     asm_local_dofs(s, t, g);
     for (int i = 0; i < nl; i++)
@@ -119,13 +142,26 @@ int asm_create(const mesh *m, int nfield, const fe_order *order, const int *coup
         p[i * nl + j] = (couple && !couple[fi * nfield + fj]) ? -1 : sp_find(s->A, g[i], g[j]);
       }
   }
+done:
+  return st;
+}
+
+int asm_create(const mesh *m, int nfield, const fe_order *order, const int *couple, asm_system **out)
+{
+  int st = PF_OK;
+  asm_system *s = NULL;
+  int *cnt = NULL, *e2 = NULL;
+  *out = NULL;
+  PF_CALLOC(s, 1);
+  PF_TRY(asm_layout(s, m, nfield, order));
+  PF_TRY(asm_dof_elements(s, &cnt, &e2));
+  PF_TRY(asm_pattern(s, couple, cnt, e2));
+  PF_TRY(asm_positions(s, couple));
   *out = s;
   s = NULL;
 done:
   free(cnt);
   free(e2);
-  free(mark);
-  free(colp);
   asm_destroy(&s);
   return st;
 }

@@ -86,7 +86,7 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi);
  * surface viscosity on phi; the Dirichlet rows and columns) and then the right-hand side of
  * P->force, the tractions and the Dirichlet values, with the same P but for its force, which the
  * matrix half does not read.  Between them the matrix can be factorised (stokes_factor) while
- * the force is not known yet (solver/step.c runs it beside Cahn-Hilliard). */
+ * the force is not known yet (solver/step/step.c runs it beside Cahn-Hilliard). */
 int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi);
 int stokes_assemble_rhs(stokes *S, const stokes_params *P);
 /* Factorise the assembled matrix now; the next stokes_solve only solves. */

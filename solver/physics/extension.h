@@ -62,7 +62,7 @@ void ext_destroy(ext **e);
 int ext_solve(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,
               double *vr);
 /* ext_solve in two halves, bitwise the same: the operator on phi with its boundary rows and
- * both factorisations, which need no u (solver/step.c runs it beside the Stokes matrix), then
+ * both factorisations, which need no u (solver/step/step.c runs it beside the Stokes matrix), then
  * the right-hand side of u and the two solves (same P and phi). */
 int ext_prepare(ext *e, const ext_params *P, const double *phi);
 int ext_finish(ext *e, const ext_params *P, const double *phi, const double *uz, const double *ur, double *vz,

@@ -314,7 +314,7 @@ done:
 
 static const char *CELLS_HEADER =
     "# step t cell ncells V V_rel u_cell z_left z_right u_left u_right c_left c_right axis\n"
-    "# one row per cell (components of phi > 1/2, solver/cells.h) and table time, cell 0 the leftmost; V its\n"
+    "# one row per cell (components of phi > 1/2, solver/interface/cells.h) and table time, cell 0 the leftmost; V its\n"
     "# sharp volume, V_rel = V / its initial V (nan while ncells != cell.count), u_cell int phi u_z over its\n"
     "# region / that V; its ends on the axis (nan without one); axis 1 if it touches the axis.  A change\n"
     "# of ncells: a line '# event step=N t=T cells A -> B merged|split'\n";
@@ -500,123 +500,189 @@ done:
   return st;
 }
 
-int run_scene(const scene *sc, const run_options *opt, int *stopped)
-{
-  int st = PF_OK, have_dir = 0, halt = 0;
-  sim *S = NULL;
-  io_h5 *fw = NULL;
-  FILE *ts = NULL, *cf = NULL, *f = NULL;
-  char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN], line[256];
-  const char *out = opt->out;
-  timing_table prof = {0};
-  guard_state gs = {{0}};
+/* One run's state: the simulation, its open outputs, its guards and the schedule of its outputs. */
+typedef struct {
+  const scene *sc;
+  const run_options *opt;
+  const char *out;
+  sim *S;
+  io_h5 *fw;
+  FILE *ts, *cf;
+  char tpath[PATHLEN];
+  timing_table prof;
+  guard_state gs;
   guard_values gv;
-  run_log lg = {0};
-  *stopped = RUN_FINISHED;
-  if (opt->restart) PF_TRY(check_restart_scene(sc, opt->restart)); /* before anything is written */
-  PF_TRY(make_dir(out));
-  have_dir = 1;
-  snprintf(path, sizeof path, "%s/profiles", out);
-  PF_TRY(make_dir(path));
-  PF_TRY(sim_create(sc, &S));
-  if (opt->restart) PF_TRY(run_checkpoint_read(S, opt->restart));
-  long ckpt_step = opt->restart ? S->step : -1; /* the checkpoint on disk */
-  if (opt->restart) status_resume(opt->restart, S->step, &lg, &gs);
-  snprintf(line, sizeof line, "running step=%ld t=%.10g", S->step, S->t);
-  PF_TRY(status_set(out, &lg, line));
+  run_log lg;
+  int have_dir, ncell, halt;
+  long ckpt_step; /* the checkpoint on disk, -1 none */
+  long n_table, n_field, n_ckpt, n_end, steps_here;
+  double wall0;
+  sim_obs o;
+} run_ctx;
 
-  snprintf(path, sizeof path, "%s/scene.ini", out);
+/* The output directory, the state (new or from the checkpoint), scene.ini and the open tables. */
+static int run_open(run_ctx *R)
+{
+  int st = PF_OK, noff = 0;
+  const scene *sc = R->sc;
+  const run_options *opt = R->opt;
+  char path[PATHLEN], xpath[PATHLEN], tmp[PATHLEN], line[256];
+  FILE *f = NULL;
+  if (opt->restart) PF_TRY(check_restart_scene(sc, opt->restart)); /* before anything is written */
+  PF_TRY(make_dir(R->out));
+  R->have_dir = 1;
+  snprintf(path, sizeof path, "%s/profiles", R->out);
+  PF_TRY(make_dir(path));
+  PF_TRY(sim_create(sc, &R->S));
+  if (opt->restart) PF_TRY(run_checkpoint_read(R->S, opt->restart));
+  R->ckpt_step = opt->restart ? R->S->step : -1;
+  if (opt->restart) status_resume(opt->restart, R->S->step, &R->lg, &R->gs);
+  snprintf(line, sizeof line, "running step=%ld t=%.10g", R->S->step, R->S->t);
+  PF_TRY(status_set(R->out, &R->lg, line));
+
+  snprintf(path, sizeof path, "%s/scene.ini", R->out);
   PF_CHECK((f = pf_atomic_open(path, tmp, sizeof tmp)) != NULL, PF_ERR_IO, "cannot write %s", tmp);
   PF_TRY(scene_write(sc, f));
   st = pf_atomic_commit(f, tmp, path); /* closes f, also on failure */
   f = NULL;
   PF_TRY(st);
 
-  snprintf(path, sizeof path, "%s/timeseries.dat", out);
-  PF_TRY(table_open(path, TS_HEADER, S->step, opt->restart == NULL, &ts));
-  snprintf(path, sizeof path, "%s/cells.dat", out);
-  PF_TRY(table_open(path, CELLS_HEADER, S->step, opt->restart == NULL, &cf));
-  int ncell = 0, noff = 0; /* the cells of the last step, for the events */
-  PF_TRY(cells_count(S->F->m, S->F->f[FIELD_PHI], &ncell, &noff));
-  char tpath[PATHLEN];
-  snprintf(tpath, sizeof tpath, "%s/timing.dat", out);
-  PF_TRY(timing_open(&prof, tpath, S->step, opt->restart == NULL));
-  snprintf(path, sizeof path, "%s/fields.h5", out);
-  snprintf(xpath, sizeof xpath, "%s/fields.xdmf", out);
-  if (opt->restart) PF_TRY(io_h5_open_append(path, xpath, S->t + 0.5 * sc->numerics.dt, &fw));
-  else PF_TRY(io_h5_create(path, xpath, &fw));
+  snprintf(path, sizeof path, "%s/timeseries.dat", R->out);
+  PF_TRY(table_open(path, TS_HEADER, R->S->step, opt->restart == NULL, &R->ts));
+  snprintf(path, sizeof path, "%s/cells.dat", R->out);
+  PF_TRY(table_open(path, CELLS_HEADER, R->S->step, opt->restart == NULL, &R->cf));
+  PF_TRY(cells_count(R->S->F->m, R->S->F->f[FIELD_PHI], &R->ncell, &noff)); /* for the events */
+  snprintf(R->tpath, sizeof R->tpath, "%s/timing.dat", R->out);
+  PF_TRY(timing_open(&R->prof, R->tpath, R->S->step, opt->restart == NULL));
+  snprintf(path, sizeof path, "%s/fields.h5", R->out);
+  snprintf(xpath, sizeof xpath, "%s/fields.xdmf", R->out);
+  if (opt->restart) PF_TRY(io_h5_open_append(path, xpath, R->S->t + 0.5 * sc->numerics.dt, &R->fw));
+  else PF_TRY(io_h5_create(path, xpath, &R->fw));
 
-  long n_table = every(sc->output.table_interval, sc->numerics.dt);
-  long n_field = every(sc->output.field_interval, sc->numerics.dt);
-  long n_ckpt = every(sc->output.checkpoint_interval, sc->numerics.dt);
-  long n_end = lround(sc->numerics.t_end / sc->numerics.dt), steps_here = 0;
-  double wall0 = pf_time();
-  sim_obs o;
-  if (!opt->restart) {
-    PF_TRY(guard_step(S, opt, &gs, &lg, out, ckpt_step, &gv, &halt));
-    if (halt) *stopped = RUN_GUARD_STOP;
-    PF_TRY(sim_observe(S, &o));
-    PF_TRY(write_tables(S, &o, &gv, out, ts, cf, 0));
-    PF_TRY(fields_append(S->F, S->t, fw));
-    if (!halt) { /* so that a run a guard stops early still leaves a checkpoint */
-      PF_TRY(checkpoint_after_tables(S, ts, cf, out));
-      ckpt_step = 0;
-    }
+  R->n_table = every(sc->output.table_interval, sc->numerics.dt);
+  R->n_field = every(sc->output.field_interval, sc->numerics.dt);
+  R->n_ckpt = every(sc->output.checkpoint_interval, sc->numerics.dt);
+  R->n_end = lround(sc->numerics.t_end / sc->numerics.dt);
+  R->wall0 = pf_time();
+done:
+  if (f) fclose(f);
+  return st;
+}
+
+/* A new run's step 0: guards, tables, fields and a first checkpoint (so that a run a guard
+ * stops early still leaves one). */
+static int run_start(run_ctx *R, int *stopped)
+{
+  int st = PF_OK;
+  sim *S = R->S;
+  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, &R->gv, &R->halt));
+  if (R->halt) *stopped = RUN_GUARD_STOP;
+  PF_TRY(sim_observe(S, &R->o));
+  PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, 0));
+  PF_TRY(fields_append(S->F, S->t, R->fw));
+  if (!R->halt) {
+    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
+    R->ckpt_step = 0;
   }
-  while (S->step < n_end && !halt) {
-    if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && steps_here >= opt->max_steps)) {
+done:
+  return st;
+}
+
+/* The outputs of a step the guards passed: cell events, tables, fields, checkpoint, timing. */
+static int run_outputs(run_ctx *R, double secs, double t0, double t1)
+{
+  int st = PF_OK;
+  sim *S = R->S;
+  const run_options *opt = R->opt;
+  if ((int)R->gv.value[GUARD_CELLS] != R->ncell) {
+    cells_event(R->cf, S, opt, R->ncell, (int)R->gv.value[GUARD_CELLS]);
+    R->ncell = (int)R->gv.value[GUARD_CELLS];
+  }
+  int table = S->step % R->n_table == 0 || S->step == R->n_end;
+  if (table || opt->progress) PF_TRY(sim_observe(S, &R->o)); /* once per step, shared by both */
+  if (table) PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, secs));
+  if (S->step % R->n_field == 0 || S->step == R->n_end) PF_TRY(fields_append(S->F, S->t, R->fw));
+  if (S->step % R->n_ckpt == 0) {
+    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
+    R->ckpt_step = S->step;
+  }
+  double t2 = pf_time();
+  timing_add(&R->prof, S->step, &S->tm, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->F->m, FE_P2) + S->F->m->nv,
+             t2 - t1, t2 - t0);
+  if (S->step % R->n_ckpt == 0) PF_TRY(timing_write(&R->prof, R->tpath));
+done:
+  return st;
+}
+
+/* One step: advance, the guards before any output of the step (a stop keeps the outputs and the
+ * checkpoint of the steps before), the outputs, the progress callback. */
+static int run_step(run_ctx *R, int *stopped)
+{
+  int st = PF_OK;
+  sim *S = R->S;
+  double t0 = pf_time();
+  PF_TRY(step_advance(S));
+  R->steps_here++;
+  double t1 = pf_time(), secs = t1 - t0;
+  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, &R->gv, &R->halt));
+  if (R->halt) {
+    *stopped = RUN_GUARD_STOP;
+    goto done;
+  }
+  PF_TRY(run_outputs(R, secs, t0, t1));
+  if (R->opt->progress) {
+    double per = (pf_time() - R->wall0) / (double)R->steps_here;
+    R->opt->progress(S, &R->o, secs, per * (double)(R->n_end - S->step), R->opt->progress_ctx);
+  }
+done:
+  return st;
+}
+
+/* The last checkpoint and the status line (a guard's stop wrote its own). */
+static int run_finish(run_ctx *R, int stopped)
+{
+  int st = PF_OK;
+  char line[256];
+  if (stopped != RUN_GUARD_STOP) {
+    PF_TRY(checkpoint_after_tables(R->S, R->ts, R->cf, R->out));
+    snprintf(line, sizeof line, "%s step=%ld t=%.10g checkpoint_step=%ld", stopped ? "interrupted" : "finished",
+             R->S->step, R->S->t, R->S->step);
+  }
+  PF_TRY(timing_write(&R->prof, R->tpath));
+  if (stopped != RUN_GUARD_STOP) PF_TRY(status_set(R->out, &R->lg, line));
+done:
+  return st;
+}
+
+static int run_close(run_ctx *R, int st)
+{
+  if (st != PF_OK && R->have_dir) status_error(R->out, &R->lg, st);
+  timing_close(&R->prof);
+  if (R->ts) fclose(R->ts);
+  if (R->cf) fclose(R->cf);
+  if (R->fw) {
+    int s2 = io_h5_close(&R->fw);
+    if (st == PF_OK) st = s2;
+  }
+  sim_destroy(&R->S);
+  return st;
+}
+
+int run_scene(const scene *sc, const run_options *opt, int *stopped)
+{
+  int st = PF_OK;
+  run_ctx R = {.sc = sc, .opt = opt, .out = opt->out};
+  *stopped = RUN_FINISHED;
+  PF_TRY(run_open(&R));
+  if (!opt->restart) PF_TRY(run_start(&R, stopped));
+  while (R.S->step < R.n_end && !R.halt) {
+    if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && R.steps_here >= opt->max_steps)) {
       *stopped = RUN_INTERRUPTED;
       break;
     }
-    double t0 = pf_time();
-    PF_TRY(step_advance(S));
-    steps_here++;
-    double t1 = pf_time(), secs = t1 - t0;
-    /* the guards come before any output of the step: a stop keeps the outputs and the
-     * checkpoint of the steps before */
-    PF_TRY(guard_step(S, opt, &gs, &lg, out, ckpt_step, &gv, &halt));
-    if (halt) {
-      *stopped = RUN_GUARD_STOP;
-      break;
-    }
-    if ((int)gv.value[GUARD_CELLS] != ncell) {
-      cells_event(cf, S, opt, ncell, (int)gv.value[GUARD_CELLS]);
-      ncell = (int)gv.value[GUARD_CELLS];
-    }
-    int table = S->step % n_table == 0 || S->step == n_end;
-    if (table || opt->progress) PF_TRY(sim_observe(S, &o)); /* once per step, shared by both */
-    if (table) PF_TRY(write_tables(S, &o, &gv, out, ts, cf, secs));
-    if (S->step % n_field == 0 || S->step == n_end) PF_TRY(fields_append(S->F, S->t, fw));
-    if (S->step % n_ckpt == 0) {
-      PF_TRY(checkpoint_after_tables(S, ts, cf, out));
-      ckpt_step = S->step;
-    }
-    double t2 = pf_time();
-    timing_add(&prof, S->step, &S->tm, S->st ? stokes_ndof(S->st) : 2 * fe_ndof(S->F->m, FE_P2) + S->F->m->nv, t2 - t1,
-               t2 - t0);
-    if (S->step % n_ckpt == 0) PF_TRY(timing_write(&prof, tpath));
-    if (opt->progress) {
-      double per = (pf_time() - wall0) / (double)steps_here;
-      opt->progress(S, &o, secs, per * (double)(n_end - S->step), opt->progress_ctx);
-    }
+    PF_TRY(run_step(&R, stopped));
   }
-  if (*stopped != RUN_GUARD_STOP) {
-    PF_TRY(checkpoint_after_tables(S, ts, cf, out));
-    snprintf(line, sizeof line, "%s step=%ld t=%.10g%s%ld", *stopped ? "interrupted" : "finished", S->step, S->t,
-             *stopped ? " checkpoint_step=" : " checkpoint_step=", S->step);
-  }
-  PF_TRY(timing_write(&prof, tpath));
-  if (*stopped != RUN_GUARD_STOP) PF_TRY(status_set(out, &lg, line));
+  PF_TRY(run_finish(&R, *stopped));
 done:
-  if (st != PF_OK && have_dir) status_error(out, &lg, st);
-  timing_close(&prof);
-  if (f) fclose(f);
-  if (ts) fclose(ts);
-  if (cf) fclose(cf);
-  if (fw) {
-    int s2 = io_h5_close(&fw);
-    if (st == PF_OK) st = s2;
-  }
-  sim_destroy(&S);
-  return st;
+  return run_close(&R, st);
 }

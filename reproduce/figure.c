@@ -1,0 +1,547 @@
+/* figure: one driver for every figure of the paper, each described by a file (figure.h,
+ * reproduce/figures/figN.ini).
+ *
+ *   figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]
+ *   figure manifest FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
+ *   figure summary FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
+ *   figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]
+ *
+ * manifest writes DIR/manifest.txt (reproduce/ensemble.h), one line per run of the description,
+ * with the engine line `engine figure --figure FIG.ini`; the ensemble runner then runs each as
+ * `figure --figure FIG.ini run ...`, which is `pfcell run` (solver/run/run.h) plus, at the
+ * description's times, grid snapshots and surface profiles in the run's directory:
+ *   snap_tT.dat      z rho phi c u_z u_rho on a grid of spacing 0.02 over z_c +- 3, rho in [0, 1]
+ *                    (z_c the cell's mid-point), lab frame;
+ *   arrows_tT.dat    z rho u_z u_rho on a grid of spacing 0.1;
+ *   surface_tT.dat   the surface profile (run_write_surface's columns), at every profile time.
+ * summary writes DIR/summary.dat from the runs' timeseries.dat, one row per run with the
+ * description's columns (QUANTITIES below); it refuses while a run has not finished (exit 3: a
+ * guard stopped it or it failed; 4: not yet at t_end).  all does manifest, the runner (-j N, default
+ * one per core; resumable), summary, the runner's summary (runs.dat, directions.dat, when the
+ * description gives times) and gnuplot (when it gives a gnuplot file).  Paths are as given (run
+ * from the source tree: the manifest then names no machine path). */
+#include <errno.h>
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "ensemble.h"
+#include "fe.h"
+#include "figure.h"
+#include "locate.h"
+#include "pf_util.h"
+#include "run.h"
+#include "scene.h"
+#include "sim.h"
+
+#define PATHLEN 1024
+
+static volatile sig_atomic_t stop_flag = 0;
+static void on_signal(int sig) { (void)sig; stop_flag = 1; }
+
+/* ---- the engine: pfcell run with the figure's snapshots and profiles ---- */
+
+typedef struct {
+  const char *dir;
+  double times[2 * FIG_MAXTIMES];
+  int ntimes, snap[2 * FIG_MAXTIMES]; /* snap[i]: grid files as well as the profile */
+  int quiet;
+  long every; /* progress line every this many steps */
+} engine_ctx;
+
+/* One grid file of the state: pass 0 the fields on spacing 0.02, pass 1 the arrows on 0.1. */
+static int write_grid(const sim *S, const sim_obs *o, locator *L, const char *dir, const char *tag, int pass)
+{
+  double zc = 0.5 * (o->z_left + o->z_right), half = 0.5 * S->sc.domain.length;
+  double z0 = fmax(-half, zc - 3), z1 = fmin(half, zc + 3), h = pass ? 0.1 : 0.02;
+  const int fld[4] = {FIELD_PHI, FIELD_C, FIELD_UZ, FIELD_UR};
+  char path[PATHLEN], tmp[PATHLEN + 8];
+  snprintf(path, sizeof path, "%s/%s_%s.dat", dir, pass ? "arrows" : "snap", tag);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
+  fprintf(f, "# t = %.6f, cell ends z = %.6f %.6f; %s\n", S->t, o->z_left, o->z_right,
+          pass ? "z rho u_z u_rho (arrows, lab frame)" : "z rho phi c u_z u_rho (grid blocks per z, lab frame)");
+  int nz = (int)floor((z1 - z0) / h + 1e-9), nr = (int)lround(1.0 / h);
+  for (int i = 0; i <= nz; i++) {
+    for (int j = pass; j <= nr - pass; j++) {
+      double x[2] = {z0 + h * i, h * j}, v[4] = {0, 0, 0, 0};
+      if (x[1] > 0.999) x[1] = 0.999; /* inside the wall */
+      int miss = 0;
+      for (int k = 0; k < 4; k++) miss |= locate_eval(L, FE_P2, S->F->f[fld[k]], x, &v[k]) != PF_OK;
+      if (miss) continue;
+      if (pass) fprintf(f, "%.4f %.4f %.5e %.5e\n", x[0], x[1], v[2], v[3]);
+      else fprintf(f, "%.4f %.4f %.5f %.5f %.5e %.5e\n", x[0], x[1], v[0], v[1], v[2], v[3]);
+    }
+    if (!pass) fprintf(f, "\n");
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
+static int write_snapshot(const sim *S, const sim_obs *o, const char *dir, const char *tag)
+{
+  locator *L = NULL;
+  if (locate_create(S->F->m, &L) != PF_OK) return 1;
+  int bad = write_grid(S, o, L, dir, tag, 0) || write_grid(S, o, L, dir, tag, 1);
+  locate_destroy(&L);
+  return bad;
+}
+
+static void progress(const sim *S, const sim_obs *o, double secs, double eta, void *vctx)
+{
+  engine_ctx *c = vctx;
+  for (int i = 0; i < c->ntimes; i++) {
+    if (S->step != lround(c->times[i] / S->sc.numerics.dt)) continue;
+    char tag[32], path[PATHLEN];
+    snprintf(tag, sizeof tag, "t%.2f", c->times[i]);
+    snprintf(path, sizeof path, "%s/surface_%s.dat", c->dir, tag);
+    if (run_write_surface(S, path) != PF_OK) fprintf(stderr, "figure: %s\n", pf_error_message());
+    if (c->snap[i] && write_snapshot(S, o, c->dir, tag)) fprintf(stderr, "figure: snapshot %s failed\n", tag);
+  }
+  if (!c->quiet && S->step % c->every == 0)
+    fprintf(stderr, "figure %s: step %ld t %.3f ndof %d V/V0-1 %+.2e u_cell %+.4e c_R-c_L %+.3e %.2f s/step ETA %.0f s\n",
+            c->dir, S->step, S->t, o->ndof, o->V_rel - 1, o->u_cell, o->c_right - o->c_left, secs, eta);
+}
+
+static int has_time(const double *t, int n, double x, double t_end)
+{
+  for (int i = 0; i < n; i++)
+    if ((t[i] < 0 ? t_end : t[i]) == x) return 1;
+  return 0;
+}
+
+/* The profile and snapshot times up to t_end (t_end itself when 'end' is listed), ascending. */
+static void engine_times(const figure *F, double t_end, engine_ctx *c)
+{
+  double all[2 * FIG_MAXTIMES];
+  int n = 0;
+  for (int i = 0; i < F->nprof; i++) all[n++] = F->prof[i] < 0 ? t_end : F->prof[i];
+  for (int i = 0; i < F->nsnap; i++) all[n++] = F->snap[i] < 0 ? t_end : F->snap[i];
+  for (int i = 0; i < n; i++)
+    for (int j = i + 1; j < n; j++)
+      if (all[j] < all[i]) { double x = all[i]; all[i] = all[j], all[j] = x; }
+  for (int i = 0; i < n; i++) {
+    if (c->ntimes > 0 && all[i] == c->times[c->ntimes - 1]) continue;
+    int is_end = has_time(F->prof, F->nprof, t_end, t_end) || has_time(F->snap, F->nsnap, t_end, t_end);
+    if (all[i] > t_end - 1e-9 && !(is_end && all[i] == t_end)) continue;
+    c->snap[c->ntimes] = has_time(F->snap, F->nsnap, all[i], t_end);
+    c->times[c->ntimes++] = all[i];
+  }
+}
+
+/* figure --figure FIG run SCENE [key=value ...] --out DIR [--restart CK] [--quiet] */
+static int engine(const figure *F, int argc, char **argv)
+{
+  const char *out = NULL, *restart = NULL;
+  scene sc;
+  engine_ctx c = {0};
+  if (argc < 2 || scene_load(argv[1], &sc) != PF_OK) goto fail;
+  for (int i = 2; i < argc; i++) {
+    if (strcmp(argv[i], "--out") == 0 && i + 1 < argc) out = argv[++i];
+    else if (strcmp(argv[i], "--restart") == 0 && i + 1 < argc) restart = argv[++i];
+    else if (strcmp(argv[i], "--quiet") == 0) c.quiet = 1;
+    else if (strchr(argv[i], '=') && argv[i][0] != '-') {
+      if (scene_override(&sc, argv[i]) != PF_OK) goto fail;
+    } else return fprintf(stderr, "figure run: unexpected argument %s\n", argv[i]), 2;
+  }
+  if (!out) return fprintf(stderr, "figure run: --out DIR is missing\n"), 2;
+  if (scene_validate(&sc) != PF_OK) goto fail;
+  c.dir = out;
+  engine_times(F, sc.numerics.t_end, &c);
+  c.every = lround(0.1 / sc.numerics.dt) > 0 ? lround(0.1 / sc.numerics.dt) : 1;
+  run_options o = {.out = out, .restart = restart, .stop = &stop_flag, .progress = progress, .progress_ctx = &c};
+  int stopped = 0;
+  if (run_scene(&sc, &o, &stopped) != PF_OK) goto fail;
+  if (stopped == RUN_GUARD_STOP) {
+    fprintf(stderr, "figure: %s was stopped by a guard (%s/run_status.txt): it failed\n", out, out);
+    return 3;
+  }
+  if (stopped) return fprintf(stderr, "figure: stopped; checkpoint in %s\n", out), 130;
+  return 0;
+fail:
+  if (argc < 2) return fprintf(stderr, "figure run: SCENE is missing\n"), 2;
+  fprintf(stderr, "figure: %s\n", pf_error_message());
+  return 1;
+}
+
+/* ---- the manifest ---- */
+
+static int run_scene_of(const fig_run *r, scene *sc)
+{
+  if (scene_load(r->scene, sc) != PF_OK) return 1;
+  for (int i = 0; i < r->nover; i++)
+    if (scene_override(sc, r->over[i]) != PF_OK) return 1;
+  return scene_validate(sc) != PF_OK;
+}
+
+static int write_manifest(const figure *F)
+{
+  char path[PATHLEN], tmp[PATHLEN + 8];
+  const char *over[FIG_MAXOVER];
+  scene sc;
+  for (int k = 0; k < F->nrun; k++)
+    if (run_scene_of(&F->run[k], &sc))
+      return fprintf(stderr, "figure: run %s: %s\n", F->run[k].name, pf_error_message()), 1;
+  snprintf(path, sizeof path, "%s/manifest.txt", F->dir);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
+  fprintf(f, "# %s, %d run%s (written by figure manifest %s; run: ensemble -j N %s, then figure summary)\n"
+             "# name scene out_dir overrides\nengine figure --figure %s\n",
+          F->title, F->nrun, F->nrun == 1 ? "" : "s", F->path, path, F->path);
+  for (int k = 0; k < F->nrun; k++) {
+    const fig_run *r = &F->run[k];
+    for (int i = 0; i < r->nover; i++) over[i] = r->over[i];
+    ens_manifest_line(f, r->name, r->scene, r->out, over, r->nover);
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
+/* ---- the summary ---- */
+
+/* A run's timeseries.dat, column by column (13 columns in older runs, 16 now: step_seconds last). */
+typedef struct { double *v[16]; long n, cap; } series;
+
+static void series_free(series *s)
+{
+  for (int k = 0; k < 16; k++) free(s->v[k]);
+}
+
+static int series_read(const char *dir, series *s)
+{
+  char path[PATHLEN + 32], line[4096];
+  snprintf(path, sizeof path, "%s/timeseries.dat", dir);
+  FILE *f = fopen(path, "r");
+  memset(s, 0, sizeof *s);
+  if (!f) return 1;
+  while (fgets(line, sizeof line, f)) {
+    double v[16];
+    if (line[0] == '#') continue;
+    int nv = ens_row_numbers(line, v, 16);
+    if (nv != 13 && nv != 16) continue;
+    v[15] = v[nv - 1];
+    if (s->n == s->cap) {
+      s->cap = s->cap ? 2 * s->cap : 256;
+      for (int k = 0; k < 16; k++) {
+        double *p = realloc(s->v[k], sizeof(double) * (size_t)s->cap);
+        if (!p) return fclose(f), 1;
+        s->v[k] = p;
+      }
+    }
+    for (int k = 0; k < 16; k++) s->v[k][s->n] = v[k];
+    s->n++;
+  }
+  fclose(f);
+  return s->n == 0;
+}
+
+enum { C_STEP, C_T, C_V, C_M, C_U, C_ZL, C_ZR, C_CL = 9, C_CR = 10, C_SECS = 15 };
+#define LAST(s, c) ((s)->v[c][(s)->n - 1])
+#define DC(s, i) ((s)->v[C_CR][i] - (s)->v[C_CL][i])
+
+/* Least-squares slope of ln|c_R - c_L| over t in [t0, t1]; nan if the difference changes sign or
+ * vanishes there, or fewer than 3 rows; *rms the residual's root mean square. */
+static double growth_rate(const series *s, double t0, double t1, double *rms)
+{
+  double st = 0, sy = 0, stt = 0, sty = 0, sign = 0;
+  int n = 0;
+  *rms = NAN;
+  for (long i = 0; i < s->n; i++) {
+    double t = s->v[C_T][i], d = DC(s, i);
+    if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
+    if (d == 0 || (sign != 0 && d * sign < 0)) return NAN;
+    sign = d, n++;
+    st += t, sy += log(fabs(d)), stt += t * t, sty += t * log(fabs(d));
+  }
+  if (n < 3) return NAN;
+  double lam = (n * sty - st * sy) / (n * stt - st * st), b = (sy - lam * st) / n, r2 = 0;
+  for (long i = 0; i < s->n; i++) {
+    double t = s->v[C_T][i];
+    if (t < t0 - 1e-9 || t > t1 + 1e-9) continue;
+    double e = log(fabs(DC(s, i))) - (lam * t + b);
+    r2 += e * e;
+  }
+  *rms = sqrt(r2 / n);
+  return lam;
+}
+
+static double max_drift(const series *s, int col)
+{
+  double m = 0;
+  for (long i = 0; i < s->n; i++) m = fmax(m, fabs(s->v[col][i] - 1));
+  return m;
+}
+
+/* the row's step time for every step since the last row */
+static double wall_seconds(const series *s)
+{
+  double w = 0, prev = 0;
+  for (long i = 0; i < s->n; i++) w += s->v[C_SECS][i] * (s->v[C_STEP][i] - prev), prev = s->v[C_STEP][i];
+  return w;
+}
+
+/* One summary entry: column name, the run's scene and series -> text. */
+typedef void (*quantity_fn)(const figure *F, const scene *sc, const series *s, char *buf, size_t n);
+typedef struct { const char *name, *note; quantity_fn fn; } quantity;
+
+#define Q(fname, fmt, expr)                                                                                          \
+  static void fname(const figure *F, const scene *sc, const series *s, char *buf, size_t n)                           \
+  {                                                                                                                   \
+    (void)F, (void)sc, (void)s;                                                                                       \
+    snprintf(buf, n, fmt, expr);                                                                                      \
+  }
+Q(q_seed, "%lu", (unsigned long)sc->init.seed)
+Q(q_pe, "%g", sc->model.Pe)
+Q(q_eps, "%g", sc->model.eps)
+Q(q_hint, "%g", sc->numerics.h_int)
+Q(q_direction, "%s", LAST(s, C_U) > 0 ? "right" : "left")
+Q(q_uend, "%.6e", LAST(s, C_U))
+Q(q_zmid, "%.6f", 0.5 * (LAST(s, C_ZL) + LAST(s, C_ZR)))
+Q(q_vdrift, "%.3e", max_drift(s, C_V))
+Q(q_mdrift, "%.3e", max_drift(s, C_M))
+Q(q_wall, "%.0f", wall_seconds(s))
+Q(q_tlast, "%g", LAST(s, C_T))
+Q(q_dc0, "%.6e", DC(s, 0))
+Q(q_dcend, "%.6e", DC(s, s->n - 1))
+
+static void q_lambda_window(const series *s, double t0, double t1, char *buf, size_t n, int want_rms)
+{
+  double rms, lam = growth_rate(s, t0, t1, &rms);
+  snprintf(buf, n, "%.5e", want_rms ? rms : lam);
+}
+static void q_lambda(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)sc;
+  q_lambda_window(s, F->fit[0], F->fit[1], buf, n, 0);
+}
+static void q_lambda_rms(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)sc;
+  q_lambda_window(s, F->fit[0], F->fit[1], buf, n, 1);
+}
+static void q_lambda_first(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)sc;
+  q_lambda_window(s, F->fit[0], 0.5 * (F->fit[0] + F->fit[1]), buf, n, 0);
+}
+static void q_lambda_second(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)sc;
+  q_lambda_window(s, 0.5 * (F->fit[0] + F->fit[1]), F->fit[1], buf, n, 0);
+}
+
+static const quantity QUANTITIES[] = {
+  {"seed", NULL, q_seed},
+  {"Pe", NULL, q_pe},
+  {"eps", NULL, q_eps},
+  {"h_int", NULL, q_hint},
+  {"direction", NULL, q_direction},
+  {"u_cell_end", NULL, q_uend},
+  {"z_mid_end", NULL, q_zmid},
+  {"max_abs_V_rel_minus_1", NULL, q_vdrift},
+  {"max_abs_m_rel_minus_1", NULL, q_mdrift},
+  {"wall_s", "sum of step times, from the table rows", q_wall},
+  {"t_last", NULL, q_tlast},
+  {"dc_0", NULL, q_dc0},
+  {"dc_end", NULL, q_dcend},
+  {"lambda", "slope of ln|c_R - c_L| over the fit window", q_lambda},
+  {"lambda_rms", "its residual's rms", q_lambda_rms},
+  {"lambda_first", "the slope over the window's first half", q_lambda_first},
+  {"lambda_second", "over its second half", q_lambda_second},
+};
+enum { NQUANT = (int)(sizeof QUANTITIES / sizeof QUANTITIES[0]) };
+
+static const quantity *quantity_find(const char *name)
+{
+  for (int i = 0; i < NQUANT; i++)
+    if (!strcmp(QUANTITIES[i].name, name)) return &QUANTITIES[i];
+  return NULL;
+}
+
+/* The run in dir is not known to have failed: its run_status.txt says finished, or says
+ * interrupted (a resumable run), or is absent (runs older than the status file). */
+static int run_usable(const char *dir)
+{
+  char path[PATHLEN + 32], word[32] = "";
+  snprintf(path, sizeof path, "%s/run_status.txt", dir);
+  FILE *f = fopen(path, "r");
+  if (!f) return 1;
+  int n = fscanf(f, "%31s", word);
+  fclose(f);
+  return n == 1 && (strcmp(word, "finished") == 0 || strcmp(word, "interrupted") == 0);
+}
+
+/* "# run COLUMNS (NOTES)": one note in brackets as it is, several as "name: note; ..." */
+static void summary_header(FILE *f, const quantity *const *q, int nq)
+{
+  int nnote = 0;
+  fprintf(f, "# %s", "case");
+  for (int i = 0; i < nq; i++) fprintf(f, " %s", q[i]->name), nnote += q[i]->note != NULL;
+  for (int i = 0, k = 0; i < nq; i++) {
+    if (!q[i]->note) continue;
+    if (nnote == 1) fprintf(f, " (%s)", q[i]->note);
+    else fprintf(f, "%s%s: %s%s", k ? "; " : " (", q[i]->name, q[i]->note, k == nnote - 1 ? ")" : "");
+    k++;
+  }
+  fprintf(f, "\n");
+}
+
+/* The run's surface profile at each profile time as RUN/surface_tT.dat: the engine writes it
+ * during the run; for a run another engine ran (pfcell), the run's own profiles/ table of that
+ * step (the same writer, run_write_surface) is copied. */
+static void profiles_complete(const figure *F, const fig_run *r, const scene *sc)
+{
+  for (int i = 0; i < F->nprof; i++) {
+    double t = F->prof[i] < 0 ? sc->numerics.t_end : F->prof[i];
+    char want[PATHLEN], from[PATHLEN], buf[65536];
+    snprintf(want, sizeof want, "%s/surface_t%.2f.dat", r->out, t);
+    snprintf(from, sizeof from, "%s/profiles/surface_%08ld.dat", r->out, lround(t / sc->numerics.dt));
+    struct stat sb;
+    if (stat(want, &sb) == 0 || stat(from, &sb) != 0) continue;
+    FILE *a = fopen(from, "rb"), *b = a ? fopen(want, "wb") : NULL;
+    size_t n;
+    while (a && b && (n = fread(buf, 1, sizeof buf, a)) > 0) fwrite(buf, 1, n, b);
+    if (a) fclose(a);
+    if (b && fclose(b) != 0) fprintf(stderr, "figure: cannot write %s\n", want);
+  }
+}
+
+static int write_summary(const figure *F)
+{
+  const quantity *q[FIG_MAXCOL];
+  scene sc0;
+  for (int i = 0; i < F->ncol; i++)
+    if (!(q[i] = quantity_find(F->col[i]))) return fprintf(stderr, "figure: %s: no summary column %s\n", F->path, F->col[i]), 2;
+  if (run_scene_of(&F->run[0], &sc0)) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  for (int k = 0; k < F->nrun; k++) {
+    series s;
+    scene sc;
+    const fig_run *r = &F->run[k];
+    if (!run_usable(r->out)) {
+      fprintf(stderr, "figure: %s/run_status.txt does not say finished (stopped by a guard, failed or running); no "
+              "summary\n", r->out);
+      return 3;
+    }
+    int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < sc.numerics.t_end - 0.5 * sc.numerics.dt;
+    series_free(&s);
+    if (!bad) profiles_complete(F, r, &sc);
+    if (bad) return fprintf(stderr, "figure: %s has not reached t_end = %g yet; no summary\n", r->out, sc.numerics.t_end), 4;
+  }
+  char path[PATHLEN], tmp[PATHLEN + 8], buf[128];
+  snprintf(path, sizeof path, "%s/summary.dat", F->dir);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
+  fprintf(f, "# %s runs (%s, t_end = %g, dt = %g, eps = %g, h_int = %g); direction: sign of u_cell at the end\n",
+          F->title, F->run[0].scene, sc0.numerics.t_end, sc0.numerics.dt, sc0.model.eps, sc0.numerics.h_int);
+  if (F->fit[1] > 0) fprintf(f, "# fit window of the growth rates: t in [%g, %g]\n", F->fit[0], F->fit[1]);
+  summary_header(f, q, F->ncol);
+  for (int k = 0; k < F->nrun; k++) {
+    series s;
+    scene sc;
+    run_scene_of(&F->run[k], &sc);
+    series_read(F->run[k].out, &s);
+    fprintf(f, "%s", F->run[k].name);
+    for (int i = 0; i < F->ncol; i++) q[i]->fn(F, &sc, &s, buf, sizeof buf), fprintf(f, " %s", buf);
+    fprintf(f, "\n");
+    printf("figure: %s: %s, u_cell %.4e at t = %g\n", F->run[k].name, LAST(&s, C_U) > 0 ? "right" : "left",
+           LAST(&s, C_U), LAST(&s, C_T));
+    series_free(&s);
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
+/* ---- all: manifest, runner, summaries, gnuplot ---- */
+
+static int spawn(char *const *argv)
+{
+  fflush(NULL);
+  pid_t pid = fork();
+  if (pid < 0) return fprintf(stderr, "figure: cannot fork: %s\n", strerror(errno)), 1;
+  if (pid == 0) {
+    execvp(argv[0], argv);
+    fprintf(stderr, "figure: cannot run %s: %s\n", argv[0], strerror(errno));
+    _exit(127);
+  }
+  int ws;
+  while (waitpid(pid, &ws, 0) < 0)
+    if (errno != EINTR) return 1;
+  return WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + WTERMSIG(ws);
+}
+
+static int run_all(const figure *F, const char *self, const char *jobs, const char *gnuplot)
+{
+  char ens[PATHLEN], man[PATHLEN], out[PATHLEN], stats[PATHLEN], expr[PATHLEN + 16];
+  const char *slash = strrchr(self, '/');
+  snprintf(ens, sizeof ens, "%.*sensemble", slash ? (int)(slash - self + 1) : 0, self);
+  snprintf(man, sizeof man, "%s/manifest.txt", F->dir);
+  int rc = write_manifest(F);
+  if (rc) return rc;
+  char *run[] = {ens, "-j", (char *)jobs, man, NULL}, *run_default[] = {ens, man, NULL};
+  if ((rc = spawn(jobs ? run : run_default))) return rc;
+  if ((rc = write_summary(F))) return rc;
+  if (F->times[0]) {
+    snprintf(out, sizeof out, "%s/runs.dat", F->dir);
+    snprintf(stats, sizeof stats, "%s/directions.dat", F->dir);
+    char *sum[] = {ens, "--summary", man, "--times", (char *)F->times, "--out", out, "--stats", stats, NULL};
+    if ((rc = spawn(sum))) return rc;
+  }
+  if (F->gnuplot[0]) {
+    snprintf(expr, sizeof expr, "dir='%s'", F->dir);
+    char *gp[] = {(char *)gnuplot, "-e", expr, (char *)F->gnuplot, NULL};
+    if ((rc = spawn(gp))) return rc;
+  }
+  return 0;
+}
+
+static int usage(void)
+{
+  fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]\n"
+                  "       figure manifest|summary FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]\n"
+                  "       figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]\n");
+  return 2;
+}
+
+int main(int argc, char **argv)
+{
+  figure F;
+  char err[1024];
+  signal(SIGINT, on_signal);
+  signal(SIGTERM, on_signal);
+  if (argc >= 4 && strcmp(argv[1], "--figure") == 0 && strcmp(argv[3], "run") == 0) {
+    if (fig_read(argv[2], NULL, NULL, NULL, 0, &F, err, sizeof err)) return fprintf(stderr, "figure: %s\n", err), 2;
+    int rc = engine(&F, argc - 3, argv + 3);
+    fig_free(&F);
+    return rc;
+  }
+  if (argc < 3) return usage();
+  const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot";
+  const char *extra[FIG_MAXOVER];
+  int nextra = 0;
+  for (int i = 3; i < argc; i++) {
+    if (strcmp(argv[i], "--dir") == 0 && i + 1 < argc) dir = argv[++i];
+    else if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) scene_path = argv[++i];
+    else if (strcmp(argv[i], "-j") == 0 && i + 1 < argc) jobs = argv[++i];
+    else if (strcmp(argv[i], "--gnuplot") == 0 && i + 1 < argc) gnuplot = argv[++i];
+    else if (strchr(argv[i], '=') && argv[i][0] != '-' && nextra < FIG_MAXOVER) extra[nextra++] = argv[i];
+    else return usage();
+  }
+  if (fig_read(argv[2], dir, scene_path, extra, nextra, &F, err, sizeof err))
+    return fprintf(stderr, "figure: %s\n", err), 2;
+  int rc;
+  if (mkdir(F.dir, 0777) != 0 && errno != EEXIST) {
+    fprintf(stderr, "figure: cannot create %s\n", F.dir);
+    rc = 1;
+  }
+  else if (!strcmp(mode, "manifest")) rc = write_manifest(&F);
+  else if (!strcmp(mode, "summary")) rc = write_summary(&F);
+  else if (!strcmp(mode, "all")) rc = run_all(&F, argv[0], jobs, gnuplot);
+  else rc = usage();
+  fig_free(&F);
+  return rc;
+}

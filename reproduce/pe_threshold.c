@@ -1,0 +1,139 @@
+/* pe_threshold: the critical Peclet number from a Fig. 8 summary (reproduce/figures/fig8.ini).
+ *
+ *   pe_threshold SUMMARY OUT
+ *
+ * SUMMARY has one row per run, named CHANNEL_..., with the columns Pe, eps, h_int and lambda
+ * (the growth rate of c_R - c_L over the fit window; figure.c).  Runs are grouped by channel
+ * (the name up to the first '_'), eps and h_int, sorted by Pe; in each group the first sign
+ * change of lambda from negative to positive brackets the threshold Pe_c, interpolated linearly
+ * in lambda between the two bracketing Pe (nan when lambda does not change sign).  Where a
+ * channel has Pe_c at three eps on h_int = eps, eps_1 > eps_2 > eps_3, the block "extrapolation"
+ * fits Pe_c(eps) = Pe_c(0) + C eps^p through the three (p from the ratio of the two differences,
+ * by bisection on p in (0.1, 8); nan when the differences do not have one sign) and gives Pe_c(0).
+ * Writes OUT (gnuplot-ready, two blocks). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAXROW = 1024, MAXF = 64 };
+typedef struct { char channel[64]; double Pe, eps, h, lambda; } row;
+
+static int col_index(char names[][64], int n, const char *want)
+{
+  for (int i = 0; i < n; i++)
+    if (!strcmp(names[i], want)) return i;
+  return -1;
+}
+
+static int read_summary(const char *path, row *R, int *nr)
+{
+  FILE *f = fopen(path, "r");
+  char line[8192], names[MAXF][64];
+  int nn = 0, ipe = -1, ie = -1, ih = -1, il = -1;
+  if (!f) return fprintf(stderr, "pe_threshold: cannot read %s\n", path), 1;
+  *nr = 0;
+  while (fgets(line, sizeof line, f)) {
+    char *save = NULL, *w[MAXF];
+    int n = 0;
+    for (char *p = strtok_r(line, " \t\n", &save); p && n < MAXF; p = strtok_r(NULL, " \t\n", &save)) w[n++] = p;
+    if (n == 0) continue;
+    if (!strcmp(w[0], "#") && n > 1 && !strcmp(w[1], "case")) {
+      nn = 0;
+      for (int i = 1; i < n && w[i][0] != '('; i++) snprintf(names[nn++], 64, "%s", w[i]);
+      ipe = col_index(names, nn, "Pe"), ie = col_index(names, nn, "eps"), ih = col_index(names, nn, "h_int");
+      il = col_index(names, nn, "lambda");
+      continue;
+    }
+    if (w[0][0] == '#') continue;
+    if (ipe < 0 || ie < 0 || ih < 0 || il < 0 || n < nn)
+      return fclose(f), fprintf(stderr, "pe_threshold: %s: needs a header with Pe, eps, h_int, lambda\n", path), 1;
+    if (*nr == MAXROW) break;
+    row *r = &R[(*nr)++];
+    size_t k = strcspn(w[0], "_");
+    snprintf(r->channel, sizeof r->channel, "%.*s", (int)k, w[0]);
+    r->Pe = strtod(w[ipe], NULL), r->eps = strtod(w[ie], NULL), r->h = strtod(w[ih], NULL);
+    r->lambda = strtod(w[il], NULL);
+  }
+  fclose(f);
+  return 0;
+}
+
+static int by_group(const void *a, const void *b)
+{
+  const row *x = a, *y = b;
+  int c = strcmp(x->channel, y->channel);
+  if (c) return c;
+  if (x->eps != y->eps) return x->eps > y->eps ? -1 : 1;
+  if (x->h != y->h) return x->h > y->h ? -1 : 1;
+  return (x->Pe > y->Pe) - (x->Pe < y->Pe);
+}
+
+/* Pe_c(eps) = P0 + C eps^p through (e[i], P[i]), e descending: the ratio of the differences fixes p */
+static double extrapolate(const double *e, const double *P, double *p_out)
+{
+  double d1 = P[0] - P[1], d2 = P[1] - P[2];
+  *p_out = NAN;
+  if (!(d1 * d2 > 0)) return NAN;
+  double want = d1 / d2, lo = 0.1, hi = 8;
+#define RATIO(p) ((pow(e[0], p) - pow(e[1], p)) / (pow(e[1], p) - pow(e[2], p)))
+  if ((RATIO(lo) - want) * (RATIO(hi) - want) > 0) return NAN;
+  for (int it = 0; it < 200; it++) {
+    double mid = 0.5 * (lo + hi);
+    if ((RATIO(lo) - want) * (RATIO(mid) - want) <= 0) hi = mid;
+    else lo = mid;
+  }
+  double p = 0.5 * (lo + hi), C = d2 / (pow(e[1], p) - pow(e[2], p));
+#undef RATIO
+  *p_out = p;
+  return P[2] - C * pow(e[2], p);
+}
+
+int main(int argc, char **argv)
+{
+  static row R[MAXROW];
+  int nr = 0;
+  if (argc != 3) return fprintf(stderr, "usage: pe_threshold SUMMARY OUT\n"), 2;
+  if (read_summary(argv[1], R, &nr)) return 1;
+  qsort(R, (size_t)nr, sizeof *R, by_group);
+  char tmp[4096];
+  snprintf(tmp, sizeof tmp, "%s.tmp", argv[2]);
+  FILE *f = fopen(tmp, "w");
+  if (!f) return fprintf(stderr, "pe_threshold: cannot write %s\n", tmp), 1;
+  fprintf(f, "# critical Peclet number per channel and rung (reproduce/pe_threshold.c from %s): the first sign\n"
+             "# change of lambda (growth rate of c_R - c_L) from - to + between Pe_lo and Pe_hi, Pe_c by linear\n"
+             "# interpolation in lambda; nan: no sign change among the Pe run\n", argv[1]);
+  fprintf(f, "# channel eps h_int n_Pe Pe_min Pe_max Pe_lo lambda_lo Pe_hi lambda_hi Pe_c\n");
+  char ch[64][64];
+  double ce[64][8], cp[64][8];
+  int nch = 0, nce[64] = {0};
+  for (int i = 0; i < nr;) {
+    int j = i;
+    while (j < nr && !strcmp(R[j].channel, R[i].channel) && R[j].eps == R[i].eps && R[j].h == R[i].h)
+      j++;
+    double lo = NAN, llo = NAN, hi = NAN, lhi = NAN, pc = NAN;
+    for (int k = i; k + 1 < j; k++)
+      if (R[k].lambda < 0 && R[k + 1].lambda >= 0) {
+        lo = R[k].Pe, llo = R[k].lambda, hi = R[k + 1].Pe, lhi = R[k + 1].lambda;
+        pc = lo + (hi - lo) * (-llo) / (lhi - llo);
+        break;
+      }
+    fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
+            R[j - 1].Pe, lo, llo, hi, lhi, pc);
+    int c = 0;
+    while (c < nch && strcmp(ch[c], R[i].channel)) c++;
+    if (c == nch && nch < 64) snprintf(ch[nch++], 64, "%s", R[i].channel);
+    if (c < 64 && R[i].h == R[i].eps && nce[c] < 8) ce[c][nce[c]] = R[i].eps, cp[c][nce[c]++] = pc;
+    i = j;
+  }
+  fprintf(f, "\n\n# extrapolation: Pe_c(eps) = Pe_c0 + C eps^p through the first three eps on h_int = eps (widest first)\n");
+  fprintf(f, "# channel eps_1 eps_2 eps_3 Pe_c_1 Pe_c_2 Pe_c_3 p Pe_c0\n");
+  for (int c = 0; c < nch; c++) {
+    if (nce[c] < 3) continue;
+    double p, e[3] = {ce[c][0], ce[c][1], ce[c][2]}, P[3] = {cp[c][0], cp[c][1], cp[c][2]};
+    double P0 = extrapolate(e, P, &p);
+    fprintf(f, "%s %g %g %g %.4f %.4f %.4f %.3f %.4f\n", ch[c], e[0], e[1], e[2], P[0], P[1], P[2], p, P0);
+  }
+  if (fclose(f) != 0 || rename(tmp, argv[2]) != 0) return fprintf(stderr, "pe_threshold: cannot write %s\n", argv[2]), 1;
+  return 0;
+}
