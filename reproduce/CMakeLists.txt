@@ -103,3 +103,15 @@ pf_study(NAME nightly_fig2 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig2
   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/nightly/fig2)
 set_tests_properties(nightly_fig2 PROPERTIES PROCESSORS 2)
 set_tests_properties(nightly_fig2_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)
+
+# The 1-mode content of the initial noise (reproduce/noise_modes.c; issue 32): Fig. 2's lattice
+# noise of spacing 0.02 and 0.5, and noise per node on the paper's initial mesh, ten seeds each
+add_executable(noise_modes noise_modes.c)
+target_link_libraries(noise_modes PRIVATE pfcell_core)
+add_custom_target(noise-modes
+  COMMAND noise_modes --out reports/fig8/noise_modes.dat --seeds 10
+    --name lattice0.02 data/scenes/fig2.ini --
+    --name lattice0.5 data/scenes/fig2.ini init.noise_length=0.5 --
+    --name node_fig2mesh data/scenes/fig2.ini init.noise_length=0 --
+    --name node_papermesh data/scenes/fig2-paper.ini init.noise_length=0 --
+  DEPENDS noise_modes WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)

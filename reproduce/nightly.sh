@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # make nightly: the quick tiers of the verification programs (ctest label fast: unit tests and
-# the fast studies, each compared with reports/verify/fast/) and a short, cheap case of every
-# figure (label nightly, compared with data/reference/ within data/reference/tolerances.ini),
+# the fast studies, each compared with reports/verify/fast/), the full studies of make verify
+# (label verify, compared with reports/verify/, so that a study that fails shows within a day)
+# and a short, cheap case of every figure (label nightly, compared with data/reference/ within
+# data/reference/tolerances.ini),
 # then one line per check: the figures' entries (value, reference, tolerance, pass or FAIL), the
 # studies' tables (entries compared, pass or FAIL) and every test with its wall time.
 # Exit status 1 if any check fails.  NIGHTLY_BLESS=1: rewrite data/reference/ instead (make
@@ -10,7 +12,7 @@
 set -euo pipefail
 cd "$1"
 t0=$(date +%s)
-labels='fast|nightly'
+labels='fast|verify|nightly'
 if [ "${NIGHTLY_BLESS:-0}" = 1 ]; then labels=nightly; export REFCMP_BLESS=1; fi
 rc=0
 ctest -L "$labels" -j 2 --timeout 3000 > nightly_ctest.txt || rc=$?

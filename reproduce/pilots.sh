@@ -33,6 +33,10 @@
 # OUT/mirrors.dat (each run against its mirror: the cue's part and the scheme's bias) and, with
 # gnuplot, OUT/pilots.png (u_cell against t).
 # PILOT_MODES restricts the modes (default: all six); PILOT_RUN=0 only tabulates existing runs.
+# The manifest is written here, not by the figure driver (reproduce/figure.c): the pilots are a
+# rung study whose end times depend on mode and rung (WIDE, TEND) and whose mirrors are per-mode
+# override sets under one name (MIR), which the description's products of levels do not express;
+# their tables compare runs across rungs and mirrors rather than summarise one figure.
 set -euo pipefail
 [ $# -ge 2 ] || { echo "usage: $0 ENSEMBLE OUT [GNUPLOT]" >&2; exit 2; }
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
