@@ -3,7 +3,7 @@
  *
  *   figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]
  *   figure manifest FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
- *   figure summary FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
+ *   figure summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]
  *   figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]
  *
  * manifest writes DIR/manifest.txt (reproduce/ensemble.h), one line per run of the description,
@@ -16,7 +16,8 @@
  *   surface_tT.dat   the surface profile (run_write_surface's columns), at every profile time.
  * summary writes DIR/summary.dat from the runs' timeseries.dat, one row per run with the
  * description's columns (QUANTITIES below); it refuses while a run has not finished (exit 3: a
- * guard stopped it or it failed; 4: not yet at t_end).  all does manifest, the runner (-j N, default
+ * guard stopped it or it failed; 4: not yet at t_end); --partial writes the rows of the runs that have
+ * finished and says so in the header.  all does manifest, the runner (-j N, default
  * one per core; resumable), summary, the runner's summary (runs.dat, directions.dat, when the
  * description gives times) and gnuplot (when it gives a gnuplot file).  Paths are as given (run
  * from the source tree: the manifest then names no machine path). */
@@ -411,26 +412,38 @@ static void profiles_complete(const figure *F, const fig_run *r, const scene *sc
   }
 }
 
-static int write_summary(const figure *F)
+/* 0: run k has finished at t_end; 3: it failed (a guard, an error); 4: not yet at t_end */
+static int run_done(const figure *F, int k)
+{
+  series s;
+  scene sc;
+  const fig_run *r = &F->run[k];
+  if (!run_usable(r->out)) return 3;
+  int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < sc.numerics.t_end - 0.5 * sc.numerics.dt;
+  series_free(&s);
+  if (bad) return 4;
+  profiles_complete(F, r, &sc);
+  return 0;
+}
+
+/* DIR/summary.dat, one row per run; partial: the finished runs only (the header says how many) */
+static int write_summary(const figure *F, int partial)
 {
   const quantity *q[FIG_MAXCOL];
+  int done[FIG_MAXRUN], ndone = 0;
   scene sc0;
   for (int i = 0; i < F->ncol; i++)
     if (!(q[i] = quantity_find(F->col[i]))) return fprintf(stderr, "figure: %s: no summary column %s\n", F->path, F->col[i]), 2;
   if (run_scene_of(&F->run[0], &sc0)) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
   for (int k = 0; k < F->nrun; k++) {
-    series s;
-    scene sc;
-    const fig_run *r = &F->run[k];
-    if (!run_usable(r->out)) {
+    int st = run_done(F, k);
+    done[k] = st == 0, ndone += st == 0;
+    if (st == 0 || partial) continue;
+    if (st == 3)
       fprintf(stderr, "figure: %s/run_status.txt does not say finished (stopped by a guard, failed or running); no "
-              "summary\n", r->out);
-      return 3;
-    }
-    int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < sc.numerics.t_end - 0.5 * sc.numerics.dt;
-    series_free(&s);
-    if (!bad) profiles_complete(F, r, &sc);
-    if (bad) return fprintf(stderr, "figure: %s has not reached t_end = %g yet; no summary\n", r->out, sc.numerics.t_end), 4;
+              "summary\n", F->run[k].out);
+    else fprintf(stderr, "figure: %s has not reached t_end yet; no summary\n", F->run[k].out);
+    return st;
   }
   char path[PATHLEN], tmp[PATHLEN + 8], buf[128];
   snprintf(path, sizeof path, "%s/summary.dat", F->dir);
@@ -438,11 +451,13 @@ static int write_summary(const figure *F)
   if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
   fprintf(f, "# %s runs (%s, t_end = %g, dt = %g, eps = %g, h_int = %g); direction: sign of u_cell at the end\n",
           F->title, F->run[0].scene, sc0.numerics.t_end, sc0.numerics.dt, sc0.model.eps, sc0.numerics.h_int);
+  if (ndone < F->nrun) fprintf(f, "# partial: %d of the %d runs have finished\n", ndone, F->nrun);
   if (F->fit[1] > 0) fprintf(f, "# fit window of the growth rates: t in [%g, %g]\n", F->fit[0], F->fit[1]);
   summary_header(f, q, F->ncol);
   for (int k = 0; k < F->nrun; k++) {
     series s;
     scene sc;
+    if (!done[k]) continue;
     run_scene_of(&F->run[k], &sc);
     series_read(F->run[k].out, &s);
     fprintf(f, "%s", F->run[k].name);
@@ -484,7 +499,7 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
   if (rc) return rc;
   char *run[] = {ens, "-j", (char *)jobs, man, NULL}, *run_default[] = {ens, man, NULL};
   if ((rc = spawn(jobs ? run : run_default))) return rc;
-  if ((rc = write_summary(F))) return rc;
+  if ((rc = write_summary(F, 0))) return rc;
   if (F->times[0]) {
     snprintf(out, sizeof out, "%s/runs.dat", F->dir);
     snprintf(stats, sizeof stats, "%s/directions.dat", F->dir);
@@ -502,7 +517,7 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
 static int usage(void)
 {
   fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]\n"
-                  "       figure manifest|summary FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]\n"
+                  "       figure manifest|summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]\n"
                   "       figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]\n");
   return 2;
 }
@@ -522,11 +537,12 @@ int main(int argc, char **argv)
   if (argc < 3) return usage();
   const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot";
   const char *extra[FIG_MAXOVER];
-  int nextra = 0;
+  int nextra = 0, partial = 0;
   for (int i = 3; i < argc; i++) {
     if (strcmp(argv[i], "--dir") == 0 && i + 1 < argc) dir = argv[++i];
     else if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) scene_path = argv[++i];
     else if (strcmp(argv[i], "-j") == 0 && i + 1 < argc) jobs = argv[++i];
+    else if (strcmp(argv[i], "--partial") == 0) partial = 1;
     else if (strcmp(argv[i], "--gnuplot") == 0 && i + 1 < argc) gnuplot = argv[++i];
     else if (strchr(argv[i], '=') && argv[i][0] != '-' && nextra < FIG_MAXOVER) extra[nextra++] = argv[i];
     else return usage();
@@ -539,7 +555,7 @@ int main(int argc, char **argv)
     rc = 1;
   }
   else if (!strcmp(mode, "manifest")) rc = write_manifest(&F);
-  else if (!strcmp(mode, "summary")) rc = write_summary(&F);
+  else if (!strcmp(mode, "summary")) rc = write_summary(&F, partial);
   else if (!strcmp(mode, "all")) rc = run_all(&F, argv[0], jobs, gnuplot);
   else rc = usage();
   fig_free(&F);
