@@ -1,6 +1,7 @@
 # Fig. 8: gnuplot -e "dir='reports/fig8'" reproduce/fig8.gp  (runs: reproduce/figures/fig8.ini;
 # threshold.dat: reproduce/pe_threshold.c).  Per channel and rung that has runs: (a) the centred
-# concentration c - <c> along the surface against z - z_mid at t = 10, (b) c_R - c_L against t,
+# concentration c - <c> along the surface against z - z_mid at t = 10 (<c> the mean over the
+# contour's points, z_mid the middle of its z range), (b) c_R - c_L against t,
 # linear and logarithmic; then lambda against Pe for every channel and rung.
 if (!exists("dir")) dir = 'reports/fig8'
 pes = "pe0 pe5 pe10 pe15 pe17p5 pe20 pe22p5 pe25 pe30"
@@ -8,21 +9,31 @@ pev = "0 5 10 15 17.5 20 22.5 25 30"
 groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e02 viscosity_e02"
 set terminal pngcairo size 1500,460 font ",11"
 set grid lc rgb "#dddddd"
-set palette defined (0 "#2b3a8c", 0.5 "#999999", 1 "#b2182b")
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
-col(k) = sprintf("#%02x%02x%02x", int(43 + (178 - 43) * (k - 1) / 8.0), int(58 - 34 * (k - 1) / 8.0), int(140 - 97 * (k - 1) / 8.0))
+colours = "#2b3a8c #1f78b4 #33a0c8 #2a9d3a #9acd32 #e6ab02 #f07c12 #d7301f #7a0177"
+col(k) = word(colours, k)
 do for [g = 1:words(groups)] {
   G = word(groups, g)
   if (have(dir.'/runs/'.G.'_pe20/timeseries.dat')) {
     set output dir.'/fig8_'.G.'.png'
-    set multiplot layout 1,3 title sprintf("Fig. 8, %s: 1-mode start c = 1 + 0.002 cos(theta), no noise", G)
+    set multiplot layout 1,3 title sprintf("Fig. 8, %s: 1-mode start c = 1 + 0.002 cos(theta), no noise", G) noenhanced
     set title "(a) c - <c> along the surface at t = 10"
     set xlabel "z - z_{mid}"
     set ylabel "c - <c>"
     set key top left font ",9"
-    plot for [k = 1:words(pes)] (f = dir.'/runs/'.G.'_'.word(pes, k).'/surface_t10.00.dat', have(f) ? f : '/dev/null') \
-      u ($3 - (system("awk '!/^#/ {a = a == \"\" || $3 < a ? $3 : a; b = b == \"\" || $3 > b ? $3 : b} END {print (a + b) / 2}' ".f) + 0)):($5 - (system("awk '!/^#/ {s += $5; n++} END {print n ? s / n : 0}' ".f) + 0)) \
-      w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
+    array zmid[words(pes)]
+    array cmean[words(pes)]
+    do for [k = 1:words(pes)] {
+      f = dir.'/runs/'.G.'_'.word(pes, k).'/surface_t10.00.dat'
+      zmid[k] = NaN
+      if (have(f)) {
+        stats f u 3:5 nooutput
+        zmid[k] = 0.5 * (STATS_min_x + STATS_max_x)
+        cmean[k] = STATS_mean_y
+      }
+    }
+    plot for [k = 1:words(pes)] (zmid[k] == zmid[k] ? dir.'/runs/'.G.'_'.word(pes, k).'/surface_t10.00.dat' : '/dev/null') \
+      u ($3 - zmid[k]):($5 - cmean[k]) w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
     set title "(b) c_R - c_L"
     set xlabel "t"
     set ylabel "c_R - c_L"
@@ -45,5 +56,6 @@ set title "Growth rate of c_R - c_L (fit window in summary.dat) against Pe"
 set xlabel "Pe"
 set ylabel "lambda"
 set key top left
+set key noenhanced
 plot for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
   u 2:8 w lp lw 2 pt 7 title word(groups, g), 0 w l lc rgb "black" notitle
