@@ -45,6 +45,15 @@ function(figure_reproduce target description)
     DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 endfunction()
 
+# the driver on a synthetic figure: description errors, manifest, summary, Table II (make test)
+add_test(NAME figure_driver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_figure.sh $<TARGET_FILE:figure>
+  ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(figure_driver PROPERTIES LABELS fast)
+
+# Table II from whichever figures' summaries exist (reproduce/table2.ini): reports/table2.dat, .md
+add_custom_target(reproduce-table2 COMMAND figure table2 reproduce/table2.ini --out reports
+  DEPENDS figure WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
 # Fig. 2: two seeds of data/scenes/fig2.ini (about a quarter of an hour per case, the two side by side)
 figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap

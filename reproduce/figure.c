@@ -5,6 +5,7 @@
  *   figure manifest FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
  *   figure summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]
  *   figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]
+ *   figure table2 TABLE.ini [--out DIR]
  *
  * manifest writes DIR/manifest.txt (reproduce/ensemble.h), one line per run of the description,
  * with the engine line `engine figure --figure FIG.ini`; the ensemble runner then runs each as
@@ -19,7 +20,10 @@
  * guard stopped it or it failed; 4: not yet at t_end); --partial writes the rows of the runs that have
  * finished and says so in the header.  all does manifest, the runner (-j N, default
  * one per core; resumable), summary, the runner's summary (runs.dat, directions.dat, when the
- * description gives times) and gnuplot (when it gives a gnuplot file).  Paths are as given (run
+ * description gives times) and gnuplot (when it gives a gnuplot file).  table2 writes DIR/table2.dat
+ * and table2.md (default DIR reports) from the summaries that reproduce/table2.ini names: per
+ * row of the paper's Table II the directions found with the fraction of runs, the mirror's, the
+ * passive droplets' and whether they agree with the paper.  Paths are as given (run
  * from the source tree: the manifest then names no machine path). */
 #include <errno.h>
 #include <math.h>
@@ -30,6 +34,8 @@
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include <ini.h>
 
 #include "ensemble.h"
 #include "fe.h"
@@ -471,6 +477,118 @@ static int write_summary(const figure *F, int partial)
   return 0;
 }
 
+/* ---- Table II from the summaries (reproduce/table2.ini) ---- */
+
+typedef struct {
+  char mode[32], paper[64], paper_passive[8], figure[FIG_STR], active[64], mirror[64], passive[64];
+} t2_row;
+typedef struct { t2_row row[16]; int n; double vmin; } t2_set;
+
+static int t2_entry(void *user, const char *section, const char *key, const char *v)
+{
+  t2_set *T = user;
+  if (!strcmp(section, "table2")) {
+    if (!strcmp(key, "passive_min_speed")) T->vmin = strtod(v, NULL);
+    else return 0;
+    return 1;
+  }
+  if (T->n == 0 || strcmp(T->row[T->n - 1].mode, section)) {
+    if (T->n == 16) return 0;
+    snprintf(T->row[T->n++].mode, sizeof T->row[0].mode, "%s", section);
+  }
+  t2_row *r = &T->row[T->n - 1];
+  if (!strcmp(key, "paper")) snprintf(r->paper, sizeof r->paper, "%s", v);
+  else if (!strcmp(key, "paper_passive")) snprintf(r->paper_passive, sizeof r->paper_passive, "%s", v);
+  else if (!strcmp(key, "figure")) snprintf(r->figure, sizeof r->figure, "%s", v);
+  else if (!strcmp(key, "active")) snprintf(r->active, sizeof r->active, "%s", v);
+  else if (!strcmp(key, "mirror")) snprintf(r->mirror, sizeof r->mirror, "%s", v);
+  else if (!strcmp(key, "passive")) snprintf(r->passive, sizeof r->passive, "%s", v);
+  else return 0;
+  return 1;
+}
+
+/* Runs of DIR/summary.dat whose names start with prefix: how many, how many go right, and the
+ * smallest |u_cell_end| among them.  Returns -1 without a summary. */
+static int t2_count(const char *dir, const char *prefix, int *right, double *umin)
+{
+  char path[PATHLEN], line[8192];
+  snprintf(path, sizeof path, "%s/summary.dat", dir);
+  FILE *f = fopen(path, "r");
+  if (!f) return -1;
+  int n = 0, idir = -1, iu = -1;
+  *right = 0, *umin = INFINITY;
+  while (fgets(line, sizeof line, f)) {
+    char *w[64], *save = NULL;
+    int nw = 0;
+    for (char *p = strtok_r(line, " \t\n", &save); p && nw < 64; p = strtok_r(NULL, " \t\n", &save)) w[nw++] = p;
+    if (nw > 1 && !strcmp(w[0], "#") && !strcmp(w[1], "case")) {
+      for (int i = 2; i < nw; i++) {
+        if (!strcmp(w[i], "direction")) idir = i - 1;
+        if (!strcmp(w[i], "u_cell_end")) iu = i - 1;
+      }
+      continue;
+    }
+    if (nw == 0 || w[0][0] == '#' || strncmp(w[0], prefix, strlen(prefix)) || idir < 0 || iu < 0 || nw <= iu) continue;
+    n++;
+    *right += !strcmp(w[idir], "right");
+    *umin = fmin(*umin, fabs(strtod(w[iu], NULL)));
+  }
+  fclose(f);
+  return n;
+}
+
+static int write_table2(const char *tablepath, const char *outdir)
+{
+  static t2_set T;
+  memset(&T, 0, sizeof T);
+  T.vmin = 1e-3;
+  if (ini_parse(tablepath, t2_entry, &T) != 0) return fprintf(stderr, "figure: %s: bad table description\n", tablepath), 2;
+  char path[PATHLEN], tmp[PATHLEN + 8], md[PATHLEN], tmd[PATHLEN + 8], err[1024];
+  snprintf(path, sizeof path, "%s/table2.dat", outdir);
+  snprintf(md, sizeof md, "%s/table2.md", outdir);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp), *g = f ? pf_atomic_open(md, tmd, sizeof tmd) : NULL;
+  if (!f || !g) return fprintf(stderr, "figure: cannot write %s\n", f ? tmd : tmp), 1;
+  fprintf(f, "# Table II regenerated from the figures' summaries (figure table2 %s); active: runs with the cue to\n"
+             "# the right that go right / all; mirror: runs with the cue to the left that go left / all; passive: the\n"
+             "# passive droplets that go right at |u_cell_end| >= %g / all; agree: directions and passive column as\n"
+             "# the paper's (yes), directions only (partial), no, or not run (no summary yet)\n"
+             "# mode paper paper_passive active mirror passive passive_follows agree\n", tablepath, T.vmin);
+  fprintf(g, "| mode | paper | passive droplets (paper) | active: right | mirror: left | passive: follow | agrees |\n"
+             "|---|---|---|---|---|---|---|\n");
+  for (int i = 0; i < T.n; i++) {
+    const t2_row *r = &T.row[i];
+    figure F;
+    int na = -1, nm = -1, np = -1, ra = 0, rm = 0, rp = 0;
+    double ua, um, up;
+    if (fig_read(r->figure, NULL, NULL, NULL, 0, &F, err, sizeof err) == 0) {
+      na = t2_count(F.dir, r->active, &ra, &ua);
+      nm = t2_count(F.dir, r->mirror, &rm, &um);
+      np = t2_count(F.dir, r->passive, &rp, &up);
+      fig_free(&F);
+    }
+    char a[32] = "-", m[32] = "-", p[32] = "-", follows[8] = "-", agree[16] = "not_run", paper[64];
+    if (na > 0) {
+      snprintf(a, sizeof a, "%d/%d", ra, na);
+      if (nm > 0) snprintf(m, sizeof m, "%d/%d", nm - rm, nm);
+      if (np > 0) {
+        snprintf(p, sizeof p, "%d/%d", up >= T.vmin ? rp : 0, np);
+        snprintf(follows, sizeof follows, "%s", 2 * (up >= T.vmin ? rp : 0) > np ? "yes" : "no");
+      }
+      int dirs = 2 * ra > na && (nm <= 0 || 2 * (nm - rm) > nm);
+      snprintf(agree, sizeof agree, "%s", !dirs ? "no" : np > 0 && !strcmp(follows, r->paper_passive) ? "yes" : "partial");
+    }
+    snprintf(paper, sizeof paper, "%s", r->paper);
+    for (char *c = paper; *c; c++)
+      if (*c == ' ') *c = '_';
+    fprintf(f, "%s %s %s %s %s %s %s %s\n", r->mode, paper, r->paper_passive, a, m, p, follows, agree);
+    fprintf(g, "| %s | %s | %s | %s | %s | %s | %s |\n", r->mode, r->paper, r->paper_passive, a, m, p,
+            !strcmp(agree, "not_run") ? "not run" : agree);
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK || pf_atomic_commit(g, tmd, md) != PF_OK)
+    return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
 /* ---- all: manifest, runner, summaries, gnuplot ---- */
 
 static int spawn(char *const *argv)
@@ -518,7 +636,8 @@ static int usage(void)
 {
   fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]\n"
                   "       figure manifest|summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]\n"
-                  "       figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]\n");
+                  "       figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]\n"
+                  "       figure table2 TABLE.ini [--out DIR]\n");
   return 2;
 }
 
@@ -534,6 +653,8 @@ int main(int argc, char **argv)
     fig_free(&F);
     return rc;
   }
+  if (argc >= 3 && strcmp(argv[1], "table2") == 0)
+    return write_table2(argv[2], argc >= 5 && strcmp(argv[3], "--out") == 0 ? argv[4] : "reports");
   if (argc < 3) return usage();
   const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot";
   const char *extra[FIG_MAXOVER];

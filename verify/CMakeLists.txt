@@ -66,6 +66,9 @@ pf_study(NAME signal_restart ${F} NOOUT
 # two threads (Cahn-Hilliard beside the Stokes matrix) give bitwise the one-thread result
 pf_study(NAME threads ${F} NOOUT
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads.sh $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${OUT_FAST})
+# deliberate breaks of every committed table: an error changed by 1% or an order by 0.05 is caught
+pf_study(NAME refcmp_breaks ${F} NOOUT
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/refcmp_breaks.sh $<TARGET_FILE:refcmp> ${TOLERANCES} ${REF_DIR} ${REF_DIR}/fast)
 # the film-mobility checks on the committed table (the runs are make verify-full)
 pf_study(NAME film_mobility_table ${F} NOOUT
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/film_mobility.sh --check ${CMAKE_SOURCE_DIR} ${REF_DIR})

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# The figure driver (reproduce/figure.c) on a synthetic figure, without running the solver:
+#   - errors in a description name the file and line (an undefined level, an unknown key, a bad time);
+#   - the manifest: the product of the level lists, names joined by '_', overrides in level order,
+#     the engine line, extra command-line overrides appended, --dir moving every run;
+#   - the summary from hand-made run tables: c_R - c_L = 0.004 exp(0.3 t) gives lambda 0.3 (to 1e-6)
+#     and its halves, the direction is the sign of u_cell at the end, an unfinished run stops it
+#     (exit 4) unless --partial, which writes the finished rows and says so;
+#   - Table II from that summary: active, mirror and passive counts and the agreement column.
+# usage: test_figure.sh FIGURE SOURCE_DIR WORK_DIR
+set -uo pipefail
+fig=$1 src=$(cd "$2" && pwd) work=$3
+rm -rf "$work/figure_test"
+mkdir -p "$work/figure_test" && cd "$work/figure_test" || exit 1
+fail() { echo "test_figure: FAIL: $*"; exit 1; }
+expect_error() { # FILE WANTED...
+  local f=$1 out
+  shift
+  out=$("$fig" manifest "$f" 2>&1) && fail "$f accepted"
+  for w in "$@"; do grep -qF -- "$w" <<< "$out" || fail "$f: message lacks '$w': $out"; done
+}
+cp "$src/data/scenes/smoke.ini" scene.ini
+printf '[figure]\ntitle = T\nscene = scene.ini\ndir = d\n[levels]\na = model.Pe=1\n[runs]\ng = a b\n' > undef.ini
+expect_error undef.ini "undef.ini:8:" "level 'b' is not defined"
+printf '[figure]\ntitle = T\nscene = scene.ini\ndir = d\ncolour = red\n' > key.ini
+expect_error key.ini "key.ini:5:" "no key 'colour'"
+printf '[figure]\ntitle = T\nscene = scene.ini\ndir = d\nprofiles = 3 1\n' > times.ini
+expect_error times.ini "times.ini:5:" "profiles = 3 1"
+
+cat > fig.ini <<'EOF'
+[figure]
+title = Synthetic
+scene = scene.ini
+dir = out
+runs = runs
+profiles = 1
+summary = Pe direction u_cell_end lambda lambda_first lambda_second dc_0
+fit = 1 3
+[levels]
+cue = model.Pe=2
+grad_right = model.friction_right=10
+grad_left = model.friction_left=10
+passive = model.surface=passive
+s1 = init.seed=1
+s2 = init.seed=2
+[runs]
+active = cue | grad_right grad_left | s1 s2
+drop = cue | passive
+EOF
+"$fig" manifest fig.ini numerics.t_end=0.5 || fail "manifest"
+m=out/manifest.txt
+grep -qx 'engine figure --figure fig.ini' $m || fail "engine line: $(grep engine $m)"
+[ "$(grep -vc '^#\|^engine' $m)" = 5 ] || fail "5 runs expected: $(cat $m)"
+grep -qx 'cue_grad_right_s2 scene.ini out/runs/cue_grad_right_s2 model.Pe=2 model.friction_right=10 init.seed=2 numerics.t_end=0.5' $m ||
+  fail "run line: $(grep cue_grad_right_s2 $m)"
+"$fig" manifest fig.ini --dir elsewhere > /dev/null && grep -q ' elsewhere/runs/cue_passive ' elsewhere/manifest.txt ||
+  fail "--dir does not move the runs"
+
+# hand-made runs: finished, to t_end = 0.5 ... here the scene's t_end is overridden to 4
+"$fig" manifest fig.ini numerics.t_end=4 > /dev/null || fail "manifest t_end 4"
+mkrun() { # NAME U_END SIGN_OF_DC
+  local d=out/runs/$1
+  mkdir -p "$d"
+  echo "finished step=40 t=4" > "$d/run_status.txt"
+  awk -v u="$2" -v s="$3" 'BEGIN {
+    print "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof cells axis_cells courant step_seconds"
+    for (i = 0; i <= 40; i++) { t = i / 10; dc = s * 0.004 * exp(0.3 * t)
+      printf "%d %.6f 1 1 %.8e -1 1 0 0 %.12e %.12e 100 1 1 0 0.5\n", i, t, u * t / 4, 1 - dc / 2, 1 + dc / 2 } }' > "$d/timeseries.dat"
+}
+mkrun cue_grad_right_s1 0.01 1
+mkrun cue_grad_right_s2 0.02 1
+mkrun cue_grad_left_s1 -0.01 -1
+mkrun cue_grad_left_s2 -0.02 -1
+"$fig" summary fig.ini numerics.t_end=4 > /dev/null 2>&1
+[ $? = 4 ] || fail "summary with an unfinished run should exit 4"
+"$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial"
+grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "partial header: $(head -3 out/summary.dat)"
+mkrun cue_passive 0.0005 1
+"$fig" summary fig.ini numerics.t_end=4 > /dev/null || fail "summary"
+s=out/summary.dat
+grep -q '^# case Pe direction u_cell_end lambda lambda_first lambda_second dc_0 (' $s || fail "header: $(grep '# case' $s)"
+awk '$1 == "cue_grad_right_s1" { if ($2 != 2 || $3 != "right") exit 1
+       for (k = 5; k <= 7; k++) if ($k - 0.3 > 1e-6 || 0.3 - $k > 1e-6) exit 1; exit 0 }
+     END { }' $s || fail "lambda or direction of cue_grad_right_s1: $(grep cue_grad_right_s1 $s)"
+grep -q '^cue_grad_left_s1 2 left ' $s || fail "direction of cue_grad_left_s1"
+[ -e out/runs/cue_passive/surface_t1.00.dat ] && fail "a profile copied from a run that has none"
+
+cat > t2.ini <<'EOF'
+[table2]
+passive_min_speed = 1e-3
+[frictiotaxis]
+paper = towards high friction
+paper_passive = no
+figure = fig.ini
+active = cue_grad_right
+mirror = cue_grad_left
+passive = cue_passive
+[missing]
+paper = somewhere
+paper_passive = yes
+figure = nofig.ini
+active = a
+mirror = b
+passive = c
+EOF
+"$fig" table2 t2.ini --out . || fail "table2"
+grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
+grep -qx 'missing somewhere yes - - - - not_run' table2.dat || fail "missing row: $(grep missing table2.dat)"
+grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes |$' table2.md || fail "markdown: $(cat table2.md)"
+echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"
