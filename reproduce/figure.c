@@ -122,7 +122,7 @@ static int has_time(const double *t, int n, double x, double t_end)
   return 0;
 }
 
-/* The profile and snapshot times up to t_end (t_end itself when 'end' is listed), ascending. */
+/* The profile and snapshot times up to t_end ('end': t_end itself), ascending, each once. */
 static void engine_times(const figure *F, double t_end, engine_ctx *c)
 {
   double all[2 * FIG_MAXTIMES];
@@ -134,8 +134,7 @@ static void engine_times(const figure *F, double t_end, engine_ctx *c)
       if (all[j] < all[i]) { double x = all[i]; all[i] = all[j], all[j] = x; }
   for (int i = 0; i < n; i++) {
     if (c->ntimes > 0 && all[i] == c->times[c->ntimes - 1]) continue;
-    int is_end = has_time(F->prof, F->nprof, t_end, t_end) || has_time(F->snap, F->nsnap, t_end, t_end);
-    if (all[i] > t_end - 1e-9 && !(is_end && all[i] == t_end)) continue;
+    if (all[i] > t_end + 1e-9) continue;
     c->snap[c->ntimes] = has_time(F->snap, F->nsnap, all[i], t_end);
     c->times[c->ntimes++] = all[i];
   }

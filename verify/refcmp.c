@@ -60,7 +60,7 @@ static void margin_add(margin_set *M, const char *col, const tol *t, double d, d
     M->m[k].diff = 0, M->m[k].share = 0, M->m[k].row = row, M->n++;
   }
   double bound = t->kind == TOL_NUM ? t->abs + t->rel * fabs(ref) : 0;
-  double share = !ok ? INFINITY : isnan(d) || d == 0 ? 0 : bound > 0 ? d / bound : INFINITY;
+  double share = isnan(d) ? (ok ? 0 : INFINITY) : d == 0 ? 0 : bound > 0 ? d / bound : INFINITY;
   if (!isnan(d) && d > M->m[k].diff) M->m[k].diff = d;
   if (share > M->m[k].share) M->m[k].share = share, M->m[k].row = row;
 }
