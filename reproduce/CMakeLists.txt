@@ -54,7 +54,7 @@ set_tests_properties(figure_driver PROPERTIES LABELS fast)
 add_custom_target(reproduce-table2 COMMAND figure table2 reproduce/table2.ini --out reports
   DEPENDS figure WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
-# Fig. 2: two seeds of data/scenes/fig2.ini (about a quarter of an hour per case, the two side by side)
+# Fig. 2: two seeds of data/scenes/fig2.ini (about 21 minutes per case, the two side by side)
 figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
