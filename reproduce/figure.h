@@ -21,7 +21,9 @@
  *
  *   [runs]                              ; GROUP = LEVELS | LEVELS | ...: the product of the lists,
  *   cases = caseI caseII                ; each run named by its levels joined with '_', its
- *   sweep = plain | e04 e03 | pe20 pe25 ; overrides theirs in that order
+ *   sweep = plain | e04 e03 | pe20 pe25 ; overrides theirs in that order; a level in brackets,
+ *   short = plain | e02 | pe20 | (t10)  ; (t10), adds its overrides but not its name (an end time
+ *                                       ; that is raised later keeps the run's directory)
  *
  * Keys, sections and level names are checked: an unknown one, an undefined level, a duplicate
  * run name or a bad time stops with FILE:LINE and what is wrong. */

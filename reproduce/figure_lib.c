@@ -148,12 +148,15 @@ static int expand(fig_ctx *c, int g, const char *const *extra, int nextra)
     snprintf(r->group, sizeof r->group, "%s", c->group[g]);
     snprintf(r->scene, sizeof r->scene, "%s", F->scene);
     for (int k = 0; k < nl; k++) {
-      const char *lv = lists[k][idx[k]];
+      char lv[48];
+      int unnamed = lists[k][idx[k]][0] == '('; /* (LEVEL): its overrides, not its name */
+      snprintf(lv, sizeof lv, "%.*s", (int)strlen(lists[k][idx[k]]) - 2 * unnamed, lists[k][idx[k]] + unnamed);
       int st = add_level(F, r, lv);
       if (st == -2) BAD("%s:%d: level '%s' is not defined in [levels]", F->path, c->line[g], lv);
       if (st) BAD("%s:%d: too many overrides in run of level '%s'", F->path, c->line[g], lv);
       size_t used = strlen(r->name);
-      if (snprintf(r->name + used, sizeof r->name - used, "%s%s", k ? "_" : "", lv) >= (int)(sizeof r->name - used))
+      if (!unnamed && snprintf(r->name + used, sizeof r->name - used, "%s%s", used ? "_" : "", lv) >=
+                          (int)(sizeof r->name - used))
         BAD("%s:%d: run name too long", F->path, c->line[g]);
     }
     for (int i = 0; i < nextra; i++)

@@ -45,7 +45,7 @@ s1 = init.seed=1
 s2 = init.seed=2
 [runs]
 active = cue | grad_right grad_left | s1 s2
-drop = cue | passive
+drop = cue | passive | (s1)
 EOF
 "$fig" manifest fig.ini numerics.t_end=0.5 || fail "manifest"
 m=out/manifest.txt
@@ -53,6 +53,8 @@ grep -qx 'engine figure --figure fig.ini' $m || fail "engine line: $(grep engine
 [ "$(grep -vc '^#\|^engine' $m)" = 5 ] || fail "5 runs expected: $(cat $m)"
 grep -qx 'cue_grad_right_s2 scene.ini out/runs/cue_grad_right_s2 model.Pe=2 model.friction_right=10 init.seed=2 numerics.t_end=0.5' $m ||
   fail "run line: $(grep cue_grad_right_s2 $m)"
+grep -qx 'cue_passive scene.ini out/runs/cue_passive model.Pe=2 model.surface=passive init.seed=1 numerics.t_end=0.5' $m ||
+  fail "a bracketed level names the run or drops its overrides: $(grep cue_passive $m)"
 "$fig" manifest fig.ini --dir elsewhere > /dev/null && grep -q ' elsewhere/runs/cue_passive ' elsewhere/manifest.txt ||
   fail "--dir does not move the runs"
 
