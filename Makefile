@@ -7,7 +7,8 @@
 #   make verify-full  the fine (slow) studies as well
 #   make verify-machines  make test's and make verify's studies with one and two threads, the
 #                     reference BLAS and another processor's OpenBLAS kernels, each against the
-#                     references and against each other (verify/machines.sh; about an hour)
+#                     references and against each other (verify/machines.sh; 30 to 65 minutes
+#                     per configuration for make verify's studies alone, MACHINES_LABELS=verify)
 #   make test-bless, verify-bless, verify-full-bless
 #                     run the same studies and copy their tables over the references (deliberate)
 #   make bench        benchmarks; rewrites reports/bench/
@@ -23,9 +24,13 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps deps-slurm build run test verify verify-full verify-machines test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
+.PHONY: all deps deps-slurm build run test verify verify-full verify-machines reproduce-table2 noise-modes test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
 
 reproduce-fig%: deps build
+	$(CMAKE) --build $(BUILD) --target $@
+
+# Table II from the figures' summaries; the 1-mode content of the initial noise (Fig. 8 notes)
+reproduce-table2 noise-modes: build
 	$(CMAKE) --build $(BUILD) --target $@
 
 all: build
