@@ -6,7 +6,9 @@
  * (the growth rate of c_R - c_L over the fit window; figure.c).  Runs are grouped by channel
  * (the name up to the first '_'), eps and h_int, sorted by Pe; in each group the first sign
  * change of lambda from negative to positive brackets the threshold Pe_c, interpolated linearly
- * in lambda between the two bracketing Pe (nan when lambda does not change sign).  Where a
+ * in lambda between the two bracketing Pe (nan when lambda does not change sign).  Where lambda
+ * is nan (c_R - c_L changes sign inside the fit window: the 1-mode has decayed through zero),
+ * the rate over the window's first half (lambda_first) stands in, and the row says so.  Where a
  * channel has Pe_c at three eps on h_int = eps, eps_1 > eps_2 > eps_3, the block "extrapolation"
  * fits Pe_c(eps) = Pe_c(0) + C eps^p through the three (p from the ratio of the two differences,
  * by bisection on p in (0.1, 8); nan when the differences do not have one sign) and gives Pe_c(0).
@@ -17,7 +19,7 @@
 #include <string.h>
 
 enum { MAXROW = 1024, MAXF = 64 };
-typedef struct { char channel[64]; double Pe, eps, h, lambda; } row;
+typedef struct { char channel[64]; double Pe, eps, h, lambda; int first; } row;
 
 static int col_index(char names[][64], int n, const char *want)
 {
@@ -30,7 +32,7 @@ static int read_summary(const char *path, row *R, int *nr)
 {
   FILE *f = fopen(path, "r");
   char line[8192], names[MAXF][64];
-  int nn = 0, ipe = -1, ie = -1, ih = -1, il = -1;
+  int nn = 0, ipe = -1, ie = -1, ih = -1, il = -1, if1 = -1;
   if (!f) return fprintf(stderr, "pe_threshold: cannot read %s\n", path), 1;
   *nr = 0;
   while (fgets(line, sizeof line, f)) {
@@ -42,7 +44,7 @@ static int read_summary(const char *path, row *R, int *nr)
       nn = 0;
       for (int i = 1; i < n && w[i][0] != '('; i++) snprintf(names[nn++], 64, "%s", w[i]);
       ipe = col_index(names, nn, "Pe"), ie = col_index(names, nn, "eps"), ih = col_index(names, nn, "h_int");
-      il = col_index(names, nn, "lambda");
+      il = col_index(names, nn, "lambda"), if1 = col_index(names, nn, "lambda_first");
       continue;
     }
     if (w[0][0] == '#') continue;
@@ -54,6 +56,8 @@ static int read_summary(const char *path, row *R, int *nr)
     snprintf(r->channel, sizeof r->channel, "%.*s", (int)k, w[0]);
     r->Pe = strtod(w[ipe], NULL), r->eps = strtod(w[ie], NULL), r->h = strtod(w[ih], NULL);
     r->lambda = strtod(w[il], NULL);
+    r->first = 0;
+    if (isnan(r->lambda) && if1 >= 0) r->lambda = strtod(w[if1], NULL), r->first = 1;
   }
   fclose(f);
   return 0;
@@ -103,7 +107,8 @@ int main(int argc, char **argv)
   fprintf(f, "# critical Peclet number per channel and rung (reproduce/pe_threshold.c from %s): the first sign\n"
              "# change of lambda (growth rate of c_R - c_L) from - to + between Pe_lo and Pe_hi, Pe_c by linear\n"
              "# interpolation in lambda; nan: no sign change among the Pe run\n", argv[1]);
-  fprintf(f, "# channel eps h_int n_Pe Pe_min Pe_max Pe_lo lambda_lo Pe_hi lambda_hi Pe_c\n");
+  fprintf(f, "# lambda_lo_from, lambda_hi_from: the column used (lambda, or lambda_first where lambda is nan)\n");
+  fprintf(f, "# channel eps h_int n_Pe Pe_min Pe_max Pe_lo lambda_lo Pe_hi lambda_hi Pe_c lambda_lo_from lambda_hi_from\n");
   char ch[64][64];
   double ce[64][8], cp[64][8];
   int nch = 0, nce[64] = {0};
@@ -112,14 +117,16 @@ int main(int argc, char **argv)
     while (j < nr && !strcmp(R[j].channel, R[i].channel) && R[j].eps == R[i].eps && R[j].h == R[i].h)
       j++;
     double lo = NAN, llo = NAN, hi = NAN, lhi = NAN, pc = NAN;
+    const char *flo = "-", *fhi = "-";
     for (int k = i; k + 1 < j; k++)
       if (R[k].lambda < 0 && R[k + 1].lambda >= 0) {
         lo = R[k].Pe, llo = R[k].lambda, hi = R[k + 1].Pe, lhi = R[k + 1].lambda;
         pc = lo + (hi - lo) * (-llo) / (lhi - llo);
+        flo = R[k].first ? "lambda_first" : "lambda", fhi = R[k + 1].first ? "lambda_first" : "lambda";
         break;
       }
-    fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
-            R[j - 1].Pe, lo, llo, hi, lhi, pc);
+    fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f %s %s\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
+            R[j - 1].Pe, lo, llo, hi, lhi, pc, flo, fhi);
     int c = 0;
     while (c < nch && strcmp(ch[c], R[i].channel)) c++;
     if (c == nch && nch < 64) snprintf(ch[nch++], 64, "%s", R[i].channel);
