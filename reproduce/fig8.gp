@@ -42,9 +42,11 @@ do for [g = 1:words(groups)] {
       u 2:($11 - $10) w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
     set title "(b) c_R - c_L, logarithmic"
     set logscale y
+    set format y "10^{%L}"
     plot for [k = 1:words(pes)] (f = dir.'/runs/'.G.'_'.word(pes, k).'/timeseries.dat', have(f) ? f : '/dev/null') \
       u 2:(abs($11 - $10)) w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
     unset logscale y
+    set format y "% g"
     unset multiplot
   }
 }
