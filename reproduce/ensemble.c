@@ -413,45 +413,6 @@ static int run_slurm(const ens_manifest *M, const char *dir, char **extra, int n
 
 /* ---- summary ---- */
 
-typedef struct { double *v[8]; long n, cap; } series; /* t V_rel m_rel u_cell z_left z_right c_left c_right */
-
-static int read_series(const char *out, series *s, char *err, size_t n)
-{
-  static const char *const want[8] = {"t", "V_rel", "m_rel", "u_cell", "z_left", "z_right", "c_left", "c_right"};
-  char path[ENS_PATH + 32], line[4096];
-  int col[8], have = 0;
-  snprintf(path, sizeof path, "%s/timeseries.dat", out);
-  FILE *f = fopen(path, "r");
-  memset(s, 0, sizeof *s);
-  if (!f) return snprintf(err, n, "cannot read %s", path), -1;
-  while (fgets(line, sizeof line, f)) {
-    char *fld[64], *save = NULL;
-    int nf = 0;
-    for (char *p = strtok_r(line, " \t\r\n", &save); p && nf < 64; p = strtok_r(NULL, " \t\r\n", &save)) fld[nf++] = p;
-    if (nf > 2 && strcmp(fld[0], "#") == 0 && strcmp(fld[1], "step") == 0) {
-      have = 1;
-      for (int k = 0; k < 8; k++) {
-        col[k] = -1;
-        for (int c = 1; c < nf; c++)
-          if (strcmp(fld[c], want[k]) == 0) col[k] = c - 1;
-        if (col[k] < 0) return fclose(f), snprintf(err, n, "%s: no column %s in its header", path, want[k]), -1;
-      }
-      continue;
-    }
-    if (nf == 0 || fld[0][0] == '#') continue;
-    if (!have) return fclose(f), snprintf(err, n, "%s: data before the '# step t ...' header", path), -1;
-    if (s->n == s->cap) {
-      s->cap = s->cap ? 2 * s->cap : 256;
-      for (int k = 0; k < 8; k++)
-        if (!(s->v[k] = realloc(s->v[k], (size_t)s->cap * sizeof(double)))) exit(1);
-    }
-    for (int k = 0; k < 8; k++) s->v[k][s->n] = col[k] < nf ? strtod(fld[col[k]], NULL) : NAN;
-    s->n++;
-  }
-  fclose(f);
-  if (s->n == 0) return snprintf(err, n, "%s: no rows", path), -1;
-  return 0;
-}
 
 static int summary(const ens_manifest *M, const char *outpath, const double *times, int nt, double polar,
                    const char *statspath)
@@ -468,8 +429,9 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
   for (int k = 0; k < nt; k++) fprintf(f, " u_cell_t%g", times[k]);
   fprintf(f, " t_polarise dc_end z_mid_end max_abs_V_rel_minus_1 max_abs_m_rel_minus_1 t_last\n");
   for (int i = 0; i < M->n; i++) {
-    series s;
-    if (read_series(M->run[i].out, &s, err, sizeof err)) {
+    static const char *const want[8] = {"t", "V_rel", "m_rel", "u_cell", "z_left", "z_right", "c_left", "c_right"};
+    ens_series s;
+    if (ens_series_read(M->run[i].out, want, 8, &s, err, sizeof err)) {
       fprintf(stderr, "ensemble: %s: %s\n", M->run[i].name, err);
       fclose(f);
       remove(tmp);
@@ -493,7 +455,7 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
     }
     fprintf(f, " %.6g %.6e %.6f %.3e %.3e %.6g\n", tpol, s.v[7][e] - s.v[6][e], 0.5 * (s.v[4][e] + s.v[5][e]), dv, dm,
             s.v[0][e]);
-    for (int k = 0; k < 8; k++) free(s.v[k]);
+    ens_series_free(&s);
   }
   if (pf_atomic_commit(f, tmp, outpath) != PF_OK) return fprintf(stderr, "ensemble: %s\n", pf_error_message()), 1;
   /* P(X >= k) for X ~ Binomial(n, 1/2), k the larger count: the chance of at least this bias

@@ -68,6 +68,14 @@ typedef enum {
 ens_state ens_run_state(const ens_run *r, char *why, size_t n);
 const char *ens_state_name(ens_state s);
 
+/* Columns of OUT/timeseries.dat by name (its '# step t ...' header): v[k] holds the column
+ * want[k] (k < ENS_MAXSER), n rows.  Returns 0, or -1 with the reason in err (no file, no
+ * header, a missing column, no rows). */
+enum { ENS_MAXSER = 16 };
+typedef struct { double *v[ENS_MAXSER]; int ncol; long n, cap; } ens_series;
+int ens_series_read(const char *out, const char *const *want, int nwant, ens_series *s, char *err, size_t n);
+void ens_series_free(ens_series *s);
+
 /* The leading numbers of a table row into v[0..max): returns how many. */
 int ens_row_numbers(const char *line, double *v, int max);
 

@@ -178,6 +178,50 @@ static int file_exists(const char *dir, const char *name)
   return stat(path, &sb) == 0;
 }
 
+int ens_series_read(const char *out, const char *const *want, int nwant, ens_series *s, char *err, size_t n)
+{
+  char path[ENS_PATH + 32], line[4096];
+  int col[ENS_MAXSER], have = 0;
+  snprintf(path, sizeof path, "%s/timeseries.dat", out);
+  FILE *f = fopen(path, "r");
+  memset(s, 0, sizeof *s);
+  if (nwant > ENS_MAXSER) return snprintf(err, n, "more than %d columns", ENS_MAXSER), -1;
+  s->ncol = nwant;
+  if (!f) return snprintf(err, n, "cannot read %s", path), -1;
+  while (fgets(line, sizeof line, f)) {
+    char *fld[64], *save = NULL;
+    int nf = 0;
+    for (char *p = strtok_r(line, " \t\r\n", &save); p && nf < 64; p = strtok_r(NULL, " \t\r\n", &save)) fld[nf++] = p;
+    if (nf > 2 && strcmp(fld[0], "#") == 0 && strcmp(fld[1], "step") == 0) {
+      have = 1;
+      for (int k = 0; k < nwant; k++) {
+        col[k] = -1;
+        for (int c = 1; c < nf; c++)
+          if (strcmp(fld[c], want[k]) == 0) col[k] = c - 1;
+        if (col[k] < 0) return fclose(f), ens_series_free(s), snprintf(err, n, "%s: no column %s in its header", path, want[k]), -1;
+      }
+      continue;
+    }
+    if (nf == 0 || fld[0][0] == '#') continue;
+    if (!have) return fclose(f), ens_series_free(s), snprintf(err, n, "%s: data before the '# step t ...' header", path), -1;
+    if (s->n == s->cap) {
+      s->cap = s->cap ? 2 * s->cap : 256;
+      for (int k = 0; k < nwant; k++)
+        if (!(s->v[k] = realloc(s->v[k], (size_t)s->cap * sizeof(double)))) exit(1);
+    }
+    for (int k = 0; k < nwant; k++) s->v[k][s->n] = col[k] < nf ? strtod(fld[col[k]], NULL) : NAN;
+    s->n++;
+  }
+  fclose(f);
+  if (s->n == 0) return ens_series_free(s), snprintf(err, n, "%s: no rows", path), -1;
+  return 0;
+}
+
+void ens_series_free(ens_series *s)
+{
+  for (int k = 0; k < ENS_MAXSER; k++) free(s->v[k]), s->v[k] = NULL;
+}
+
 int ens_row_numbers(const char *line, double *v, int max)
 {
   int nv = 0;

@@ -210,43 +210,19 @@ static int write_manifest(const figure *F)
 
 /* ---- the summary ---- */
 
-/* A run's timeseries.dat, column by column (13 columns in older runs, 16 now: step_seconds last). */
-typedef struct { double *v[16]; long n, cap; } series;
-
-static void series_free(series *s)
-{
-  for (int k = 0; k < 16; k++) free(s->v[k]);
-}
+/* The columns of a run's timeseries.dat the summary uses, by name (ens_series_read). */
+static const char *const SERIES_COLS[] = {"step", "t", "V_rel", "m_rel", "u_cell", "z_left", "z_right",
+                                          "c_left", "c_right", "step_seconds"};
+typedef ens_series series;
+#define series_free ens_series_free
 
 static int series_read(const char *dir, series *s)
 {
-  char path[PATHLEN + 32], line[4096];
-  snprintf(path, sizeof path, "%s/timeseries.dat", dir);
-  FILE *f = fopen(path, "r");
-  memset(s, 0, sizeof *s);
-  if (!f) return 1;
-  while (fgets(line, sizeof line, f)) {
-    double v[16];
-    if (line[0] == '#') continue;
-    int nv = ens_row_numbers(line, v, 16);
-    if (nv != 13 && nv != 16) continue;
-    v[15] = v[nv - 1];
-    if (s->n == s->cap) {
-      s->cap = s->cap ? 2 * s->cap : 256;
-      for (int k = 0; k < 16; k++) {
-        double *p = realloc(s->v[k], sizeof(double) * (size_t)s->cap);
-        if (!p) return fclose(f), 1;
-        s->v[k] = p;
-      }
-    }
-    for (int k = 0; k < 16; k++) s->v[k][s->n] = v[k];
-    s->n++;
-  }
-  fclose(f);
-  return s->n == 0;
+  char err[512];
+  return ens_series_read(dir, SERIES_COLS, 10, s, err, sizeof err) != 0;
 }
 
-enum { C_STEP, C_T, C_V, C_M, C_U, C_ZL, C_ZR, C_CL = 9, C_CR = 10, C_SECS = 15 };
+enum { C_STEP, C_T, C_V, C_M, C_U, C_ZL, C_ZR, C_CL, C_CR, C_SECS };
 #define LAST(s, c) ((s)->v[c][(s)->n - 1])
 #define DC(s, i) ((s)->v[C_CR][i] - (s)->v[C_CL][i])
 
