@@ -137,29 +137,75 @@ void ens_manifest_line(FILE *f, const char *name, const char *scene, const char 
   fprintf(f, "\n");
 }
 
-uint64_t ens_scene_hash(const scene *sc)
+/* Keys added to the scene after runs were committed under this hash: a line of one of them is
+ * left out of the hash while it holds the default's value, so that a scene which does not use the
+ * new key keeps the hash its committed runs were made with. */
+static const char *const hash_new_keys[][2] = {
+  {"[init]", "relax_time"},
+  {"[model]", "friction_rule"},
+};
+#define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
+
+/* the line "name = value" of section.name in the written scene text, or NULL */
+static const char *key_line(const char *text, const char *section, const char *name, size_t *len)
+{
+  int in = 0;
+  size_t nl = strlen(name);
+  for (const char *p = text; p && *p;) {
+    const char *e = strchr(p, '\n');
+    size_t l = e ? (size_t)(e - p) : strlen(p);
+    if (l > 0 && p[0] == '[') in = strncmp(p, section, strlen(section)) == 0;
+    else if (in && l > nl && strncmp(p, name, nl) == 0 && p[nl] == ' ') {
+      *len = l;
+      return p;
+    }
+    p = e ? e + 1 : NULL;
+  }
+  return NULL;
+}
+
+static char *scene_text(const scene *sc)
 {
   char *buf = NULL;
   size_t len = 0;
-  uint64_t h = 14695981039346656037ull;
   FILE *f = open_memstream(&buf, &len);
-  if (!f) return 0;
+  if (!f) return NULL;
   int st = scene_write(sc, f);
   fclose(f);
   if (st != PF_OK) {
+    free(buf);
+    return NULL;
+  }
+  return buf;
+}
+
+uint64_t ens_scene_hash(const scene *sc)
+{
+  uint64_t h = 14695981039346656037ull;
+  scene def;
+  char *buf = scene_text(sc), *dbuf = NULL;
+  if (!buf || scene_defaults(&def) != PF_OK || !(dbuf = scene_text(&def))) {
     free(buf);
     return 0;
   }
   /* section and key lines only: comments (';') and blank lines are documentation; numerics.t_end
    * is left out, so that raising it continues a finished run from its checkpoint (lowering it
-   * finds the run finished) */
+   * finds the run finished); so are the new keys at their defaults (hash_new_keys) */
+  const char *skip[N_HASH_NEW], *dline;
+  size_t skip_len[N_HASH_NEW], dlen;
+  for (size_t k = 0; k < N_HASH_NEW; k++) {
+    skip[k] = key_line(buf, hash_new_keys[k][0], hash_new_keys[k][1], &skip_len[k]);
+    dline = key_line(dbuf, hash_new_keys[k][0], hash_new_keys[k][1], &dlen);
+    if (skip[k] && (!dline || dlen != skip_len[k] || memcmp(dline, skip[k], dlen) != 0)) skip[k] = NULL;
+  }
   int numerics = 0;
   for (char *p = buf; p && *p;) {
     char *e = strchr(p, '\n');
     size_t l = e ? (size_t)(e - p) : strlen(p);
     if (l > 0 && p[0] == '[') numerics = strncmp(p, "[numerics]", 10) == 0;
-    int t_end = numerics && strncmp(p, "t_end ", 6) == 0;
-    if (l > 0 && p[0] != ';' && !t_end)
+    int left_out = numerics && strncmp(p, "t_end ", 6) == 0;
+    for (size_t k = 0; k < N_HASH_NEW; k++) left_out |= p == skip[k];
+    if (l > 0 && p[0] != ';' && !left_out)
       for (size_t i = 0; i <= l; i++) { /* the line and its '\n' */
         h ^= (unsigned char)(i < l ? p[i] : '\n');
         h *= 1099511628211ull;
@@ -167,6 +213,7 @@ uint64_t ens_scene_hash(const scene *sc)
     p = e ? e + 1 : NULL;
   }
   free(buf);
+  free(dbuf);
   return h;
 }
 

@@ -99,12 +99,14 @@ static double force_exact(const mesh *m, double d, double kl, double kr, const q
 
 /* F_h = sum over triangles of 1^T K_zz u_loc with eta = 0; *leak = the largest friction entry
  * in a u_rho row or column. */
-static double force_discrete(const mesh *m, double d, double kl, double kr, const double *u, double *leak)
+static double force_discrete(const mesh *m, double d, double kl, double kr, int sampled, const double *u,
+                             double *leak)
 {
   stokes_params P;
   stokes_params_default(&P);
   P.eta_in = P.eta_out_left = P.eta_out_right = 0;
   P.fric_left = kl, P.fric_right = kr, P.fric_layer = d;
+  P.fric_sampled = sampled;
   const fe_quad *q = fe_quad_degree(8);
   fe_elem E;
   double K[NL * NL], Fl[NL], F = 0;
@@ -136,7 +138,7 @@ static void force_check(const force_case *c, vc_table *t)
   int n2 = fe_ndof(m, FE_P2);
   double *u = malloc(sizeof(double) * n2);
   fe_interpolate(m, FE_P2, quad_u_eval, (void *)&c->u, u);
-  double Fh = force_discrete(m, LAYER, kl, kr, u, &leak), F = force_exact(m, LAYER, kl, kr, &c->u);
+  double Fh = force_discrete(m, LAYER, kl, kr, 0, u, &leak), F = force_exact(m, LAYER, kl, kr, &c->u);
   int unit_straight = c->geo.slant_deg == 0 && c->u.c[0] == 1 && c->u.c[1] == 0 && c->u.c[2] == 0 && c->u.c[3] == 0 &&
                       c->u.c[4] == 0 && c->u.c[5] == 0;
   if (unit_straight) { /* the closed form of the brief */
@@ -153,22 +155,7 @@ static void force_check(const force_case *c, vc_table *t)
   mesh_destroy(&m);
 }
 
-/* ---- 2. the layer fraction of the old point sampling ---- */
-
-/* The assembly's rule before exact integration: chi k at the points of the degree-8 rule,
- * chi = 1 where R(z) - rho <= d (commit 83e0bda, solver/physics/stokes.c friction()). */
-static double force_sampled(const mesh *m, double d)
-{
-  const fe_quad *q = fe_quad_degree(8);
-  fe_elem E;
-  double F = 0;
-  for (int t = 0; t < m->nt; t++) {
-    fe_elem_eval(m, t, q, &E);
-    for (int k = 0; k < E.nq; k++)
-      if (mesh_wall_radius(&m->geo, E.x[k][0]) - E.x[k][1] <= d) F += E.w[k];
-  }
-  return F;
-}
+/* ---- 2. the layer fraction of the point sampling (model.friction_rule = sampled) ---- */
 
 static void layer_fraction(double h, vc_table *t, double *frac_old)
 {
@@ -180,7 +167,9 @@ static void layer_fraction(double h, vc_table *t, double *frac_old)
   double *u = malloc(sizeof(double) * n2), leak;
   fe_interpolate(m, FE_P2, quad_u_eval, &one, u);
   double a = geo.R - LAYER, F = (geo.z1 - geo.z0) * 0.5 * (geo.R * geo.R - a * a);
-  double fs = force_sampled(m, LAYER) / F, fx = force_discrete(m, LAYER, 1, 1, u, &leak) / F;
+  /* the sampled rule (model.friction_rule = sampled, the assembly's before exact integration:
+   * chi k at the points of the degree-8 rule, commit 83e0bda) and the exact one */
+  double fs = force_discrete(m, LAYER, 1, 1, 1, u, &leak) / F, fx = force_discrete(m, LAYER, 1, 1, 0, u, &leak) / F;
   fprintf(t->f, "%.6e %d %.6f %.15f\n", h, m->nt, fs, fx);
   printf("layer h = %.5f (%6d triangles): sampled %.4f of the layer's force, exact %.15f\n", h, m->nt, fs, fx);
   /* a sum over up to 24,576 triangles: round-off 1e-12 */

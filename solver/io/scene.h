@@ -54,10 +54,11 @@ typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_OR
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
 typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
 typedef enum { SCENE_REMESH_INTERPOLATE, SCENE_REMESH_CONSERVE } scene_remesh_mass;
+typedef enum { SCENE_FRICTION_EXACT, SCENE_FRICTION_SAMPLED } scene_friction_rule;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 72        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 74        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -81,6 +82,7 @@ typedef struct {
     double Pe, nu, eta_in, eta_out, eta_out_left, eta_out_right;
     int eta_out_left_set, eta_out_right_set;  /* explicit in the file or command line */
     double friction_left, friction_right, friction_layer;
+    int friction_rule; /* scene_friction_rule */
     double M, eps, beta, alpha, grad_cut, diffusion_floor;
   } model;
   struct {
@@ -96,6 +98,7 @@ typedef struct {
     double amplitude;
     int seed;
     double noise_length;
+    double relax_time;
   } init;
   struct {
     double dt, t_end, h_int, h_bulk;

@@ -22,6 +22,7 @@ static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
 static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
+static const char *const W_FRICTION[] = {"exact", "sampled", NULL};
 static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
 static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
 
@@ -75,6 +76,9 @@ const key_info scene_keys[] = {
   NONNEG("model", "friction_left", model.friction_left, 0, "wall friction k at z = -length/2, linear in z"),
   NONNEG("model", "friction_right", model.friction_right, 0, "wall friction k at z = +length/2"),
   POS("model", "friction_layer", model.friction_layer, 0.05, "friction acts within this distance of the wall"),
+  CHOICE("model", "friction_rule", model.friction_rule, W_FRICTION, SCENE_FRICTION_EXACT,
+         "exact: the layer integrated exactly on each clipped triangle (decisions 19); sampled: chi_wall "
+         "sampled at the quadrature points of the assembly's rule"),
   POS("model", "M", model.M, 1e-3, "Cahn-Hilliard mobility"),
   POS("model", "eps", model.eps, 0.02, "interface thickness epsilon"),
   NONNEG("model", "beta", model.beta, 0.01, "volume correction"),
@@ -106,6 +110,9 @@ const key_info scene_keys[] = {
   NONNEG("init", "noise_length", init.noise_length, 0,
          "noise: 0: a value at every P2 node (mesh dependent); > 0: values on a lattice of this spacing, "
          "interpolated bilinearly (the same field on every mesh)"),
+  NONNEG("init", "relax_time", init.relax_time, 0,
+         "> 0: the cell first relaxes in the channel as a passive droplet (surface = passive, c = c0) for this "
+         "time; then the clock starts at t = 0 and c is initialised on the relaxed shape"),
   POS("numerics", "dt", numerics.dt, 0.01, "time step"),
   NONNEG("numerics", "t_end", numerics.t_end, 15, "end time"),
   POS("numerics", "h_int", numerics.h_int, 5.52e-3, "grid size at the interface (0.05 < phi < 0.95)"),

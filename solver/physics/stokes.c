@@ -87,10 +87,21 @@ static double layer_g(const stokes_params *P, const mesh *m, const double *x)
 /* int chi_wall k(z) u_z w_z rho dA on triangle t, added to the u_z block of K (friction acts on
  * the axial component only, paper: f = -chi k (u . e_z) e_z).  The layer boundary is a straight
  * line, so the triangle's part in the layer is a polygon (fe_clip_reference); a degree-6 rule on
- * each of its sub-triangles integrates k rho phi_i phi_j (degree 1 + 1 + 4) exactly. */
-static void friction_matrix(const stokes_params *P, const mesh *m, int t, double *K)
+ * each of its sub-triangles integrates k rho phi_i phi_j (degree 1 + 1 + 4) exactly.  fric_sampled:
+ * chi_wall sampled at the points of Ea, the element's assembly rule (model.friction_rule). */
+static void friction_matrix(const stokes_params *P, const mesh *m, const fe_elem *Ea, double *K)
 {
   if (P->fric_left == 0 && P->fric_right == 0) return;
+  if (P->fric_sampled) { /* the rule before decisions 19: chi_wall at the assembly's points */
+    for (int k = 0; k < Ea->nq; k++) {
+      if (layer_g(P, m, Ea->x[k]) < 0) continue;
+      double wk = Ea->w[k] * friction(P, m, Ea->x[k][0]);
+      for (int i = 0; i < 6; i++)
+        for (int j = 0; j < 6; j++) K[i * NL + j] += wk * Ea->p2[k][i] * Ea->p2[k][j];
+    }
+    return;
+  }
+  int t = Ea->t;
   double g[3], poly[4][2];
   for (int i = 0; i < 3; i++) g[i] = layer_g(P, m, m->x + 2 * m->tv[3 * t + i]);
   int n = fe_clip_reference(g, poly);
@@ -128,7 +139,7 @@ static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K)
 {
   memset(K, 0, sizeof(double) * NL * NL);
-  friction_matrix(P, m, E->t, K);
+  friction_matrix(P, m, E, K);
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], rho = E->x[q][1];
     double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;

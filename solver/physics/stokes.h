@@ -62,6 +62,7 @@ typedef struct {
   /* wall friction on u_z: k(z) linear from fric_left to fric_right, acting within (normal)
    * distance fric_layer of the wall */
   double fric_left, fric_right, fric_layer;
+  int fric_sampled; /* 1: chi_wall sampled at the assembly's quadrature points, not integrated exactly */
   /* body force per unit volume at quadrature point q of element E (may be NULL) */
   void (*force)(const fe_elem *E, int q, double *f, void *ctx);
   void *force_ctx;

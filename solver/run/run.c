@@ -535,6 +535,7 @@ static int run_open(run_ctx *R)
   PF_TRY(make_dir(path));
   PF_TRY(sim_create(sc, &R->S));
   if (opt->restart) PF_TRY(run_checkpoint_read(R->S, opt->restart));
+  else PF_TRY(sim_relax(R->S)); /* init.relax_time: the passive pre-phase, before t = 0 */
   R->ckpt_step = opt->restart ? R->S->step : -1;
   if (opt->restart) status_resume(opt->restart, R->S->step, &R->lg, &R->gs);
   snprintf(line, sizeof line, "running step=%ld t=%.10g", R->S->step, R->S->t);

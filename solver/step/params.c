@@ -60,6 +60,7 @@ void params_stokes(const scene *sc, stokes_params *P)
   P->fric_left = sc->model.friction_left;
   P->fric_right = sc->model.friction_right;
   P->fric_layer = sc->model.friction_layer;
+  P->fric_sampled = sc->model.friction_rule == SCENE_FRICTION_SAMPLED;
   P->reuse = params_reuse(sc);
   channel_ends(sc, P);
 }

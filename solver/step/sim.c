@@ -10,6 +10,7 @@
 #include "contour.h"
 #include "fe.h"
 #include "params.h"
+#include "step.h"
 #include "pf_util.h"
 
 /* ---- initial cells ---- */
@@ -220,6 +221,31 @@ int sim_create(const scene *sc, sim **out)
 done:
   mesh_destroy(&m);
   sim_destroy(&S);
+  return st;
+}
+
+int sim_relax(sim *S)
+{
+  int st = PF_OK;
+  double T = S->sc.init.relax_time;
+  if (T <= 0) return PF_OK;
+  scene_surface surface = S->sc.model.surface;
+  long n = lround(T / S->sc.numerics.dt);
+  int n2 = fe_ndof(S->F->m, FE_P2);
+  for (int i = 0; i < n2; i++) S->F->f[FIELD_C][i] = S->sc.init.c0;
+  S->sc.model.surface = SCENE_SURFACE_PASSIVE;
+  PF_TRY(sim_solvers_rebuild(S));
+  for (long k = 0; k < n; k++) PF_TRY(step_advance(S));
+  S->sc.model.surface = surface;
+  S->t = 0;
+  S->step = 0;
+  S->last_adapt = 0;
+  S->F->hist = 0; /* bdf2 starts anew */
+  PF_TRY(concentration_init(&S->sc, S->F->m, S->F->f[FIELD_C]));
+  S->m0 = fe_surface_mass(S->F->m, S->F->f[FIELD_PHI], S->F->f[FIELD_C], S->sc.model.grad_cut);
+  PF_TRY(sim_solvers_rebuild(S));
+done:
+  S->sc.model.surface = surface;
   return st;
 }
 

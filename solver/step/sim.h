@@ -80,6 +80,11 @@ typedef struct {
 /* Mesh around the initial cell(s), initial fields. */
 int sim_create(const scene *sc, sim **out);
 void sim_destroy(sim **S);
+/* init.relax_time > 0: step the cell as a passive droplet (surface = passive, c = c0) for that
+ * time, then set the clock to t = 0, step 0, initialise c by init.concentration on the relaxed
+ * shape and take its surface mass as m0 (V0 stays the initial shape's).  A new run calls it once
+ * after sim_create (run.c); a restart does not. */
+int sim_relax(sim *S);
 int sim_observe(const sim *S, sim_obs *o);
 /* o[k], k < C->n, for the cells C of the current state (cells_find on S->F's phi). */
 int sim_observe_cells(const sim *S, const cells *C, sim_cell_obs *o);

@@ -125,6 +125,71 @@ START_TEST(test_start_substeps)
 }
 END_TEST
 
+/* init.relax_time: the pre-phase is the passive droplet's steps, bit for bit (every field after 3
+ * steps of dt 0.01 equals a passive scene's with c = c0, on the same adapted mesh); then the clock
+ * reads t = 0, step 0, c is the mode start on the relaxed shape, m0 its surface mass, V0 the
+ * initial shape's; the next step is active (c moves). */
+START_TEST(test_relax)
+{
+  scene sc;
+  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
+  sc.model.eps = 0.16;
+  sc.numerics.h_int = 0.16;
+  sc.numerics.adapt_interval = 2;
+  sc.domain.length = 6;
+  sc.init.concentration = SCENE_INIT_MODE;
+  sc.init.amplitude = 0.5;
+  scene pas = sc;
+  sc.init.relax_time = 0.03;
+  pas.model.surface = SCENE_SURFACE_PASSIVE;
+  pas.init.concentration = SCENE_INIT_UNIFORM;
+  sim *A = NULL, *B = NULL;
+  ck_assert_int_eq(sim_create(&sc, &A), PF_OK);
+  ck_assert_int_eq(sim_create(&pas, &B), PF_OK);
+  int n0 = fe_ndof(A->F->m, FE_P2);
+  double *phi0 = malloc(sizeof(double) * (size_t)n0);
+  for (int i = 0; i < n0; i++) phi0[i] = A->F->f[FIELD_PHI][i];
+  int nv0 = A->F->m->nv;
+  ck_assert_int_eq(sim_relax(A), PF_OK);
+  for (int k = 0; k < 3; k++) ck_assert_int_eq(step_advance(B), PF_OK);
+  ck_assert(A->t == 0 && A->step == 0 && A->sc.model.surface == SCENE_SURFACE_ACTIVE);
+  ck_assert_msg(A->nremesh == B->nremesh && A->nremesh > 0, "remeshes: %d and %d", A->nremesh, B->nremesh);
+  ck_assert_int_eq(A->F->m->nv, B->F->m->nv);
+  int n2 = fe_ndof(A->F->m, FE_P2);
+  for (int f = 0; f < FIELD_NOUT; f++) {
+    if (f == FIELD_C) continue;
+    for (int i = 0; i < n2; i++)
+      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g",
+                    fields_name(f), i, A->F->f[f][i], B->F->f[f][i]);
+  }
+  double cerr = 0;
+  for (int i = 0; i < n2; i++) {
+    double x[2];
+    fe_dof_coord(A->F->m, FE_P2, i, x);
+    double r = hypot(x[0], x[1]), ct = r > 0 ? x[0] / r : 1.0;
+    cerr = fmax(cerr, fabs(A->F->f[FIELD_C][i] - (1 + 0.5 * ct)));
+  }
+  ck_assert_msg(cerr < 1e-14, "c after the relaxation: |c - (1 + 0.5 cos theta)| = %g", cerr);
+  ck_assert(A->m0 == fe_surface_mass(A->F->m, A->F->f[FIELD_PHI], A->F->f[FIELD_C], sc.model.grad_cut));
+  ck_assert(A->V0 == B->V0);
+  if (nv0 == A->F->m->nv) { /* the shape moved (on a new mesh it certainly did) */
+    double d = 0;
+    for (int i = 0; i < n0; i++) d = fmax(d, fabs(phi0[i] - A->F->f[FIELD_PHI][i]));
+    ck_assert_msg(d > 1e-6, "phi unchanged by the relaxation (%g)", d);
+  }
+  double *c1 = malloc(sizeof(double) * (size_t)n2);
+  for (int i = 0; i < n2; i++) c1[i] = A->F->f[FIELD_C][i];
+  ck_assert_int_eq(step_advance(A), PF_OK);
+  double dc = 0;
+  for (int i = 0; i < fe_ndof(A->F->m, FE_P2) && i < n2; i++) dc = fmax(dc, fabs(c1[i] - A->F->f[FIELD_C][i]));
+  ck_assert_msg(A->step == 1 && dc > 1e-8, "the first step after the relaxation is not active: |dc| = %g", dc);
+  free(phi0);
+  free(c1);
+  sim_destroy(&A);
+  sim_destroy(&B);
+}
+END_TEST
+
 /* No cell (cell.count = 0; a cell far off the wall would still fit, so this skips the fitting
  * checks): phi = 0 everywhere, the mesh is the macro mesh, the observables that divide by V0 or
  * m0 are NaN without a floating-point exception (Debug builds trap them), the guards see nothing
@@ -179,6 +244,7 @@ Suite *suite_sim(void)
   tcase_set_timeout(ts, 120);
   tcase_add_test(ts, test_start_substeps);
   tcase_add_test(ts, test_no_cell);
+  tcase_add_test(ts, test_relax);
   suite_add_tcase(s, ts);
   return s;
 }
