@@ -69,9 +69,13 @@ figure_reproduce(reproduce-fig2-noise0.5 reproduce/figures/fig2.ini --dir report
 add_executable(pe_threshold pe_threshold.c)
 target_compile_definitions(pe_threshold PRIVATE _POSIX_C_SOURCE=200809L)
 target_link_libraries(pe_threshold PRIVATE m)
+add_test(NAME pe_threshold COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_threshold.sh $<TARGET_FILE:pe_threshold>
+  ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(pe_threshold PROPERTIES LABELS fast)
 add_custom_target(reproduce-fig8
   COMMAND figure all reproduce/figures/fig8.ini
-  COMMAND pe_threshold reports/fig8/summary.dat reports/fig8/threshold.dat
+  COMMAND pe_threshold reports/fig8/summary.dat reports/fig8/threshold.dat --suspects reports/fig8/suspects.dat
+    floor closed long wallv0 alpha0 axi relaxed sampled=friction
   COMMAND ${GNUPLOT} -e "dir='reports/fig8'" ${CMAKE_CURRENT_SOURCE_DIR}/fig8.gp
   DEPENDS figure ensemble pfcell pe_threshold WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 

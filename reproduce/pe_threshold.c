@@ -1,6 +1,6 @@
 /* pe_threshold: the critical Peclet number from a Fig. 8 summary (reproduce/figures/fig8.ini).
  *
- *   pe_threshold SUMMARY OUT
+ *   pe_threshold SUMMARY OUT [--suspects FILE NAME[=REF] ...]
  *
  * SUMMARY has one row per run, named CHANNEL_..., with the columns Pe, eps, h_int and lambda
  * (the growth rate of c_R - c_L over the fit window; figure.c).  Runs are grouped by channel
@@ -12,7 +12,14 @@
  * channel has Pe_c at three eps on h_int = eps, eps_1 > eps_2 > eps_3, the block "extrapolation"
  * fits Pe_c(eps) = Pe_c(0) + C eps^p through the three (p from the ratio of the two differences,
  * by bisection on p in (0.1, 8); nan when the differences do not have one sign) and gives Pe_c(0).
- * Writes OUT (gnuplot-ready, two blocks). */
+ * Writes OUT (gnuplot-ready, two blocks).
+ *
+ * --suspects: the one-at-a-time table of issue 32.  Each NAME is a channel run with one choice
+ * changed (a single Pe per rung), REF the channel it changes (default plain).  Per suspect row:
+ * the reference's lambda at the same rung and Pe (linear in Pe between its two nearest rows;
+ * nan outside its range), the difference, and the threshold it implies: the reference's Pe_c
+ * shifted by -dlambda / (dlambda/dPe), with the slope of the reference's bracket (nan where the
+ * reference has none at that rung). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -93,11 +100,64 @@ static double extrapolate(const double *e, const double *P, double *p_out)
   return P[2] - C * pow(e[2], p);
 }
 
+typedef struct { char channel[64]; double eps, h, lo, llo, hi, lhi, pc; } bracket;
+
+/* lambda of channel ch at (eps, h) and Pe: the row itself, or linear between the nearest rows
+ * below and above (R sorted by by_group) */
+static double lambda_at(const row *R, int nr, const char *ch, double eps, double h, double Pe)
+{
+  const row *below = NULL, *above = NULL;
+  for (int i = 0; i < nr; i++) {
+    if (strcmp(R[i].channel, ch) || R[i].eps != eps || R[i].h != h) continue;
+    if (R[i].Pe == Pe) return R[i].lambda;
+    if (R[i].Pe < Pe) below = &R[i];
+    if (R[i].Pe > Pe && !above) above = &R[i];
+  }
+  if (!below || !above) return NAN;
+  return below->lambda + (above->lambda - below->lambda) * (Pe - below->Pe) / (above->Pe - below->Pe);
+}
+
+static int write_suspects(const char *src, const char *path, const row *R, int nr, const bracket *B, int nb,
+                          char **names, int nn)
+{
+  char tmp[4096];
+  snprintf(tmp, sizeof tmp, "%s.tmp", path);
+  FILE *f = fopen(tmp, "w");
+  if (!f) return fprintf(stderr, "pe_threshold: cannot write %s\n", tmp), 1;
+  fprintf(f, "# one choice changed at a time (reproduce/pe_threshold.c from %s): lambda of the suspect and of\n"
+             "# its reference channel at the same rung and Pe; Pe_c_implied = Pe_c_ref - dlambda / slope_ref, with\n"
+             "# slope_ref = dlambda/dPe across the reference's bracket (threshold.dat); shift = Pe_c_implied - Pe_c_ref\n", src);
+  fprintf(f, "# suspect ref eps h_int Pe lambda lambda_ref dlambda slope_ref Pe_c_ref Pe_c_implied shift lambda_from\n");
+  for (int a = 0; a < nn; a++) {
+    char name[64], ref[64] = "plain";
+    const char *eq = strchr(names[a], '=');
+    snprintf(name, sizeof name, "%.*s", eq ? (int)(eq - names[a]) : (int)strlen(names[a]), names[a]);
+    if (eq) snprintf(ref, sizeof ref, "%s", eq + 1);
+    int found = 0;
+    for (int i = 0; i < nr; i++) {
+      if (strcmp(R[i].channel, name)) continue;
+      found = 1;
+      double lr = lambda_at(R, nr, ref, R[i].eps, R[i].h, R[i].Pe), slope = NAN, pcr = NAN;
+      for (int b = 0; b < nb; b++)
+        if (!strcmp(B[b].channel, ref) && B[b].eps == R[i].eps && B[b].h == R[i].h)
+          slope = (B[b].lhi - B[b].llo) / (B[b].hi - B[b].lo), pcr = B[b].pc;
+      double d = R[i].lambda - lr, pci = pcr - d / slope;
+      fprintf(f, "%s %s %g %g %g %.5e %.5e %.5e %.5e %.4f %.4f %.4f %s\n", name, ref, R[i].eps, R[i].h, R[i].Pe,
+              R[i].lambda, lr, d, slope, pcr, pci, pci - pcr, R[i].first ? "lambda_first" : "lambda");
+    }
+    if (!found) fprintf(f, "# %s: not run yet\n", name);
+  }
+  if (fclose(f) != 0 || rename(tmp, path) != 0) return fprintf(stderr, "pe_threshold: cannot write %s\n", path), 1;
+  return 0;
+}
+
 int main(int argc, char **argv)
 {
   static row R[MAXROW];
-  int nr = 0;
-  if (argc != 3) return fprintf(stderr, "usage: pe_threshold SUMMARY OUT\n"), 2;
+  static bracket B[MAXROW];
+  int nr = 0, nb = 0;
+  if (argc < 3 || (argc > 3 && (strcmp(argv[3], "--suspects") || argc < 5)))
+    return fprintf(stderr, "usage: pe_threshold SUMMARY OUT [--suspects FILE NAME[=REF] ...]\n"), 2;
   if (read_summary(argv[1], R, &nr)) return 1;
   qsort(R, (size_t)nr, sizeof *R, by_group);
   char tmp[4096];
@@ -125,6 +185,8 @@ int main(int argc, char **argv)
         flo = R[k].first ? "lambda_first" : "lambda", fhi = R[k + 1].first ? "lambda_first" : "lambda";
         break;
       }
+    if (!isnan(pc) && nb < MAXROW) B[nb++] = (bracket){"", R[i].eps, R[i].h, lo, llo, hi, lhi, pc};
+    if (!isnan(pc)) snprintf(B[nb - 1].channel, sizeof B[nb - 1].channel, "%s", R[i].channel);
     fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f %s %s\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
             R[j - 1].Pe, lo, llo, hi, lhi, pc, flo, fhi);
     int c = 0;
@@ -142,5 +204,6 @@ int main(int argc, char **argv)
     fprintf(f, "%s %g %g %g %.4f %.4f %.4f %.3f %.4f\n", ch[c], e[0], e[1], e[2], P[0], P[1], P[2], p, P0);
   }
   if (fclose(f) != 0 || rename(tmp, argv[2]) != 0) return fprintf(stderr, "pe_threshold: cannot write %s\n", argv[2]), 1;
+  if (argc > 3) return write_suspects(argv[1], argv[4], R, nr, B, nb, argv + 5, argc - 5);
   return 0;
 }
