@@ -17,6 +17,8 @@
 # conserve, two sub-steps per step before t = 0.5) at h_int = eps, run to $T_FIG (default 1) so
 # that the full step runs as long as the sub-stepped start; column t_end says which.
 # Runs go to $STAB_RUNS (default build/bench-stability); a classified run is not repeated.
+# STAB_FIG_ONLY="EPS:H_INT ...": only the figures' column, at these (eps, h_int) (with STAB_RUNS and
+# BENCH_OUT elsewhere, so that the map's own table is not rewritten from a part of its runs).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -77,14 +79,20 @@ scan() {
   fi
 }
 
-for s in euler bdf2; do
-  scan 0.04 0.04 $s
-  scan 0.04 0.02 $s
-  scan 0.02 0.02 $s
-  scan 0.02 0.01 $s
-done
-scan 0.04 0.04 figures
-scan 0.02 0.02 figures
+# the figures' column at eps:h_int pairs; STAB_FIG_ONLY="EPS:H_INT ..." scans those alone (the
+# Fig. 7 limit at eps 0.01: make reproduce-fig7-stability)
+if [ -n "${STAB_FIG_ONLY:-}" ]; then
+  for c in $STAB_FIG_ONLY; do scan "${c%%:*}" "${c##*:}" figures; done
+else
+  for s in euler bdf2; do
+    scan 0.04 0.04 $s
+    scan 0.04 0.02 $s
+    scan 0.02 0.02 $s
+    scan 0.02 0.01 $s
+  done
+  scan 0.04 0.04 figures
+  scan 0.02 0.02 figures
+fi
 
 # one row per run: its scene from the directory name, its status, and what the table says
 tmp=$out/stability.dat.tmp

@@ -79,6 +79,26 @@ add_custom_target(reproduce-fig8
   COMMAND ${GNUPLOT} -e "dir='reports/fig8'" ${CMAKE_CURRENT_SOURCE_DIR}/fig8.gp
   DEPENDS figure ensemble pfcell pe_threshold WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 
+# Fig. 7: the interface width (reproduce/figures/fig7.ini): the runs and their summary, the
+# film's power law and the speed's order in eps (eps_fit: eps_fit.dat), the panels (fig7.gp)
+add_executable(eps_fit eps_fit.c)
+target_compile_definitions(eps_fit PRIVATE _POSIX_C_SOURCE=200809L)
+target_link_libraries(eps_fit PRIVATE m)
+add_test(NAME eps_fit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_eps_fit.sh $<TARGET_FILE:eps_fit>
+  ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(eps_fit PROPERTIES LABELS fast)
+add_custom_target(reproduce-fig7
+  COMMAND figure all reproduce/figures/fig7.ini
+  COMMAND eps_fit reports/fig7/summary.dat reports/fig7/eps_fit.dat
+  COMMAND ${GNUPLOT} -e "dir='reports/fig7'" ${CMAKE_CURRENT_SOURCE_DIR}/fig7.gp
+  DEPENDS figure ensemble pfcell eps_fit WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+# the largest stable dt of the figures' method at eps 0.01 (bench/stability.sh, its figures' column
+# alone; about an hour): reports/fig7/stability.dat
+add_custom_target(reproduce-fig7-stability
+  COMMAND ${CMAKE_COMMAND} -E env STAB_FIG_ONLY=0.01:0.01 STAB_RUNS=${CMAKE_BINARY_DIR}/fig7-stability
+    BENCH_OUT=${CMAKE_SOURCE_DIR}/reports/fig7 bash ${CMAKE_SOURCE_DIR}/bench/stability.sh $<TARGET_FILE:pfcell>
+  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+
 # The fluid column of the Fig. 2 channel runs (reproduce/fig2_column.c; used by fig2_ladder.sh)
 add_executable(fig2_column fig2_column.c)
 target_link_libraries(fig2_column PRIVATE pfcell_core)
@@ -116,6 +136,23 @@ pf_study(NAME nightly_fig2 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig2
   ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/nightly/fig2)
 set_tests_properties(nightly_fig2 PROPERTIES PROCESSORS 2)
 set_tests_properties(nightly_fig2_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)
+# Fig. 8: two runs of fig8.ini at eps 0.04 (Pe 15 and 25) to t = 1, the growth rate over [0.5, 1]
+# and pe_threshold's bracket; Fig. 7: fig7.ini at eps 0.04, open and closed ends, to t = 0.3, the
+# mean speed over [0.1, 0.3], the film at t = 0.3 and eps_fit's table
+set(SHORT bash ${CMAKE_CURRENT_SOURCE_DIR}/nightly_short.sh $<TARGET_FILE:figure> $<TARGET_FILE:ensemble>
+  ${CMAKE_SOURCE_DIR})
+pf_study(NAME nightly_fig8 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig8
+  TABLES fig8_short_summary.dat fig8_short_threshold.dat
+  COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig8 fig8_short reproduce/figures/fig8.ini plain_e04_pe15,plain_e04_pe25
+  0.5,1 numerics.t_end=1 -- $<TARGET_FILE:pe_threshold> summary.dat fig8_short_threshold.dat)
+pf_study(NAME nightly_fig7 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig7
+  TABLES fig7_short_summary.dat fig7_short_eps_fit.dat
+  COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig7 fig7_short reproduce/figures/fig7.ini open_e04,closed_e04
+  0.1,0.3 numerics.t_end=0.3 -- $<TARGET_FILE:eps_fit> summary.dat fig7_short_eps_fit.dat)
+foreach(n fig8 fig7)
+  set_tests_properties(nightly_${n} PROPERTIES PROCESSORS 2)
+  set_tests_properties(nightly_${n}_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)
+endforeach()
 
 # The 1-mode content of the initial noise (reproduce/noise_modes.c; issue 32): Fig. 2's lattice
 # noise of spacing 0.02 and 0.5, and noise per node on the paper's initial mesh, ten seeds each

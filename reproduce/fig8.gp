@@ -6,7 +6,7 @@
 if (!exists("dir")) dir = 'reports/fig8'
 pes = "pe0 pe5 pe10 pe15 pe17p5 pe20 pe22p5 pe25 pe30"
 pev = "0 5 10 15 17.5 20 22.5 25 30"
-groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e02 viscosity_e02"
+groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e04 viscosity_e04 friction_e02 viscosity_e02"
 set terminal pngcairo size 1500,460 font ",11"
 set grid lc rgb "#dddddd"
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0

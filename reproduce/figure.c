@@ -267,14 +267,14 @@ static double wall_seconds(const series *s)
   return w;
 }
 
-/* One summary entry: column name, the run's scene and series -> text. */
-typedef void (*quantity_fn)(const figure *F, const scene *sc, const series *s, char *buf, size_t n);
+/* One summary entry: column name, the run (its directory), its scene and series -> text. */
+typedef void (*quantity_fn)(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n);
 typedef struct { const char *name, *note; quantity_fn fn; } quantity;
 
 #define Q(fname, fmt, expr)                                                                                          \
-  static void fname(const figure *F, const scene *sc, const series *s, char *buf, size_t n)                           \
+  static void fname(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)       \
   {                                                                                                                   \
-    (void)F, (void)sc, (void)s;                                                                                       \
+    (void)F, (void)r, (void)sc, (void)s;                                                                              \
     snprintf(buf, n, fmt, expr);                                                                                      \
   }
 Q(q_seed, "%lu", (unsigned long)sc->init.seed)
@@ -296,25 +296,56 @@ static void q_lambda_window(const series *s, double t0, double t1, char *buf, si
   double rms, lam = growth_rate(s, t0, t1, &rms);
   snprintf(buf, n, "%.5e", want_rms ? rms : lam);
 }
-static void q_lambda(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+static void q_lambda(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
 {
-  (void)sc;
+  (void)r, (void)sc;
   q_lambda_window(s, F->fit[0], F->fit[1], buf, n, 0);
 }
-static void q_lambda_rms(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+static void q_lambda_rms(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
 {
-  (void)sc;
+  (void)r, (void)sc;
   q_lambda_window(s, F->fit[0], F->fit[1], buf, n, 1);
 }
-static void q_lambda_first(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+static void q_lambda_first(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
 {
-  (void)sc;
+  (void)r, (void)sc;
   q_lambda_window(s, F->fit[0], 0.5 * (F->fit[0] + F->fit[1]), buf, n, 0);
 }
-static void q_lambda_second(const figure *F, const scene *sc, const series *s, char *buf, size_t n)
+static void q_lambda_second(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
 {
-  (void)sc;
+  (void)r, (void)sc;
   q_lambda_window(s, 0.5 * (F->fit[0] + F->fit[1]), F->fit[1], buf, n, 0);
+}
+
+/* mean u_cell over the fit window (rows in it; nan without rows) */
+static void q_umean(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)r, (void)sc;
+  double sum = 0;
+  int k = 0;
+  for (long i = 0; i < s->n; i++)
+    if (s->v[C_T][i] >= F->fit[0] - 1e-9 && s->v[C_T][i] <= F->fit[1] + 1e-9) sum += s->v[C_U][i], k++;
+  snprintf(buf, n, "%.6e", k ? sum / k : NAN);
+}
+
+/* The film between the cell and the wall at t_end: the smallest R(z) - rho over the points of
+ * the phi = 1/2 contour in RUN/surface_tT.dat, T = t_end (nan without that profile), R(z) the
+ * wall radius (domain.radius + tan(slant_deg) z). */
+static void q_film(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)s;
+  char path[PATHLEN + 64], line[512];
+  snprintf(path, sizeof path, "%s/surface_t%.2f.dat", r->out, sc->numerics.t_end);
+  FILE *f = fopen(path, "r");
+  double gap = INFINITY, ta = tan(sc->domain.slant_deg * PF_PI / 180);
+  while (f && fgets(line, sizeof line, f)) {
+    int cell;
+    double sarc, z, rho;
+    if (line[0] == '#' || sscanf(line, "%d %lf %lf %lf", &cell, &sarc, &z, &rho) != 4) continue;
+    gap = fmin(gap, sc->domain.radius + ta * z - rho);
+  }
+  if (f) fclose(f);
+  snprintf(buf, n, "%.6e", isinf(gap) ? NAN : gap);
 }
 
 static const quantity QUANTITIES[] = {
@@ -335,6 +366,8 @@ static const quantity QUANTITIES[] = {
   {"lambda_rms", "its residual's rms", q_lambda_rms},
   {"lambda_first", "the slope over the window's first half", q_lambda_first},
   {"lambda_second", "over its second half", q_lambda_second},
+  {"u_cell_mean", "mean u_cell over the fit window", q_umean},
+  {"film_end", "smallest wall gap R(z) - rho of the phi = 1/2 contour at t_end", q_film},
 };
 enum { NQUANT = (int)(sizeof QUANTITIES / sizeof QUANTITIES[0]) };
 
@@ -442,7 +475,7 @@ static int write_summary(const figure *F, int partial)
     run_scene_of(&F->run[k], &sc);
     series_read(F->run[k].out, &s);
     fprintf(f, "%s", F->run[k].name);
-    for (int i = 0; i < F->ncol; i++) q[i]->fn(F, &sc, &s, buf, sizeof buf), fprintf(f, " %s", buf);
+    for (int i = 0; i < F->ncol; i++) q[i]->fn(F, &F->run[k], &sc, &s, buf, sizeof buf), fprintf(f, " %s", buf);
     fprintf(f, "\n");
     printf("figure: %s: %s, u_cell %.4e at t = %g\n", F->run[k].name, LAST(&s, C_U) > 0 ? "right" : "left",
            LAST(&s, C_U), LAST(&s, C_T));
@@ -609,11 +642,42 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
 
 static int usage(void)
 {
-  fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]\n"
-                  "       figure manifest|summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]\n"
+  fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [--only RUN,...] [--fit T0,T1]\n"
+                  "                  [section.key=value ...]\n"
+                  "       figure manifest|summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [--only RUN,...] [--fit T0,T1]\n"
+                  "                  [section.key=value ...]\n"
                   "       figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]\n"
                   "       figure table2 TABLE.ini [--out DIR]\n");
   return 2;
+}
+
+/* --only A,B,...: keep the runs of those names (in the description's order); an unknown name
+ * is an error */
+static int select_runs(figure *F, const char *list)
+{
+  char buf[4096], *save = NULL;
+  int keep[FIG_MAXRUN] = {0}, n = 0;
+  snprintf(buf, sizeof buf, "%s", list);
+  for (char *w = strtok_r(buf, ",", &save); w; w = strtok_r(NULL, ",", &save)) {
+    int k = 0;
+    while (k < F->nrun && strcmp(F->run[k].name, w)) k++;
+    if (k == F->nrun) return fprintf(stderr, "figure: --only: %s has no run '%s'\n", F->path, w), 1;
+    keep[k] = 1;
+  }
+  for (int k = 0; k < F->nrun; k++)
+    if (keep[k]) F->run[n++] = F->run[k];
+  F->nrun = n;
+  return 0;
+}
+
+/* --fit T0,T1: the window of the growth-rate and mean columns in place of the description's */
+static int set_fit(figure *F, const char *text)
+{
+  char *e1, *e2;
+  double a = strtod(text, &e1), b = *e1 == ',' ? strtod(e1 + 1, &e2) : NAN;
+  if (*e1 != ',' || *e2 || !(a >= 0 && b > a)) return fprintf(stderr, "figure: --fit %s: want T0,T1 with 0 <= T0 < T1\n", text), 1;
+  F->fit[0] = a, F->fit[1] = b;
+  return 0;
 }
 
 int main(int argc, char **argv)
@@ -631,7 +695,8 @@ int main(int argc, char **argv)
   if (argc >= 3 && strcmp(argv[1], "table2") == 0)
     return write_table2(argv[2], argc >= 5 && strcmp(argv[3], "--out") == 0 ? argv[4] : "reports");
   if (argc < 3) return usage();
-  const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot";
+  const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot", *only = NULL,
+             *fit = NULL;
   const char *extra[FIG_MAXOVER];
   int nextra = 0, partial = 0;
   for (int i = 3; i < argc; i++) {
@@ -640,13 +705,16 @@ int main(int argc, char **argv)
     else if (strcmp(argv[i], "-j") == 0 && i + 1 < argc) jobs = argv[++i];
     else if (strcmp(argv[i], "--partial") == 0) partial = 1;
     else if (strcmp(argv[i], "--gnuplot") == 0 && i + 1 < argc) gnuplot = argv[++i];
+    else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
+    else if (strcmp(argv[i], "--fit") == 0 && i + 1 < argc) fit = argv[++i];
     else if (strchr(argv[i], '=') && argv[i][0] != '-' && nextra < FIG_MAXOVER) extra[nextra++] = argv[i];
     else return usage();
   }
   if (fig_read(argv[2], dir, scene_path, extra, nextra, &F, err, sizeof err))
     return fprintf(stderr, "figure: %s\n", err), 2;
   int rc;
-  if (mkdir(F.dir, 0777) != 0 && errno != EEXIST) {
+  if ((only && select_runs(&F, only)) || (fit && set_fit(&F, fit))) rc = 2;
+  else if (mkdir(F.dir, 0777) != 0 && errno != EEXIST) {
     fprintf(stderr, "figure: cannot create %s\n", F.dir);
     rc = 1;
   }

@@ -25,48 +25,25 @@
 #include <stdlib.h>
 #include <string.h>
 
-enum { MAXROW = 1024, MAXF = 64 };
-typedef struct { char channel[64]; double Pe, eps, h, lambda; int first; } row;
+#include "richardson.h"
+#include "summary_read.h"
 
-static int col_index(char names[][64], int n, const char *want)
-{
-  for (int i = 0; i < n; i++)
-    if (!strcmp(names[i], want)) return i;
-  return -1;
-}
+enum { MAXROW = 1024 };
+typedef struct { char channel[64]; double Pe, eps, h, lambda; int first; } row;
 
 static int read_summary(const char *path, row *R, int *nr)
 {
-  FILE *f = fopen(path, "r");
-  char line[8192], names[MAXF][64];
-  int nn = 0, ipe = -1, ie = -1, ih = -1, il = -1, if1 = -1;
-  if (!f) return fprintf(stderr, "pe_threshold: cannot read %s\n", path), 1;
-  *nr = 0;
-  while (fgets(line, sizeof line, f)) {
-    char *save = NULL, *w[MAXF];
-    int n = 0;
-    for (char *p = strtok_r(line, " \t\n", &save); p && n < MAXF; p = strtok_r(NULL, " \t\n", &save)) w[n++] = p;
-    if (n == 0) continue;
-    if (!strcmp(w[0], "#") && n > 1 && !strcmp(w[1], "case")) {
-      nn = 0;
-      for (int i = 1; i < n && w[i][0] != '('; i++) snprintf(names[nn++], 64, "%s", w[i]);
-      ipe = col_index(names, nn, "Pe"), ie = col_index(names, nn, "eps"), ih = col_index(names, nn, "h_int");
-      il = col_index(names, nn, "lambda"), if1 = col_index(names, nn, "lambda_first");
-      continue;
-    }
-    if (w[0][0] == '#') continue;
-    if (ipe < 0 || ie < 0 || ih < 0 || il < 0 || n < nn)
-      return fclose(f), fprintf(stderr, "pe_threshold: %s: needs a header with Pe, eps, h_int, lambda\n", path), 1;
-    if (*nr == MAXROW) break;
-    row *r = &R[(*nr)++];
-    size_t k = strcspn(w[0], "_");
-    snprintf(r->channel, sizeof r->channel, "%.*s", (int)k, w[0]);
-    r->Pe = strtod(w[ipe], NULL), r->eps = strtod(w[ie], NULL), r->h = strtod(w[ih], NULL);
-    r->lambda = strtod(w[il], NULL);
-    r->first = 0;
-    if (isnan(r->lambda) && if1 >= 0) r->lambda = strtod(w[if1], NULL), r->first = 1;
+  static sum_row S[MAXROW];
+  const char *cols[] = {"Pe", "eps", "h_int", "lambda", "lambda_first"};
+  if (summary_read(path, "pe_threshold", cols, 5, 4, S, MAXROW, nr)) return 1;
+  for (int i = 0; i < *nr; i++) {
+    row *r = &R[i];
+    snprintf(r->channel, sizeof r->channel, "%.63s", S[i].channel);
+    r->Pe = S[i].v[0], r->eps = S[i].v[1], r->h = S[i].v[2], r->lambda = S[i].v[3];
+    /* lambda nan: c_R - c_L changed sign in the window; the first half's rate stands in */
+    r->first = isnan(r->lambda) && !isnan(S[i].v[4]);
+    if (r->first) r->lambda = S[i].v[4];
   }
-  fclose(f);
   return 0;
 }
 
@@ -78,26 +55,6 @@ static int by_group(const void *a, const void *b)
   if (x->eps != y->eps) return x->eps > y->eps ? -1 : 1;
   if (x->h != y->h) return x->h > y->h ? -1 : 1;
   return (x->Pe > y->Pe) - (x->Pe < y->Pe);
-}
-
-/* Pe_c(eps) = P0 + C eps^p through (e[i], P[i]), e descending: the ratio of the differences fixes p */
-static double extrapolate(const double *e, const double *P, double *p_out)
-{
-  double d1 = P[0] - P[1], d2 = P[1] - P[2];
-  *p_out = NAN;
-  if (!(d1 * d2 > 0)) return NAN;
-  double want = d1 / d2, lo = 0.1, hi = 8;
-#define RATIO(p) ((pow(e[0], p) - pow(e[1], p)) / (pow(e[1], p) - pow(e[2], p)))
-  if ((RATIO(lo) - want) * (RATIO(hi) - want) > 0) return NAN;
-  for (int it = 0; it < 200; it++) {
-    double mid = 0.5 * (lo + hi);
-    if ((RATIO(lo) - want) * (RATIO(mid) - want) <= 0) hi = mid;
-    else lo = mid;
-  }
-  double p = 0.5 * (lo + hi), C = d2 / (pow(e[1], p) - pow(e[2], p));
-#undef RATIO
-  *p_out = p;
-  return P[2] - C * pow(e[2], p);
 }
 
 typedef struct { char channel[64]; double eps, h, lo, llo, hi, lhi, pc; } bracket;
@@ -200,7 +157,7 @@ int main(int argc, char **argv)
   for (int c = 0; c < nch; c++) {
     if (nce[c] < 3) continue;
     double p, e[3] = {ce[c][0], ce[c][1], ce[c][2]}, P[3] = {cp[c][0], cp[c][1], cp[c][2]};
-    double P0 = extrapolate(e, P, &p);
+    double P0 = richardson3(e, P, &p);
     fprintf(f, "%s %g %g %g %.4f %.4f %.4f %.3f %.4f\n", ch[c], e[0], e[1], e[2], P[0], P[1], P[2], p, P0);
   }
   if (fclose(f) != 0 || rename(tmp, argv[2]) != 0) return fprintf(stderr, "pe_threshold: cannot write %s\n", argv[2]), 1;

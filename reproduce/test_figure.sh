@@ -34,7 +34,7 @@ scene = scene.ini
 dir = out
 runs = runs
 profiles = 1
-summary = Pe direction u_cell_end lambda lambda_first lambda_second dc_0
+summary = Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end
 fit = 1 3
 [levels]
 cue = model.Pe=2
@@ -78,12 +78,16 @@ mkrun cue_grad_left_s2 -0.02 -1
 "$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial"
 grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "partial header: $(head -3 out/summary.dat)"
 mkrun cue_passive 0.0005 1
+printf '# surface\n# cell s z rho\n0 0 -1 0\n0 1 -0.5 0.85\n0 2 0 0.9\n0 3 0.5 0.87\n0 4 1 0\n' > out/runs/cue_grad_right_s1/surface_t4.00.dat
 "$fig" summary fig.ini numerics.t_end=4 > /dev/null || fail "summary"
 s=out/summary.dat
-grep -q '^# case Pe direction u_cell_end lambda lambda_first lambda_second dc_0 (' $s || fail "header: $(grep '# case' $s)"
+grep -q '^# case Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end (' $s || fail "header: $(grep '# case' $s)"
 awk '$1 == "cue_grad_right_s1" { if ($2 != 2 || $3 != "right") exit 1
-       for (k = 5; k <= 7; k++) if ($k - 0.3 > 1e-6 || 0.3 - $k > 1e-6) exit 1; exit 0 }
-     END { }' $s || fail "lambda or direction of cue_grad_right_s1: $(grep cue_grad_right_s1 $s)"
+       for (k = 5; k <= 7; k++) if ($k - 0.3 > 1e-6 || 0.3 - $k > 1e-6) exit 1
+       if (($9 - 0.005)^2 > 1e-16 || ($10 - 0.1)^2 > 1e-16) exit 1; exit 0 }
+     END { }' $s || fail "lambda, direction, mean speed or film of cue_grad_right_s1: $(grep cue_grad_right_s1 $s)"
+awk '$1 == "cue_grad_left_s1" { exit !($10 == "nan" && ($9 + 0.005)^2 < 1e-16) }' $s ||
+  fail "mean speed, or film without a profile, of cue_grad_left_s1: $(grep cue_grad_left_s1 $s)"
 grep -q '^cue_grad_left_s1 2 left ' $s || fail "direction of cue_grad_left_s1"
 [ -e out/runs/cue_passive/surface_t1.00.dat ] && fail "a profile copied from a run that has none"
 
