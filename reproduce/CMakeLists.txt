@@ -56,6 +56,10 @@ add_custom_target(reproduce-table2 COMMAND figure table2 reproduce/table2.ini --
 
 # Fig. 2: two seeds of data/scenes/fig2.ini (about 21 minutes per case, the two side by side)
 figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
+# Figs. 4 and 5: rheotaxis and barotaxis, topotaxis (issue 33), at eps 0.02 on h_int = eps with
+# the figures' method (decisions 24); then make reproduce-table2 for their rows of Table II
+figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
+figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
 figure_reproduce(reproduce-fig2-coarse reproduce/figures/fig2.ini --dir reports/fig2-coarse
@@ -149,7 +153,14 @@ pf_study(NAME nightly_fig7 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig7
   TABLES fig7_short_summary.dat fig7_short_eps_fit.dat
   COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig7 fig7_short reproduce/figures/fig7.ini open_e04,closed_e04
   0.1,0.3 numerics.t_end=0.3 -- $<TARGET_FILE:eps_fit> summary.dat fig7_short_eps_fit.dat)
-foreach(n fig8 fig7)
+# Figs. 4 and 5: an active and a passive or mirrored run of each description to t = 0.2
+pf_study(NAME nightly_fig4 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig4 TABLES fig4_short_summary.dat
+  COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig4 fig4_short reproduce/figures/fig4.ini
+  inflow_active_u01_s1,pressure_passive_p5 0.1,0.2 numerics.t_end=0.2)
+pf_study(NAME nightly_fig5 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig5 TABLES fig5_short_summary.dat
+  COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig5 fig5_short reproduce/figures/fig5.ini
+  slant_active_s1,slant_mirror_s1 0.1,0.2 numerics.t_end=0.2)
+foreach(n fig8 fig7 fig4 fig5)
   set_tests_properties(nightly_${n} PROPERTIES PROCESSORS 2)
   set_tests_properties(nightly_${n}_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)
 endforeach()

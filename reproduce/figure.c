@@ -348,6 +348,47 @@ static void q_film(const figure *F, const fig_run *r, const scene *sc, const ser
   snprintf(buf, n, "%.6e", isinf(gap) ? NAN : gap);
 }
 
+/* u_cell at t (the last row at or before it; nan before the first row) */
+static double u_at(const series *s, double t)
+{
+  double u = NAN;
+  for (long i = 0; i < s->n && s->v[C_T][i] <= t + 1e-9; i++) u = s->v[C_U][i];
+  return u;
+}
+
+/* |u_cell(t_end) - u_cell(t_end - 2)| / |u_cell(t_end)|: below 0.02 the speed has levelled */
+static void q_uchange(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)r, (void)sc;
+  double t = LAST(s, C_T), u1 = LAST(s, C_U), u0 = u_at(s, t - 2);
+  snprintf(buf, n, "%.3e", fabs(u1 - u0) / fabs(u1));
+}
+
+/* the myosin's side at the end: rear when c_R - c_L and u_cell have opposite signs */
+static void q_myosin(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)r, (void)sc;
+  double dc = DC(s, s->n - 1), u = LAST(s, C_U);
+  snprintf(buf, n, "%s", dc * u < 0 ? "rear" : dc * u > 0 ? "front" : "none");
+}
+
+/* the time of the last sign change of column col (or of c_R - c_L for col < 0) after t = 0.05
+ * (the first rows are the start's transient): where the run settles into its final sign; 0 if
+ * it never changes */
+static double last_turn(const series *s, int col)
+{
+  double t_turn = 0, prev = 0;
+  for (long i = 0; i < s->n; i++) {
+    if (s->v[C_T][i] < 0.05) continue;
+    double v = col < 0 ? DC(s, i) : s->v[col][i];
+    if (v != 0 && prev != 0 && v * prev < 0) t_turn = s->v[C_T][i];
+    if (v != 0) prev = v;
+  }
+  return t_turn;
+}
+Q(q_uturn, "%g", last_turn(s, C_U))
+Q(q_dcturn, "%g", last_turn(s, -1))
+
 static const quantity QUANTITIES[] = {
   {"seed", NULL, q_seed},
   {"Pe", NULL, q_pe},
@@ -368,6 +409,10 @@ static const quantity QUANTITIES[] = {
   {"lambda_second", "over its second half", q_lambda_second},
   {"u_cell_mean", "mean u_cell over the fit window", q_umean},
   {"film_end", "smallest wall gap R(z) - rho of the phi = 1/2 contour at t_end", q_film},
+  {"u_cell_change_2", "|u_cell(t_end) - u_cell(t_end - 2)| / |u_cell(t_end)|, levelled below 0.02", q_uchange},
+  {"myosin", "rear or front: the side of the larger c at the end, against the motion", q_myosin},
+  {"t_u_turn", "the last sign change of u_cell after t = 0.05 (0: none)", q_uturn},
+  {"t_dc_turn", "the last sign change of c_R - c_L after t = 0.05 (0: none)", q_dcturn},
 };
 enum { NQUANT = (int)(sizeof QUANTITIES / sizeof QUANTITIES[0]) };
 
@@ -406,24 +451,27 @@ static void summary_header(FILE *f, const quantity *const *q, int nq)
   fprintf(f, "\n");
 }
 
-/* The run's surface profile at each profile time as RUN/surface_tT.dat: the engine writes it
- * during the run; for a run another engine ran (pfcell), the run's own profiles/ table of that
- * step (the same writer, run_write_surface) is copied. */
+/* The run's surface profile and centreline at each profile time as RUN/surface_tT.dat and
+ * RUN/centreline_tT.dat: the engine writes the surface during the run; for a run another engine
+ * ran (pfcell), and for the centreline, the run's own profiles/ table of that step (the same
+ * writers, run.c) is copied. */
 static void profiles_complete(const figure *F, const fig_run *r, const scene *sc)
 {
-  for (int i = 0; i < F->nprof; i++) {
-    double t = F->prof[i] < 0 ? sc->numerics.t_end : F->prof[i];
-    char want[PATHLEN], from[PATHLEN], buf[65536];
-    snprintf(want, sizeof want, "%s/surface_t%.2f.dat", r->out, t);
-    snprintf(from, sizeof from, "%s/profiles/surface_%08ld.dat", r->out, lround(t / sc->numerics.dt));
-    struct stat sb;
-    if (stat(want, &sb) == 0 || stat(from, &sb) != 0) continue;
-    FILE *a = fopen(from, "rb"), *b = a ? fopen(want, "wb") : NULL;
-    size_t n;
-    while (a && b && (n = fread(buf, 1, sizeof buf, a)) > 0) fwrite(buf, 1, n, b);
-    if (a) fclose(a);
-    if (b && fclose(b) != 0) fprintf(stderr, "figure: cannot write %s\n", want);
-  }
+  static const char *const what[] = {"surface", "centreline"};
+  for (int i = 0; i < F->nprof; i++)
+    for (int w = 0; w < 2; w++) {
+      double t = F->prof[i] < 0 ? sc->numerics.t_end : F->prof[i];
+      char want[PATHLEN], from[PATHLEN], buf[65536];
+      snprintf(want, sizeof want, "%s/%s_t%.2f.dat", r->out, what[w], t);
+      snprintf(from, sizeof from, "%s/profiles/%s_%08ld.dat", r->out, what[w], lround(t / sc->numerics.dt));
+      struct stat sb;
+      if (stat(want, &sb) == 0 || stat(from, &sb) != 0) continue;
+      FILE *a = fopen(from, "rb"), *b = a ? fopen(want, "wb") : NULL;
+      size_t n;
+      while (a && b && (n = fread(buf, 1, sizeof buf, a)) > 0) fwrite(buf, 1, n, b);
+      if (a) fclose(a);
+      if (b && fclose(b) != 0) fprintf(stderr, "figure: cannot write %s\n", want);
+    }
 }
 
 /* 0: run k has finished at t_end; 3: it failed (a guard, an error); 4: not yet at t_end */
