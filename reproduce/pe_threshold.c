@@ -4,8 +4,8 @@
  *
  * SUMMARY has one row per run, named CHANNEL_..., with the columns Pe, eps, h_int and lambda
  * (the growth rate of c_R - c_L over the fit window; figure.c).  Runs are grouped by channel
- * (the name up to the first '_'), eps and h_int, sorted by Pe; in each group the first sign
- * change of lambda from negative to positive brackets the threshold Pe_c, interpolated linearly
+ * (the name up to the first '_'), eps and h_int, sorted by Pe (a group of one Pe is left out:
+ * it cannot bracket); in each group the first sign change of lambda from negative to positive brackets the threshold Pe_c, interpolated linearly
  * in lambda between the two bracketing Pe (nan when lambda does not change sign).  Where lambda
  * is nan (c_R - c_L changes sign inside the fit window: the 1-mode has decayed through zero),
  * the rate over the window's first half (lambda_first) stands in, and the row says so.  Where a
@@ -123,7 +123,7 @@ int main(int argc, char **argv)
   if (!f) return fprintf(stderr, "pe_threshold: cannot write %s\n", tmp), 1;
   fprintf(f, "# critical Peclet number per channel and rung (reproduce/pe_threshold.c from %s): the first sign\n"
              "# change of lambda (growth rate of c_R - c_L) from - to + between Pe_lo and Pe_hi, Pe_c by linear\n"
-             "# interpolation in lambda; nan: no sign change among the Pe run\n", argv[1]);
+             "# interpolation in lambda; nan: no sign change among the Pe run; groups with a single Pe are left out\n", argv[1]);
   fprintf(f, "# lambda_lo_from, lambda_hi_from: the column used (lambda, or lambda_first where lambda is nan)\n");
   fprintf(f, "# channel eps h_int n_Pe Pe_min Pe_max Pe_lo lambda_lo Pe_hi lambda_hi Pe_c lambda_lo_from lambda_hi_from\n");
   char ch[64][64];
@@ -133,6 +133,10 @@ int main(int argc, char **argv)
     int j = i;
     while (j < nr && !strcmp(R[j].channel, R[i].channel) && R[j].eps == R[i].eps && R[j].h == R[i].h)
       j++;
+    if (j - i < 2) { /* one Pe: no bracket possible (a suspect's run, or a channel just begun) */
+      i = j;
+      continue;
+    }
     double lo = NAN, llo = NAN, hi = NAN, lhi = NAN, pc = NAN;
     const char *flo = "-", *fhi = "-";
     for (int k = i; k + 1 < j; k++)
