@@ -5,8 +5,9 @@
  * SUMMARY has one row per run, named CHANNEL_..., with the columns Pe, eps, h_int and lambda
  * (the growth rate of c_R - c_L over the fit window; figure.c).  Runs are grouped by channel
  * (the name up to the first '_'), eps and h_int, sorted by Pe (a group of one Pe is left out:
- * it cannot bracket); in each group the first sign change of lambda from negative to positive brackets the threshold Pe_c, interpolated linearly
- * in lambda between the two bracketing Pe (nan when lambda does not change sign).  Where lambda
+ * it cannot bracket); in each group the first sign change of lambda from negative to positive
+ * brackets the threshold Pe_c, interpolated linearly in lambda between the two bracketing Pe (nan
+ * when lambda does not change sign).  Where lambda
  * is nan (c_R - c_L changes sign inside the fit window: the 1-mode has decayed through zero),
  * the rate over the window's first half (lambda_first) stands in, and the row says so.  Where a
  * channel has Pe_c at three eps on h_int = eps, eps_1 > eps_2 > eps_3, the block "extrapolation"
