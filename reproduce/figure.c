@@ -323,6 +323,10 @@ static void q_umean(const figure *F, const fig_run *r, const scene *sc, const se
   (void)r, (void)sc;
   double sum = 0;
   int k = 0;
+  if (F->fit[1] <= 0) { /* no window in the description */
+    snprintf(buf, n, "nan");
+    return;
+  }
   for (long i = 0; i < s->n; i++)
     if (s->v[C_T][i] >= F->fit[0] - 1e-9 && s->v[C_T][i] <= F->fit[1] + 1e-9) sum += s->v[C_U][i], k++;
   snprintf(buf, n, "%.6e", k ? sum / k : NAN);
@@ -381,6 +385,7 @@ static double last_turn(const series *s, int col)
   for (long i = 0; i < s->n; i++) {
     if (s->v[C_T][i] < 0.05) continue;
     double v = col < 0 ? DC(s, i) : s->v[col][i];
+    if (isnan(v)) continue;
     if (v != 0 && prev != 0 && v * prev < 0) t_turn = s->v[C_T][i];
     if (v != 0) prev = v;
   }
@@ -714,6 +719,7 @@ static int select_runs(figure *F, const char *list)
   }
   for (int k = 0; k < F->nrun; k++)
     if (keep[k]) F->run[n++] = F->run[k];
+  if (n == 0) return fprintf(stderr, "figure: --only '%s' names no run\n", list), 1;
   F->nrun = n;
   return 0;
 }
@@ -722,8 +728,10 @@ static int select_runs(figure *F, const char *list)
 static int set_fit(figure *F, const char *text)
 {
   char *e1, *e2;
-  double a = strtod(text, &e1), b = *e1 == ',' ? strtod(e1 + 1, &e2) : NAN;
-  if (*e1 != ',' || *e2 || !(a >= 0 && b > a)) return fprintf(stderr, "figure: --fit %s: want T0,T1 with 0 <= T0 < T1\n", text), 1;
+  double a = strtod(text, &e1), b = NAN;
+  e2 = e1;
+  if (*e1 == ',') b = strtod(e1 + 1, &e2);
+  if (e1 == text || *e1 != ',' || e2 == e1 + 1 || *e2 || !(a >= 0 && b > a)) return fprintf(stderr, "figure: --fit %s: want T0,T1 with 0 <= T0 < T1\n", text), 1;
   F->fit[0] = a, F->fit[1] = b;
   return 0;
 }

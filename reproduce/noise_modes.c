@@ -4,8 +4,9 @@
  *   noise_modes --out FILE [--seeds N] [--name NAME SCENE [section.key=value ...] --] ...
  *
  * For each named scene and seeds 1..N the initial state is built exactly as a run builds it
- * (sim_create: the initial adapted mesh, phi, and c from init.*), and c is projected on the
- * Legendre polynomials P_l(cos theta), theta the angle from the +z axis about the cell centre,
+ * (sim_create: the initial adapted mesh, phi, and c from init.*; init.relax_time is not applied),
+ * and c is projected on the Legendre polynomials P_l(cos theta), theta the angle from the +z axis
+ * about the cell centre,
  * in the diffuse surface measure |grad phi| dA (the weight of the surface concentration):
  *   a_l = <c - <c>, P_l> / <P_l, P_l>,   <f, g> = 2 pi int |grad phi|* f g rho dz drho,
  * so that c = 1 + 0.002 P_1 gives a_1 = 0.002 (the Fig. 8 start).  A 1-mode of coefficient a_1

@@ -147,8 +147,10 @@ int main(int argc, char **argv)
         flo = R[k].first ? "lambda_first" : "lambda", fhi = R[k + 1].first ? "lambda_first" : "lambda";
         break;
       }
-    if (!isnan(pc) && nb < MAXROW) B[nb++] = (bracket){"", R[i].eps, R[i].h, lo, llo, hi, lhi, pc};
-    if (!isnan(pc)) snprintf(B[nb - 1].channel, sizeof B[nb - 1].channel, "%s", R[i].channel);
+    if (!isnan(pc) && nb < MAXROW) {
+      B[nb] = (bracket){"", R[i].eps, R[i].h, lo, llo, hi, lhi, pc};
+      snprintf(B[nb++].channel, sizeof B[0].channel, "%s", R[i].channel);
+    }
     fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f %s %s\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
             R[j - 1].Pe, lo, llo, hi, lhi, pc, flo, fhi);
     int c = 0;

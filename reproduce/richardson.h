@@ -6,13 +6,13 @@
 #include <math.h>
 
 /* Q0 and *p through (e[i], Q[i]), e descending: the ratio of the two differences fixes p (by
- * bisection on p in (0.1, 8)); NAN (both) where the differences do not have one sign or no p in
- * that range fits. */
+ * bisection on p in (0.1, 8)); NAN (both) where e is not strictly descending and positive, the
+ * differences do not have one sign, or no p in that range fits. */
 static inline double richardson3(const double *e, const double *Q, double *p_out)
 {
   double d1 = Q[0] - Q[1], d2 = Q[1] - Q[2];
   *p_out = NAN;
-  if (!(d1 * d2 > 0)) return NAN;
+  if (!(e[0] > e[1] && e[1] > e[2] && e[2] > 0) || !(d1 * d2 > 0)) return NAN;
   double want = d1 / d2, lo = 0.1, hi = 8;
 #define PF_RATIO(p) ((pow(e[0], p) - pow(e[1], p)) / (pow(e[1], p) - pow(e[2], p)))
   if ((PF_RATIO(lo) - want) * (PF_RATIO(hi) - want) > 0) return NAN;

@@ -88,7 +88,9 @@ static double layer_g(const stokes_params *P, const mesh *m, const double *x)
  * the axial component only, paper: f = -chi k (u . e_z) e_z).  The layer boundary is a straight
  * line, so the triangle's part in the layer is a polygon (fe_clip_reference); a degree-6 rule on
  * each of its sub-triangles integrates k rho phi_i phi_j (degree 1 + 1 + 4) exactly.  fric_sampled:
- * chi_wall sampled at the points of Ea, the element's assembly rule (model.friction_rule). */
+ * chi_wall sampled at the points of Ea, the element's assembly rule (model.friction_rule; with the
+ * layer measured normal to the wall, so that in a straight channel it is the rule before
+ * decisions 19, which took R(z) - rho <= d). */
 static void friction_matrix(const stokes_params *P, const mesh *m, const fe_elem *Ea, double *K)
 {
   if (P->fric_left == 0 && P->fric_right == 0) return;

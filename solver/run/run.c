@@ -535,7 +535,6 @@ static int run_open(run_ctx *R)
   PF_TRY(make_dir(path));
   PF_TRY(sim_create(sc, &R->S));
   if (opt->restart) PF_TRY(run_checkpoint_read(R->S, opt->restart));
-  else PF_TRY(sim_relax(R->S)); /* init.relax_time: the passive pre-phase, before t = 0 */
   R->ckpt_step = opt->restart ? R->S->step : -1;
   if (opt->restart) status_resume(opt->restart, R->S->step, &R->lg, &R->gs);
   snprintf(line, sizeof line, "running step=%ld t=%.10g", R->S->step, R->S->t);
@@ -675,6 +674,20 @@ int run_scene(const scene *sc, const run_options *opt, int *stopped)
   run_ctx R = {.sc = sc, .opt = opt, .out = opt->out};
   *stopped = RUN_FINISHED;
   PF_TRY(run_open(&R));
+  if (!opt->restart && sc->init.relax_time > 0) { /* the passive pre-phase, before t = 0 */
+    int rs = 0;
+    char line[160];
+    snprintf(line, sizeof line, "relaxing before t = 0 (init.relax_time = %g, a passive droplet)", sc->init.relax_time);
+    PF_TRY(status_set(R.out, &R.lg, line));
+    PF_TRY(sim_relax(R.S, opt->stop, &rs));
+    if (rs) { /* nothing to keep: the run starts over */
+      *stopped = RUN_INTERRUPTED;
+      PF_TRY(status_set(R.out, &R.lg, "interrupted during the relaxation before t = 0 (no checkpoint: starts over)"));
+      goto done;
+    }
+    snprintf(line, sizeof line, "running step=0 t=0 (relaxed for %g)", sc->init.relax_time);
+    PF_TRY(status_set(R.out, &R.lg, line));
+  }
   if (!opt->restart) PF_TRY(run_start(&R, stopped));
   while (R.S->step < R.n_end && !R.halt) {
     if ((opt->stop && *opt->stop) || (opt->max_steps > 0 && R.steps_here >= opt->max_steps)) {

@@ -166,6 +166,13 @@ void sim_destroy(sim **S)
 static int check_supported(const scene *sc)
 {
   int st = PF_OK;
+  /* the mode start is centred on cell.center: the relaxation must not move the cell */
+  PF_CHECK(sc->init.relax_time == 0 ||
+               ((sc->boundary.ends == SCENE_ENDS_OPEN || sc->boundary.ends == SCENE_ENDS_CLOSED) &&
+                sc->domain.slant_deg == 0 && sc->cell.count == 1 && sc->model.friction_left == sc->model.friction_right &&
+                sc->model.eta_out_left == sc->model.eta_out_right),
+           PF_ERR_INPUT, "init.relax_time = %g: the relaxation needs a channel that does not move the droplet (one cell, "
+           "boundary.ends open or closed, domain.slant_deg = 0, no friction or viscosity gradient)", sc->init.relax_time);
   PF_CHECK(sc->model.coupling == SCENE_COUPLING_SPLIT ||
                (sc->model.interface == SCENE_INTERFACE_CH && sc->model.flow == SCENE_FLOW_STOKES),
            PF_ERR_INPUT, "model.coupling = monolithic couples Cahn-Hilliard and Stokes: it needs "
@@ -224,10 +231,11 @@ done:
   return st;
 }
 
-int sim_relax(sim *S)
+int sim_relax(sim *S, volatile sig_atomic_t *stop, int *stopped)
 {
   int st = PF_OK;
   double T = S->sc.init.relax_time;
+  *stopped = 0;
   if (T <= 0) return PF_OK;
   scene_surface surface = S->sc.model.surface;
   long n = lround(T / S->sc.numerics.dt);
@@ -235,7 +243,18 @@ int sim_relax(sim *S)
   for (int i = 0; i < n2; i++) S->F->f[FIELD_C][i] = S->sc.init.c0;
   S->sc.model.surface = SCENE_SURFACE_PASSIVE;
   PF_TRY(sim_solvers_rebuild(S));
-  for (long k = 0; k < n; k++) PF_TRY(step_advance(S));
+  for (long k = 0; k < n; k++) {
+    if (stop && *stop) {
+      *stopped = 1;
+      goto done;
+    }
+    PF_TRY(step_advance(S));
+    n2 = fe_ndof(S->F->m, FE_P2);
+    for (int i = 0; i < n2; i++)
+      PF_CHECK(isfinite(S->F->f[FIELD_PHI][i]) && isfinite(S->F->f[FIELD_UZ][i]), PF_ERR_NUMERIC,
+               "init.relax_time: the passive relaxation has non-finite phi or u at step %ld (t = %g before t = 0)",
+               k + 1, S->t);
+  }
   S->sc.model.surface = surface;
   S->t = 0;
   S->step = 0;

@@ -7,6 +7,8 @@
 #ifndef PF_SIM_H
 #define PF_SIM_H
 
+#include <signal.h>
+
 #include "adapt.h"
 #include "cahn_hilliard.h"
 #include "cells.h"
@@ -83,8 +85,11 @@ void sim_destroy(sim **S);
 /* init.relax_time > 0: step the cell as a passive droplet (surface = passive, c = c0) for that
  * time, then set the clock to t = 0, step 0, initialise c by init.concentration on the relaxed
  * shape and take its surface mass as m0 (V0 stays the initial shape's).  A new run calls it once
- * after sim_create (run.c); a restart does not. */
-int sim_relax(sim *S);
+ * after sim_create (run.c); a restart does not.  *stop set (a signal): returns PF_OK with
+ * *stopped = 1 and the state half relaxed (to be discarded).  Non-finite phi or u: PF_ERR_NUMERIC.
+ * sim_create refuses relax_time > 0 where the channel would move the droplet (the mode start is
+ * centred on cell.center). */
+int sim_relax(sim *S, volatile sig_atomic_t *stop, int *stopped);
 int sim_observe(const sim *S, sim_obs *o);
 /* o[k], k < C->n, for the cells C of the current state (cells_find on S->F's phi). */
 int sim_observe_cells(const sim *S, const cells *C, sim_cell_obs *o);

@@ -3,6 +3,7 @@
  * [c0 - width/2, c0 + width/2); a longer channel gives the same field.  Per-node noise (noise_length = 0) does not have that property. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "fe.h"
 #include "guard.h"
@@ -150,7 +151,9 @@ START_TEST(test_relax)
   double *phi0 = malloc(sizeof(double) * (size_t)n0);
   for (int i = 0; i < n0; i++) phi0[i] = A->F->f[FIELD_PHI][i];
   int nv0 = A->F->m->nv;
-  ck_assert_int_eq(sim_relax(A), PF_OK);
+  int rs = 1;
+  ck_assert_int_eq(sim_relax(A, NULL, &rs), PF_OK);
+  ck_assert(rs == 0);
   for (int k = 0; k < 3; k++) ck_assert_int_eq(step_advance(B), PF_OK);
   ck_assert(A->t == 0 && A->step == 0 && A->sc.model.surface == SCENE_SURFACE_ACTIVE);
   ck_assert_msg(A->nremesh == B->nremesh && A->nremesh > 0, "remeshes: %d and %d", A->nremesh, B->nremesh);
@@ -187,6 +190,16 @@ START_TEST(test_relax)
   free(c1);
   sim_destroy(&A);
   sim_destroy(&B);
+  /* a channel that would move the droplet during the relaxation is refused, with the key named */
+  scene bad = sc;
+  bad.domain.slant_deg = 1;
+  ck_assert_int_eq(sim_create(&bad, &A), PF_ERR_INPUT);
+  ck_assert_msg(strstr(pf_error_message(), "init.relax_time") != NULL, "%s", pf_error_message());
+  bad = sc;
+  bad.boundary.ends = SCENE_ENDS_INFLOW;
+  bad.boundary.u_in = 0.1;
+  ck_assert_int_eq(sim_create(&bad, &A), PF_ERR_INPUT);
+  ck_assert(A == NULL);
 }
 END_TEST
 
