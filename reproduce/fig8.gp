@@ -32,8 +32,16 @@ do for [g = 1:words(groups)] {
         cmean[k] = STATS_mean_y
       }
     }
-    plot for [k = 1:words(pes)] (zmid[k] == zmid[k] ? dir.'/runs/'.G.'_'.word(pes, k).'/surface_t10.00.dat' : '/dev/null') \
-      u ($3 - zmid[k]):($5 - cmean[k]) w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
+    nprof = 0
+    do for [k = 1:words(pes)] { if (zmid[k] == zmid[k]) { nprof = nprof + 1 } }
+    if (nprof == 0) {
+      set xrange [-2:2]
+      plot 0 w l lc rgb "#bbbbbb" title "no profile at t = 10 yet"
+      unset xrange
+    } else {
+      plot for [k = 1:words(pes)] (zmid[k] == zmid[k] ? dir.'/runs/'.G.'_'.word(pes, k).'/surface_t10.00.dat' : '/dev/null') \
+        u ($3 - zmid[k]):($5 - cmean[k]) w l lw 2 lc rgb col(k) title 'Pe '.word(pev, k)
+    }
     set title "(b) c_R - c_L"
     set xlabel "t"
     set ylabel "c_R - c_L"
@@ -54,10 +62,15 @@ do for [g = 1:words(groups)] {
 # the growth rate over the fit window against Pe, every channel and rung
 set terminal pngcairo size 900,560 font ",11"
 set output dir.'/fig8_lambda.png'
-set title "Growth rate of c_R - c_L (fit window in summary.dat) against Pe"
 set xlabel "Pe"
 set ylabel "lambda"
 set key top left
 set key noenhanced
+set title "Growth rate of c_R - c_L (fit window in summary.dat; open: the window's first half, where c_R - c_L\nchanges sign in the second) against Pe" noenhanced
 plot for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
-  u 2:8 w lp lw 2 pt 7 title word(groups, g), 0 w l lc rgb "black" notitle
+       u 2:(valid(8) ? $8 : $10) w l lw 2 lc g title word(groups, g), \
+     for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
+       u 2:(valid(8) ? $8 : 1/0) w p pt 7 lc g notitle, \
+     for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
+       u 2:(valid(8) ? 1/0 : $10) w p pt 6 ps 1.5 lc g notitle, \
+     0 w l lc rgb "black" notitle
