@@ -8,6 +8,13 @@ rungs = "e04 e02 e01"
 epsv = "0.04 0.02 0.01"
 colours = "#2b3a8c #2a9d3a #d7301f"
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
+# the middle of each contour's z range (before any range is set: stats obeys them)
+array zmid[3]
+do for [k = 1:3] {
+  f = dir.'/runs/open_'.word(rungs, k).'/surface_t10.00.dat'
+  zmid[k] = NaN
+  if (have(f)) { stats f u 3 nooutput; zmid[k] = 0.5 * (STATS_min + STATS_max) }
+}
 set terminal pngcairo size 1500,460 font ",11"
 set output dir.'/fig7.png'
 set grid lc rgb "#dddddd"
@@ -18,12 +25,6 @@ set ylabel "rho"
 set key top right font ",9"
 set xrange [-2.5:2.5]
 set yrange [-1.1:1.1]
-array zmid[3]
-do for [k = 1:3] {
-  f = dir.'/runs/open_'.word(rungs, k).'/surface_t10.00.dat'
-  zmid[k] = NaN
-  if (have(f)) { stats f u 3 nooutput; zmid[k] = 0.5 * (STATS_min + STATS_max) }
-}
 plot for [k = 1:3] (zmid[k] == zmid[k] ? dir.'/runs/open_'.word(rungs, k).'/surface_t10.00.dat' : '/dev/null') \
        u ($3 - zmid[k]):4 w l lw 2 lc rgb word(colours, k) title 'eps '.word(epsv, k), \
      for [k = 1:3] (zmid[k] == zmid[k] ? dir.'/runs/open_'.word(rungs, k).'/surface_t10.00.dat' : '/dev/null') \
@@ -52,6 +53,6 @@ ao = num(fitv("open", 5)); bo = num(fitv("open", 6)); ac = num(fitv("closed", 5)
 set xrange [0.007:0.06]
 plot (have(fits) ? '< awk ''NF == 7 && $1 == "open"'' '.fits : '/dev/null') u 3:5 w p pt 7 ps 1.5 lc rgb "#2b3a8c" title 'open', \
      (have(fits) ? '< awk ''NF == 7 && $1 == "closed"'' '.fits : '/dev/null') u 3:5 w p pt 5 ps 1.5 lc rgb "#d7301f" title 'closed', \
-     (ao > 0 ? ao * x**bo : 1/0) w l lc rgb "#2b3a8c" title sprintf("%.3g eps^{%.2f}", ao, bo), \
-     (ac > 0 ? ac * x**bc : 1/0) w l dt 2 lc rgb "#d7301f" title sprintf("%.3g eps^{%.2f}", ac, bc)
+     (ao > 0 ? ao * x**bo : 1/0) w l lc rgb "#2b3a8c" title (ao > 0 ? sprintf("%.3g eps^{%.2f}", ao, bo) : ''), \
+     (ac > 0 ? ac * x**bc : 1/0) w l dt 2 lc rgb "#d7301f" title (ac > 0 ? sprintf("%.3g eps^{%.2f}", ac, bc) : '')
 unset multiplot
