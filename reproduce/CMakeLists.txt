@@ -70,12 +70,17 @@ figure_reproduce(reproduce-fig2-noise0.5 reproduce/figures/fig2.ini --dir report
   init.noise_length=0.5)
 # Fig. 8: the critical Peclet number (reproduce/figures/fig8.ini): the runs and their summary,
 # then the threshold per channel and rung (pe_threshold: threshold.dat) and the panels
-add_executable(pe_threshold pe_threshold.c)
-target_compile_definitions(pe_threshold PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(pe_threshold PRIVATE m)
-add_test(NAME pe_threshold COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_pe_threshold.sh $<TARGET_FILE:pe_threshold>
-  ${CMAKE_BINARY_DIR}/verify-fast)
-set_tests_properties(pe_threshold PROPERTIES LABELS fast)
+# summary_tool(NAME): a post-processing program of a figure's summary (NAME.c, libm only) and its
+# test on synthetic data, reproduce/test_NAME.sh (label fast)
+function(summary_tool name)
+  add_executable(${name} ${name}.c)
+  target_compile_definitions(${name} PRIVATE _POSIX_C_SOURCE=200809L)
+  target_link_libraries(${name} PRIVATE m)
+  add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.sh $<TARGET_FILE:${name}>
+    ${CMAKE_BINARY_DIR}/verify-fast)
+  set_tests_properties(${name} PROPERTIES LABELS fast)
+endfunction()
+summary_tool(pe_threshold)
 add_custom_target(reproduce-fig8
   COMMAND figure all reproduce/figures/fig8.ini
   COMMAND pe_threshold reports/fig8/summary.dat reports/fig8/threshold.dat --suspects reports/fig8/suspects.dat
@@ -85,12 +90,7 @@ add_custom_target(reproduce-fig8
 
 # Fig. 7: the interface width (reproduce/figures/fig7.ini): the runs and their summary, the
 # film's power law and the speed's order in eps (eps_fit: eps_fit.dat), the panels (fig7.gp)
-add_executable(eps_fit eps_fit.c)
-target_compile_definitions(eps_fit PRIVATE _POSIX_C_SOURCE=200809L)
-target_link_libraries(eps_fit PRIVATE m)
-add_test(NAME eps_fit COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_eps_fit.sh $<TARGET_FILE:eps_fit>
-  ${CMAKE_BINARY_DIR}/verify-fast)
-set_tests_properties(eps_fit PROPERTIES LABELS fast)
+summary_tool(eps_fit)
 add_custom_target(reproduce-fig7
   COMMAND figure all reproduce/figures/fig7.ini
   COMMAND eps_fit reports/fig7/summary.dat reports/fig7/eps_fit.dat
