@@ -1,7 +1,7 @@
 # Benchmarks.  `cmake --build BUILD --target bench` builds them and runs run_bench.sh, which
 # writes reports/bench/ (tables, summary, plots).  Add new benchmark executables to
 # BENCH_PROGRAMS and a bench_NAME function to run_bench.sh.
-set(BENCH_PROGRAMS bench_stokes bench_adapt)
+set(BENCH_PROGRAMS bench_stokes bench_adapt bench_stokes_schur)
 
 foreach(prog ${BENCH_PROGRAMS})
   add_executable(${prog} ${prog}.c)

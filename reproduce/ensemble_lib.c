@@ -143,6 +143,9 @@ void ens_manifest_line(FILE *f, const char *name, const char *scene, const char 
 static const char *const hash_new_keys[][2] = {
   {"[init]", "relax_time"},
   {"[model]", "friction_rule"},
+  {"[numerics]", "stokes_solver"},
+  {"[numerics]", "stokes_tol"},
+  {"[numerics]", "stokes_refactor_its"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

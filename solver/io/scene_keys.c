@@ -20,6 +20,7 @@ static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
+static const char *const W_STOKES[] = {"lu", "block", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
 static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
 static const char *const W_FRICTION[] = {"exact", "sampled", NULL};
@@ -139,6 +140,14 @@ const key_info scene_keys[] = {
   POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
   INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
       "solver = reuse: iterations before the step factorises anew"),
+  CHOICE("numerics", "stokes_solver", numerics.stokes_solver, W_STOKES, SCENE_STOKES_LU,
+         "the Stokes system: lu: UMFPACK on the whole saddle-point system (with numerics.solver); block: FGMRES "
+         "with a block-triangular preconditioner, the velocity block by CHOLMOD, the Schur complement by the "
+         "1/eta-weighted lumped pressure mass (docs/time-stepping.md)"),
+  POS("numerics", "stokes_tol", numerics.stokes_tol, 1e-6,
+      "stokes_solver = block: relative true residual ||b - K x|| / ||b|| of each solve"),
+  INT("numerics", "stokes_refactor_its", numerics.stokes_refactor_its, 1, 1000, 30,
+      "stokes_solver = block: the velocity block is factorised anew when the last solve took more iterations"),
   POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
   POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
   POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "pf_util.h"
+#include "saddle.h"
 
 #define NL 15 /* local unknowns: u_z 0..5, u_rho 6..11, p 12..14 */
 
@@ -17,7 +18,21 @@ struct stokes {
   asm_lift lift; /* the Dirichlet elimination of the last matrix, applied to its right-hand side */
   double t_matrix;
   stokes_timing tm;
+  /* stokes_solver = block (saddle.h): settings of the last assembly, the 1/eta-weighted lumped
+   * pressure mass (inverted to D), the factor's state, the last solve's iterations */
+  struct {
+    int on, refactor_its, last_its, failed, fresh, guess;
+    double tol, t_fresh;
+    saddle *sd;
+    double *D;
+    char *pinned;
+  } blk;
 };
+
+/* FGMRES cycle length and iteration limit of the block solve: a fresh factor takes 15 to 30
+ * iterations at tol 1e-6 (bench/bench_stokes_schur.c) */
+#define BLOCK_RESTART 60
+#define BLOCK_MAX_ITS 300
 
 void stokes_params_default(stokes_params *P)
 {
@@ -55,6 +70,9 @@ void stokes_destroy(stokes **S)
   if (!S || !*S) return;
   asm_lu_destroy(&(*S)->L);
   asm_lift_free(&(*S)->lift);
+  saddle_destroy(&(*S)->blk.sd);
+  free((*S)->blk.D);
+  free((*S)->blk.pinned);
   free((*S)->dir_idx);
   free((*S)->dir_val);
   free(*S);
@@ -138,14 +156,18 @@ static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
 /* Element matrix of the bulk Stokes operator, friction and surface viscosity.  The velocity
  * block (12 x 12) is symmetric: its upper triangle is summed over the quadrature points and
  * copied to the lower one at the end. */
-static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K)
+static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K,
+                           double *Ml)
 {
   memset(K, 0, sizeof(double) * NL * NL);
+  if (Ml) Ml[0] = Ml[1] = Ml[2] = 0;
   friction_matrix(P, m, E, K);
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], rho = E->x[q][1];
     double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;
-    double c = w * viscosity(P, m, E->x[q], ph), h[6];
+    double eta = viscosity(P, m, E->x[q], ph), c = w * eta, h[6];
+    if (Ml) /* the lumped pressure mass weighted with 1 / eta (the block solver's Schur complement) */
+      for (int l = 0; l < 3; l++) Ml[l] += w * E->p1[q][l] / eta;
     for (int i = 0; i < 6; i++) h[i] = E->p2[q][i] / rho;
     for (int i = 0; i < 6; i++) {
       const double *gi = E->dp2[q][i];
@@ -280,7 +302,7 @@ static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char
 
 void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F)
 {
-  element_matrix(P, m, E, phil, K);
+  element_matrix(P, m, E, phil, K, NULL);
   element_rhs(P, E, F);
 }
 
@@ -336,10 +358,18 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
   const mesh *m = S->m;
   const fe_quad *q = fe_quad_degree(8);
   int n2 = fe_ndof(m, FE_P2);
-  double K[NL * NL], phil[6];
+  double K[NL * NL], phil[6], Ml[3];
   fe_elem E;
   double t0 = pf_time();
   asm_zero(S->L->sys);
+  S->blk.on = P->block.on;
+  S->blk.tol = P->block.tol;
+  S->blk.refactor_its = P->block.refactor_its;
+  if (S->blk.on && !S->blk.D) {
+    PF_ALLOC(S->blk.D, m->nv);
+    PF_CALLOC(S->blk.pinned, m->nv);
+  }
+  if (S->blk.on) memset(S->blk.D, 0, sizeof(double) * (size_t)m->nv);
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     if (phi) {
@@ -347,12 +377,20 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
       fe_dofs(m, FE_P2, t, d);
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
-    element_matrix(P, m, &E, phi ? phil : NULL, K);
+    element_matrix(P, m, &E, phi ? phil : NULL, K, S->blk.on ? Ml : NULL);
     asm_add(S->L->sys, t, K);
+    if (S->blk.on) {
+      int d[3];
+      fe_dofs(m, FE_P1, t, d);
+      for (int l = 0; l < 3; l++) S->blk.D[d[l]] += Ml[l];
+    }
   }
+  if (S->blk.on)
+    for (int i = 0; i < m->nv; i++) S->blk.D[i] = 1.0 / S->blk.D[i];
   PF_TRY(stokes_boundary(m, P, NULL, S->dir_idx, S->dir_val, &S->ndir));
   S->pin_pressure = S->ndir > 0 && S->dir_idx[S->ndir - 1] == 2 * n2;
   PF_TRY(asm_dirichlet_matrix(S->L->sys, S->ndir, S->dir_idx, S->dir_val, &S->lift));
+  if (S->blk.on) S->blk.pinned[0] = (char)S->pin_pressure; /* the pinned pressure is vertex 0's */
   S->t_matrix = pf_time() - t0;
 done:
   return st;
@@ -390,15 +428,96 @@ done:
   return st;
 }
 
-int stokes_factor(stokes *S) { return asm_lu_factor(S->L); }
+/* The block solver factorises the velocity block when it has no factor for this mesh, when the
+ * last solve failed or took more than refactor_its iterations. */
+static int block_needs_factor(const stokes *S)
+{
+  return !S->blk.sd || !saddle_factored(S->blk.sd) || S->blk.failed || S->blk.last_its > S->blk.refactor_its;
+}
+
+static int block_factor(stokes *S)
+{
+  int st = PF_OK;
+  double t0 = pf_time();
+  int n2 = fe_ndof(S->m, FE_P2);
+  if (!S->blk.sd) PF_TRY(saddle_create(S->L->sys->A, 2 * n2, BLOCK_RESTART, &S->blk.sd));
+  PF_TRY(saddle_factor(S->blk.sd, S->L->sys->A));
+  S->blk.failed = 0;
+  S->blk.last_its = 0;
+  S->blk.fresh = 1;
+  S->blk.t_fresh = pf_time() - t0;
+done:
+  return st;
+}
+
+int stokes_factor(stokes *S)
+{
+  if (!S->blk.on) return asm_lu_factor(S->L);
+  return block_needs_factor(S) ? block_factor(S) : PF_OK;
+}
+
+/* x = K \ b by the block solver (stokes_solver = block): FGMRES from the last solution (zero on
+ * a new mesh) with the factor of an earlier step where it still serves; a fresh factor and a
+ * second attempt when the first fails; UMFPACK if that fails too (an ill-conditioned system the
+ * preconditioner does not reach: counted as a factorisation, never silent). */
+static int block_solve(stokes *S)
+{
+  int st = PF_OK;
+  asm_lu *L = S->L;
+  double t0 = pf_time(), t_inside = 0; /* t_inside: factorisations within this call */
+  L->last = (asm_solve_info){0, 0, 0, 0};
+  if (!S->blk.fresh && block_needs_factor(S)) {
+    PF_TRY(block_factor(S));
+    t_inside = S->blk.t_fresh;
+  }
+  if (S->blk.fresh) L->last.factored = 1, L->last.t_factor = S->blk.t_fresh; /* here or in stokes_factor */
+  S->blk.fresh = 0;
+  if (!S->blk.guess) memset(L->x, 0, sizeof(double) * (size_t)L->sys->n);
+  saddle_set_schur(S->blk.sd, S->blk.D, S->blk.pinned);
+  krylov_report rep = {0, 0};
+  int its = 0, ok = saddle_solve(S->blk.sd, L->sys->A, L->b, L->x, S->blk.tol, BLOCK_MAX_ITS, &rep) == PF_OK;
+  its += rep.its;
+  if (!ok && !L->last.factored) { /* an old factor: a fresh one, from the iterate reached */
+    pf_error_clear();
+    double t1 = pf_time();
+    PF_TRY(block_factor(S));
+    S->blk.fresh = 0;
+    L->last.factored = 1;
+    L->last.t_factor += pf_time() - t1;
+    t_inside += pf_time() - t1;
+    ok = saddle_solve(S->blk.sd, L->sys->A, L->b, L->x, S->blk.tol, BLOCK_MAX_ITS, &rep) == PF_OK;
+    its += rep.its;
+  }
+  if (!ok) { /* the direct solve */
+    pf_error_clear();
+    double t1 = pf_time();
+    PF_TRY(lin_lu_factor(L->lu, L->sys->A));
+    L->last.t_factor += pf_time() - t1;
+    t_inside += pf_time() - t1;
+    L->last.factored++;
+    PF_TRY(lin_lu_solve(L->lu, L->sys->A, L->b, L->x));
+    S->blk.failed = 1;
+  } else {
+    S->blk.failed = 0;
+  }
+  S->blk.last_its = its;
+  S->blk.guess = 1;
+  L->last.its = its;
+  L->last.t_solve = pf_time() - t0 - t_inside;
+  for (int i = 0; i < L->sys->n; i++)
+    PF_CHECK(isfinite(L->x[i]), PF_ERR_NUMERIC, "stokes_solve: non-finite solution at unknown %d", i);
+done:
+  return st;
+}
 
 int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
 {
   int st = PF_OK;
   const mesh *m = S->m;
   int n2 = fe_ndof(m, FE_P2), n1 = m->nv;
-  PF_TRY(asm_lu_solve(S->L, "stokes_solve"));
-  const lin_stats *ls = lin_lu_stats(S->L->lu);
+  if (S->blk.on) PF_TRY(block_solve(S));
+  else PF_TRY(asm_lu_solve(S->L, "stokes_solve"));
+  const lin_stats *ls = S->blk.on ? saddle_stats(S->blk.sd) : lin_lu_stats(S->L->lu);
   const asm_solve_info *li = &S->L->last;
   S->tm.symbolic = li->factored ? ls->t_symbolic : 0;
   S->tm.numeric = li->factored ? li->t_factor - ls->t_symbolic : 0;

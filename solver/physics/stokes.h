@@ -68,6 +68,10 @@ typedef struct {
   void *force_ctx;
   stokes_bc bc[MESH_NLABEL];
   asm_reuse reuse; /* factor reuse of the solve (asm.h); zero: factorise every time */
+  /* block: FGMRES with the block preconditioner of saddle.h instead of the LU (reuse then does
+   * not apply); tol its relative true residual; the velocity block is factorised anew when the
+   * previous solve took more than refactor_its iterations (or failed) */
+  struct { int on; double tol; int refactor_its; } block;
 } stokes_params;
 
 typedef struct {

@@ -62,6 +62,9 @@ void params_stokes(const scene *sc, stokes_params *P)
   P->fric_layer = sc->model.friction_layer;
   P->fric_sampled = sc->model.friction_rule == SCENE_FRICTION_SAMPLED;
   P->reuse = params_reuse(sc);
+  P->block.on = sc->numerics.stokes_solver == SCENE_STOKES_BLOCK;
+  P->block.tol = sc->numerics.stokes_tol;
+  P->block.refactor_its = sc->numerics.stokes_refactor_its;
   channel_ends(sc, P);
 }
 

@@ -235,34 +235,45 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
  * default every core) Cahn-Hilliard and then 3a run beside 2a;
  * each runs on one thread in the order of the serial code, so the results are bitwise those of
  * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
+/* The Cahn-Hilliard section of ch_beside_stokes_matrix, and with two threads the extension
+ * operator on phi^n after it. */
+static void ch_section(sim *S, const double *phi_old, int two, int *st)
+{
+  fields *F = S->F;
+  double t0 = pf_time();
+  *st = cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]);
+  double t1 = pf_time();
+  S->tm.ch += t1 - t0;
+  if (*st == PF_OK && two) *st = extend_prepare(S); /* the operator on phi^n, while Stokes factorises */
+  S->tm.extension += pf_time() - t1;
+}
+
 static int ch_beside_stokes_matrix(sim *S, const double *phi_old, int *ext_prepared)
 {
   int st_ch = PF_OK, st_st = PF_OK, two = 0;
-  fields *F = S->F;
 #ifdef _OPENMP
   two = omp_get_max_threads() >= 2 && stokes_on(S);
 #endif
   /* one thread: the extension keeps its single assembly loop (ext_solve) after Stokes */
   *ext_prepared = two;
+  if (!two) { /* no OpenMP region at all: CHOLMOD's supernodal factorisation runs some 20 times
+                 slower inside even an inactive one (measured: 5 s against 0.25 s) */
+    ch_section(S, phi_old, 0, &st_ch);
+    if (st_ch == PF_OK && stokes_on(S)) st_st = stokes_matrix(S, phi_old, 1);
+    return st_ch != PF_OK ? st_ch : st_st;
+  }
 #ifdef _OPENMP
-#pragma omp parallel sections num_threads(2) if (two)
+#pragma omp parallel sections num_threads(2)
 #endif
   {
 #ifdef _OPENMP
 #pragma omp section
 #endif
-    {
-      double t0 = pf_time();
-      st_ch = cahn_hilliard(S, phi_old, NULL, F->f[FIELD_VZ], F->f[FIELD_VR]);
-      double t1 = pf_time();
-      S->tm.ch += t1 - t0;
-      if (st_ch == PF_OK && two) st_ch = extend_prepare(S); /* the operator on phi^n, while Stokes factorises */
-      S->tm.extension += pf_time() - t1;
-    }
+    ch_section(S, phi_old, 1, &st_ch);
 #ifdef _OPENMP
 #pragma omp section
 #endif
-    if (stokes_on(S)) st_st = stokes_matrix(S, phi_old, 1);
+    st_st = stokes_matrix(S, phi_old, 1);
   }
   return st_ch != PF_OK ? st_ch : st_st;
 }

@@ -17,9 +17,9 @@ typedef struct {
   double *uz, *ur, *p;
 } flow;
 
-static void flow_setup(flow *F, double z0, double z1, double R, double pl, double pr)
+static void flow_setup_mesh(flow *F, mesh *m, double pl, double pr)
 {
-  F->m = unit_channel(z0, z1, R, 0, 4, 2);
+  F->m = m;
   ck_assert_int_eq(stokes_create(F->m, LIN_ORDER_DEFAULT, &F->S), PF_OK);
   stokes_params_default(&F->P);
   F->P.bc[MESH_LEFT] = (stokes_bc){STOKES_BC_PARALLEL, pl, NULL, NULL};
@@ -29,6 +29,11 @@ static void flow_setup(flow *F, double z0, double z1, double R, double pl, doubl
   F->ur = malloc(sizeof(double) * F->n2);
   F->p = malloc(sizeof(double) * F->m->nv);
   ck_assert(F->uz && F->ur && F->p);
+}
+
+static void flow_setup(flow *F, double z0, double z1, double R, double pl, double pr)
+{
+  flow_setup_mesh(F, unit_channel(z0, z1, R, 0, 4, 2), pl, pr);
 }
 
 static void flow_solve(flow *F)
@@ -149,6 +154,104 @@ START_TEST(test_stokes_energy)
 }
 END_TEST
 
+/* stokes_solver = block (saddle.h) against the LU on the systems it is for: a diffuse droplet
+ * (surface viscosity nu = 1 in its band, viscosity ratio 4, wall friction) driven by the end
+ * pressures, open ends (no pressure pinned) and closed ends (the pinned pressure of vertex 0).
+ * The block solve meets its true relative residual tol = 1e-10 (checked with open ends) and its velocity agrees with the LU's to 1e-6
+ * of max |u| (measured: 2e-7 with closed ends, whose pressure-balanced force leaves |u| small
+ * against ||b||); a second solve on a moved droplet reuses the first factor (no
+ * factorisation, some iterations) and agrees as well; a tolerance no Krylov method reaches
+ * (1e-30) falls back to a fresh factor and then to UMFPACK, whose result is the LU's to round-off. */
+static double drop_x0;
+static double drop_phi(const double *x, void *ctx)
+{
+  (void)ctx;
+  double r = hypot(x[0] - drop_x0, x[1]);
+  return 0.5 * (1 + tanh((0.45 - r) / (sqrt(2.0) * 0.05)));
+}
+static void drop_force(const fe_elem *E, int q, double *f, void *ctx)
+{
+  (void)ctx; /* a smooth body force that is not a gradient */
+  f[0] = sin(2 * E->x[q][1]) + 0.3 * E->x[q][0];
+  f[1] = E->x[q][0] * E->x[q][1];
+}
+
+static double max_abs_diff(int n, const double *a, const double *b, double *amax)
+{
+  double d = 0;
+  *amax = 0;
+  for (int i = 0; i < n; i++) d = fmax(d, fabs(a[i] - b[i])), *amax = fmax(*amax, fabs(b[i]));
+  return d;
+}
+
+START_TEST(test_stokes_block)
+{
+  for (int closed = 0; closed <= 1; closed++) {
+    flow F, B;
+    flow_setup_mesh(&F, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+    flow_setup_mesh(&B, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+    double *phi = malloc(sizeof(double) * F.n2);
+    ck_assert(phi);
+    drop_x0 = 0;
+    fe_interpolate(F.m, FE_P2, drop_phi, NULL, phi);
+    for (int k = 0; k < 2; k++) {
+      stokes_params *P = k ? &B.P : &F.P;
+      P->eta_in = 4;
+      P->nu = 1;
+      P->fric_left = P->fric_right = 50;
+      P->force = drop_force;
+      if (closed) P->bc[MESH_LEFT].type = P->bc[MESH_RIGHT].type = STOKES_BC_NOSLIP;
+    }
+    B.P.block.on = 1;
+    B.P.block.tol = 1e-10;
+    B.P.block.refactor_its = 1000;
+    for (int pass = 0; pass < 3; pass++) {
+      if (pass == 1) { /* the droplet moves by 0.02: the first factor preconditions the new system */
+        drop_x0 = 0.02;
+        fe_interpolate(F.m, FE_P2, drop_phi, NULL, phi);
+      }
+      if (pass == 2) B.P.block.tol = 1e-30;
+      ck_assert_int_eq(stokes_assemble(F.S, &F.P, phi), PF_OK);
+      ck_assert_int_eq(stokes_solve(F.S, F.uz, F.ur, F.p), PF_OK);
+      ck_assert_int_eq(stokes_assemble(B.S, &B.P, phi), PF_OK);
+      int st = stokes_solve(B.S, B.uz, B.ur, B.p);
+      ck_assert_msg(st == PF_OK, "block solve: %s", pf_error_message());
+      const asm_solve_info *li = stokes_last_solve(B.S);
+      double umax, du = fmax(max_abs_diff(B.n2, B.uz, F.uz, &umax), max_abs_diff(B.n2, B.ur, F.ur, &umax));
+      max_abs_diff(B.n2, B.uz, F.uz, &umax);
+      double lim = pass == 2 ? 1e-12 : 1e-6;
+      ck_assert_msg(du < lim * umax, "closed %d pass %d: max |u_block - u_lu| = %g of max |u| %g (its %d)", closed, pass,
+                    du, umax, li->its);
+      if (pass == 0) ck_assert_msg(li->factored == 1 && li->its > 0, "pass 0: factored %d its %d", li->factored, li->its);
+      if (pass == 1) ck_assert_msg(li->factored == 0 && li->its > 0, "pass 1: factored %d its %d", li->factored, li->its);
+      if (pass == 2) ck_assert_msg(li->factored >= 2, "pass 2: the fallback factorised %d times", li->factored);
+      /* the residual of the block solution against the assembled system */
+      if (pass < 2) {
+        const sp_mat *K = stokes_system(B.S)->A;
+        int n = K->n;
+        double *x = malloc(sizeof(double) * n), *r = malloc(sizeof(double) * n), rn = 0, bn = 0;
+        ck_assert(x && r);
+        memcpy(x, B.uz, sizeof(double) * B.n2);
+        memcpy(x + B.n2, B.ur, sizeof(double) * B.n2);
+        memcpy(x + 2 * B.n2, B.p, sizeof(double) * B.m->nv);
+        if (!closed) { /* closed: p is shifted to zero mean after the solve, which moves the eliminated
+                          pressure of vertex 0 and so every residual row that column touched */
+          sp_matvec(K, x, r);
+          const double *b = stokes_rhs(B.S);
+          for (int i = 0; i < n; i++) rn += (r[i] - b[i]) * (r[i] - b[i]), bn += b[i] * b[i];
+          ck_assert_msg(sqrt(rn) <= 1e-10 * sqrt(bn) * (1 + 1e-6), "pass %d: residual %g of ||b|| %g", pass, sqrt(rn),
+                        sqrt(bn));
+        }
+        free(x), free(r);
+      }
+    }
+    free(phi);
+    flow_teardown(&F);
+    flow_teardown(&B);
+  }
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
   Suite *s = suite_create("stokes");
@@ -158,6 +261,7 @@ Suite *suite_stokes(void)
   tcase_add_test(tc, test_stokes_poiseuille);
   tcase_add_test(tc, test_stokes_reuse);
   tcase_add_test(tc, test_stokes_energy);
+  tcase_add_test(tc, test_stokes_block);
   suite_add_tcase(s, tc);
   return s;
 }

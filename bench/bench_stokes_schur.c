@@ -1,0 +1,299 @@
+/* bench_stokes_schur: the Stokes system of a real time step, solved by today's LU and by
+ * block-preconditioned Krylov methods, for issue 34 (which solver pays).
+ *
+ * Usage: bench_stokes_schur SCENE [key=value ...] [--steps N] [--tol T ...] [--gamma G ...]
+ *        [--sweight W] [--reuse K]
+ * Steps the scene N times (default 20), takes the Stokes matrix and right-hand side of the last
+ * step (Dirichlet rows eliminated) and reports, on one thread:
+ *   lu      UMFPACK numeric factorisation + solve (symbolic analysis reused, as in a run)
+ *   schur   FGMRES, right block-triangular preconditioner [A B'; 0 -S]^-1: A (the velocity block)
+ *           by a CHOLMOD factorisation, S by the pressure mass matrix weighted with 1 / eta_eff,
+ *           eta_eff = eta(phi) + W nu |grad phi| (W = 0: the viscosity alone, the solver's choice;
+ *           W > 0 counts the surface viscosity as a bulk one in its band), lumped
+ *   al      augmented Lagrangian: A_g = A + g B' W^-1 B (W the lumped rho-weighted pressure mass),
+ *           the right-hand side f + g B' W^-1 h, preconditioner [A_g B'; 0 -S_g]^-1 with
+ *           S_g^-1 = -(M_eta^-1 + g W^-1)
+ * Each Krylov solve is to ||b - K x|| <= tol ||b|| (true residual), from x = 0, and its velocity
+ * is compared with the LU's (du_rel: max difference over max |u|).  Further --tol values repeat
+ * the block solve at those tolerances; --reuse K takes K more steps on the same mesh and solves
+ * each with the first step's velocity factor, from the previous solution (the stokes_solver =
+ * block policy without its refactorisation).  Output: one line per method. */
+#include <cholmod.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "fe.h"
+#include "krylov.h"
+#include "lin.h"
+#include "params.h"
+#include "pf_util.h"
+#include "scene.h"
+#include "sim.h"
+#include "sp.h"
+#include "step.h"
+#include "stokes.h"
+
+typedef struct {
+  int n, nu, np;       /* all, velocity, pressure unknowns */
+  const sp_mat *K;     /* the whole system */
+  sp_mat *A;           /* velocity block (possibly augmented) */
+  int *bp, *bi;        /* B (np x nu) in CSC by velocity column: column j of B' */
+  double *bx;
+  double *sdiag;       /* diagonal Schur approximation, inverse: z_p = -sinv * r_p (0 for pinned) */
+  char *pinned;        /* pressure rows eliminated (identity in K) */
+  lin_chol *ch;
+  double *w1, *w2;
+  int napply;
+} blockpc;
+
+/* Velocity block of K (first nu rows and columns) as its own CSC matrix. */
+static sp_mat *velocity_block(const sp_mat *K, int nu)
+{
+  int nnz = 0;
+  for (int j = 0; j < nu; j++)
+    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
+      if (K->Ai[k] < nu) nnz++;
+  sp_mat *A = NULL;
+  if (sp_create(nu, nnz, &A) != PF_OK) return NULL;
+  nnz = 0;
+  for (int j = 0; j < nu; j++) {
+    A->Ap[j] = nnz;
+    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
+      if (K->Ai[k] < nu) A->Ai[nnz] = K->Ai[k], A->Ax[nnz++] = K->Ax[k];
+  }
+  A->Ap[nu] = nnz;
+  return A;
+}
+
+static int precond(void *ctx, const double *r, double *z)
+{
+  blockpc *P = ctx;
+  int nu = P->nu;
+  const double *rp = r + nu;
+  double *zp = z + nu;
+  for (int i = 0; i < P->np; i++) zp[i] = P->pinned[i] ? rp[i] : -P->sdiag[i] * rp[i];
+  /* w1 = r_u - B' z_p */
+  memcpy(P->w1, r, sizeof(double) * (size_t)nu);
+  for (int j = 0; j < nu; j++)
+    for (int k = P->bp[j]; k < P->bp[j + 1]; k++) P->w1[j] -= P->bx[k] * zp[P->bi[k]];
+  P->napply++;
+  return lin_chol_solve(P->ch, 1, P->w1, z);
+}
+
+static void apply(void *ctx, const double *x, double *y) { sp_matvec(((blockpc *)ctx)->K, x, y); }
+
+/* Lumped rho-weighted P1 mass with weight wfun (1 or 1/eta_eff) at the quadrature points. */
+static double sweight = 2;
+static void pressure_mass(const sim *S, const stokes_params *P, int weighted, double *d)
+{
+  const mesh *m = S->F->m;
+  const fe_quad *q = fe_quad_degree(4);
+  fe_elem E;
+  const double *phi = S->F->f[FIELD_PHI];
+  memset(d, 0, sizeof(double) * (size_t)m->nv);
+  for (int t = 0; t < m->nt; t++) {
+    fe_elem_eval(m, t, q, &E);
+    int d2[6], d1[3];
+    double pl[6];
+    fe_dofs(m, FE_P2, t, d2);
+    fe_dofs(m, FE_P1, t, d1);
+    for (int i = 0; i < 6; i++) pl[i] = phi[d2[i]];
+    for (int k = 0; k < E.nq; k++) {
+      double wt = E.w[k];
+      if (weighted) {
+        double ph = fe_eval(&E, FE_P2, pl, k), g[2];
+        fe_eval_grad(&E, FE_P2, pl, k, g);
+        double eta = stokes_viscosity(P, m, E.x[k], ph) + sweight * P->nu * hypot(g[0], g[1]);
+        wt /= eta;
+      }
+      for (int i = 0; i < 3; i++) d[d1[i]] += wt * E.p1[k][i];
+    }
+  }
+}
+
+int main(int argc, char **argv)
+{
+  int st = PF_OK, steps = 20, ngam = 0, ntol = 0, reuse = 0;
+  double tol = 1e-8, gam[8], tols[8];
+  scene sc;
+  sim *S = NULL;
+  const char *path = NULL;
+  scene_defaults(&sc);
+  for (int a = 1; a < argc; a++) {
+    if (!strcmp(argv[a], "--steps") && a + 1 < argc) steps = atoi(argv[++a]);
+    else if (!strcmp(argv[a], "--sweight") && a + 1 < argc) sweight = atof(argv[++a]);
+    else if (!strcmp(argv[a], "--tol") && a + 1 < argc && ntol < 8) tols[ntol++] = atof(argv[++a]);
+    else if (!strcmp(argv[a], "--reuse") && a + 1 < argc) reuse = atoi(argv[++a]);
+    else if (!strcmp(argv[a], "--gamma") && a + 1 < argc && ngam < 8) gam[ngam++] = atof(argv[++a]);
+    else if (!path) { path = argv[a]; PF_TRY(scene_load(path, &sc)); }
+    else PF_TRY(scene_override(&sc, argv[a]));
+  }
+  PF_CHECK(path, PF_ERR_ARG, "usage: bench_stokes_schur SCENE [key=value ...] [--steps N] [--tol T] [--gamma G]");
+  if (ntol > 0) tol = tols[0];
+  PF_TRY(scene_validate(&sc));
+  PF_TRY(sim_create(&sc, &S));
+  for (int k = 0; k < steps; k++) PF_TRY(step_advance(S));
+  S->dt_sub = S->sc.numerics.dt; /* one more split step without the remesh after it: the Stokes
+                                    matrix and right-hand side then belong to the current mesh */
+  PF_TRY(step_split(S));
+  const asm_system *sys = stokes_system(S->st);
+  const sp_mat *K = sys->A;
+  const double *b = stokes_rhs(S->st);
+  int n = K->n, nu = sys->offset[2], np = n - nu;
+  stokes_params SP;
+  params_stokes(&S->sc, &SP);
+  printf("# t %.4f, unknowns %d (velocity %d, pressure %d), nnz %d, tol %.1e\n", S->t, n, nu, np, K->nnz, tol);
+  printf("# method factor_s solve_s total_s its applies relres du_rel nnzL\n");
+
+  /* LU */
+  lin_lu *lu = NULL;
+  double *xlu = malloc(sizeof(double) * n), *x = malloc(sizeof(double) * n), *bb = malloc(sizeof(double) * n);
+  PF_TRY(lin_lu_create(params_ordering(&S->sc), &lu));
+  lin_lu_prefer_symmetric(lu);
+  PF_TRY(lin_lu_factor(lu, K)); /* symbolic + numeric */
+  double t0 = pf_time();
+  PF_TRY(lin_lu_factor(lu, K)); /* numeric only, as in a run */
+  double tf = pf_time() - t0;
+  t0 = pf_time();
+  PF_TRY(lin_lu_solve(lu, K, b, xlu));
+  double ts = pf_time() - t0;
+  printf("lu %.4f %.4f %.4f 0 0 %.2e 0 0\n", tf, ts, tf + ts, lin_lu_stats(lu)->backward_error);
+  double unorm = 0;
+  for (int i = 0; i < nu; i++) unorm = fmax(unorm, fabs(xlu[i]));
+
+  /* B' by velocity column, pinned pressure rows */
+  blockpc P = {0};
+  P.n = n, P.nu = nu, P.np = np, P.K = K;
+  P.bp = calloc(nu + 1, sizeof(int));
+  for (int j = 0; j < nu; j++)
+    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
+      if (K->Ai[k] >= nu) P.bp[j + 1]++;
+  for (int j = 0; j < nu; j++) P.bp[j + 1] += P.bp[j];
+  P.bi = malloc(sizeof(int) * (P.bp[nu] + 1));
+  P.bx = malloc(sizeof(double) * (P.bp[nu] + 1));
+  for (int j = 0, c = 0; j < nu; j++)
+    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
+      if (K->Ai[k] >= nu) P.bi[c] = K->Ai[k] - nu, P.bx[c++] = K->Ax[k];
+  P.pinned = calloc(np, 1);
+  for (int j = nu; j < n; j++) {
+    int off = 0;
+    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
+      if (K->Ai[k] < nu && K->Ax[k] != 0) off = 1;
+    if (!off) P.pinned[j - nu] = 1;
+  }
+  P.sdiag = malloc(sizeof(double) * np);
+  P.w1 = malloc(sizeof(double) * n);
+  double *wlump = malloc(sizeof(double) * np), *meta = malloc(sizeof(double) * np);
+  pressure_mass(S, &SP, 0, wlump);
+  pressure_mass(S, &SP, 1, meta);
+  krylov *Kr = NULL;
+  PF_TRY(krylov_create(n, 60, &Kr));
+  krylov_op op = {apply, precond, &P};
+
+  for (int pass = -1; pass < ngam; pass++) {
+    double g = pass < 0 ? 0 : gam[pass];
+    const sp_mat *Kuse = K;
+    sp_mat *Ka = NULL;
+    memcpy(bb, b, sizeof(double) * n);
+    t0 = pf_time();
+    if (g > 0) { /* K_g = K + g [B' W^-1 B, 0; 0, 0] and b_u += g B' W^-1 b_p: same solution */
+      cholmod_common cm;
+      cholmod_start(&cm);
+      /* Bc = W^-1/2 B as np x n (pressure columns empty); B' W^-1 B = Bc' Bc = aat(Bc') */
+      cholmod_sparse *Bc = cholmod_allocate_sparse(np, n, P.bp[nu], 1, 1, 0, CHOLMOD_REAL, &cm);
+      int *bcp = Bc->p;
+      memcpy(bcp, P.bp, sizeof(int) * (nu + 1));
+      for (int j = nu + 1; j <= n; j++) bcp[j] = bcp[nu];
+      memcpy(Bc->i, P.bi, sizeof(int) * P.bp[nu]);
+      double *bcx = Bc->x;
+      for (int j = 0; j < nu; j++)
+        for (int k = P.bp[j]; k < P.bp[j + 1]; k++) bcx[k] = P.bx[k] / sqrt(wlump[P.bi[k]]);
+      cholmod_sparse *Bct = cholmod_transpose(Bc, 1, &cm);
+      cholmod_sparse *G = cholmod_aat(Bct, NULL, 0, 1, &cm); /* n x n, velocity block only */
+      cholmod_free_sparse(&Bct, &cm);
+      cholmod_free_sparse(&Bc, &cm);
+      cholmod_sparse Kw = {0};
+      Kw.nrow = Kw.ncol = n, Kw.nzmax = K->nnz, Kw.p = K->Ap, Kw.i = K->Ai, Kw.x = K->Ax, Kw.stype = 0;
+      Kw.itype = CHOLMOD_INT, Kw.xtype = CHOLMOD_REAL, Kw.dtype = CHOLMOD_DOUBLE, Kw.sorted = 1, Kw.packed = 1;
+      double one[2] = {1, 0}, gg[2] = {g, 0};
+      cholmod_sparse *Kg = cholmod_add(&Kw, G, one, gg, 1, 1, &cm);
+      PF_TRY(sp_create(n, (int)cholmod_nnz(Kg, &cm), &Ka));
+      memcpy(Ka->Ap, Kg->p, sizeof(int) * (n + 1));
+      memcpy(Ka->Ai, Kg->i, sizeof(int) * Ka->nnz);
+      memcpy(Ka->Ax, Kg->x, sizeof(double) * Ka->nnz);
+      /* rhs: b_u += g B' W^-1 b_p (pinned rows: B row is zero) */
+      for (int j = 0; j < nu; j++)
+        for (int k = P.bp[j]; k < P.bp[j + 1]; k++) bb[j] += g * P.bx[k] * b[nu + P.bi[k]] / wlump[P.bi[k]];
+      cholmod_free_sparse(&G, &cm);
+      cholmod_free_sparse(&Kg, &cm);
+      cholmod_finish(&cm);
+      Kuse = Ka;
+    }
+    for (int i = 0; i < np; i++) P.sdiag[i] = 1.0 / meta[i] + g / wlump[i];
+    sp_destroy(&P.A);
+    P.A = velocity_block(Kuse, nu);
+    double tb = pf_time() - t0;
+    if (P.ch) lin_chol_destroy(&P.ch);
+    PF_TRY(lin_chol_create(&P.ch));
+    double ta = pf_time();
+    PF_TRY(lin_chol_factor(P.ch, P.A)); /* analysis + numeric */
+    fprintf(stderr, "first chol factor %.3f s (symbolic %.3f)\n", pf_time() - ta, lin_chol_stats(P.ch)->t_symbolic);
+    t0 = pf_time();
+    PF_TRY(lin_chol_factor(P.ch, P.A)); /* numeric only */
+    tf = pf_time() - t0 + (g > 0 ? tb : 0);
+    P.K = Kuse;
+    memset(x, 0, sizeof(double) * n);
+    krylov_report rep;
+    P.napply = 0;
+    t0 = pf_time();
+    int ks = krylov_fgmres(Kr, &op, bb, x, tol, 500, &rep);
+    ts = pf_time() - t0;
+    double du = 0;
+    for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
+    printf("%s%g %.4f %.4f %.4f %d %d %.2e %.2e %s\n", g > 0 ? "al_g" : "schur", g > 0 ? g : 0.0, tf, ts, tf + ts,
+           rep.its, P.napply, rep.relres, du / unorm, ks == PF_OK ? "" : "(not converged)");
+    sp_destroy(&Ka);
+    fflush(stdout);
+  }
+  /* the tolerance scan and the factor reuse, with the velocity factor of gamma 0 */
+  if (ngam == 0) {
+    for (int it = 1; it < ntol; it++) {
+      memset(x, 0, sizeof(double) * n);
+      krylov_report rep;
+      t0 = pf_time();
+      int ks = krylov_fgmres(Kr, &op, b, x, tols[it], 500, &rep);
+      ts = pf_time() - t0;
+      double du = 0;
+      for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
+      printf("schur_tol%.0e 0 %.4f %.4f %d %d %.2e %.2e %s\n", tols[it], ts, ts, rep.its, rep.its, rep.relres,
+             du / unorm, ks == PF_OK ? "" : "(not converged)");
+    }
+    /* later steps on the same mesh (no remesh in between), preconditioned by this step's factor;
+     * each against its own LU solution, from the previous step's solution as the first guess */
+    memcpy(x, xlu, sizeof(double) * n);
+    for (int r = 1; r <= reuse; r++) {
+      S->step++;
+      S->t = S->sc.numerics.dt * (double)S->step;
+      PF_TRY(step_split(S));
+      K = stokes_system(S->st)->A;
+      b = stokes_rhs(S->st);
+      P.K = K;
+      PF_TRY(lin_lu_factor(lu, K));
+      PF_TRY(lin_lu_solve(lu, K, b, xlu));
+      krylov_report rep;
+      t0 = pf_time();
+      int ks = krylov_fgmres(Kr, &op, b, x, tol, 500, &rep);
+      ts = pf_time() - t0;
+      double du = 0;
+      for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
+      printf("reuse%d 0 %.4f %.4f %d %d %.2e %.2e %s\n", r, ts, ts, rep.its, rep.its, rep.relres, du / unorm,
+             ks == PF_OK ? "" : "(not converged)");
+      fflush(stdout);
+    }
+  }
+done:
+  if (st != PF_OK) fprintf(stderr, "bench_stokes_schur: %s\n", pf_error_message());
+  return st == PF_OK ? 0 : 1;
+}
