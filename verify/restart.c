@@ -7,7 +7,11 @@
  * writes anything, and one that changes only t_end and an output interval must go on.
  * The two-step scheme (numerics.time_scheme = bdf2) keeps its history in the checkpoint: the
  * same droplet with bdf2, stopped after 1 step (history of phi and c only) and after 3, must
- * continue to the same time series as its uninterrupted run. */
+ * continue to the same time series as its uninterrupted run.  With the block Stokes solver
+ * (numerics.stokes_solver = block) the checkpoint keeps u and p (the Krylov solve's first guess)
+ * but not the factor of an earlier step, so the restarted run agrees only to within the solver's
+ * tolerance: every column to 1e-5 of its largest value (at least 0.01: u_cell of the symmetric
+ * droplet is round-off), at the default stokes_tol 1e-9. */
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -63,8 +67,8 @@ static char *rows(const char *path)
 }
 
 /* sc run whole into OUT/NAME_whole and stopped after `first` steps and restarted into
- * OUT/NAME_split: the time series must agree (all but the step_seconds column). */
-static void same_after_restart(const scene *sc, const char *out, const char *name, int first)
+ * OUT/NAME_split: the two time series' rows (all but the step_seconds column) into *ra, *rb. */
+static void whole_and_split(const scene *sc, const char *out, const char *name, int first, char **ra, char **rb)
 {
   char a[1024], b[1024], ck[1100], ta[1100], tb[1100];
   int stopped = 0;
@@ -79,11 +83,59 @@ static void same_after_restart(const scene *sc, const char *out, const char *nam
   vc_die_on(run_scene(sc, &rest, &stopped), "restarted part");
   snprintf(ta, sizeof ta, "%s/timeseries.dat", a);
   snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
-  char *ra = rows(ta), *rb = rows(tb);
+  *ra = rows(ta);
+  *rb = rows(tb);
+}
+
+/* whole_and_split: the time series must agree. */
+static void same_after_restart(const scene *sc, const char *out, const char *name, int first)
+{
+  char *ra, *rb;
+  whole_and_split(sc, out, name, first, &ra, &rb);
   vc_expect(strcmp(ra, rb) == 0, "%s, restarted after %d steps: time series differ:\n--- whole\n%s--- restarted\n%s",
             name, first, ra, rb);
   free(ra);
   free(rb);
+}
+
+/* As same_after_restart, but the time series need agree only to rtol of each column's largest
+ * magnitude or 0.01, whichever is larger (the block Stokes solver: a restart has the fields, not the factor, so the Krylov
+ * iterates of the two runs part at the solver's tolerance).  Returns the largest relative
+ * difference found (also when it is within rtol). */
+static double close_after_restart(const scene *sc, const char *out, const char *name, int first, double rtol)
+{
+  char *ra, *rb;
+  whole_and_split(sc, out, name, first, &ra, &rb);
+  enum { MAXV = 4096 };
+  static double va[MAXV], vb[MAXV];
+  int na = 0, nb = 0, ncol = 0;
+  for (char *p = ra, *e; na < MAXV; p = e) {
+    double v = strtod(p, &e);
+    if (e == p) break;
+    va[na++] = v;
+    if (na == 1) ncol = 0;
+  }
+  for (char *p = rb, *e; nb < MAXV; p = e) {
+    double v = strtod(p, &e);
+    if (e == p) break;
+    vb[nb++] = v;
+  }
+  for (char *p = ra; *p && *p != '\n'; p++) /* columns of the first row */
+    if (*p != ' ' && (p == ra || p[-1] == ' ')) ncol++;
+  vc_expect(na == nb && na > 0 && ncol > 0 && na % ncol == 0, "%s: %d and %d numbers in the two time series (%d columns)",
+            name, na, nb, ncol);
+  double worst = 0;
+  for (int c = 0; na == nb && ncol > 0 && c < ncol; c++) {
+    double big = 0, d = 0;
+    for (int r = c; r < na; r += ncol) big = fmax(big, fabs(va[r])), d = fmax(d, fabs(va[r] - vb[r]));
+    double rel = d / fmax(big, 1e-2);
+    worst = fmax(worst, rel);
+    vc_expect(rel <= rtol, "%s, restarted after %d steps: column %d differs by %.3g of its largest value (bound %.1g)",
+              name, first, c + 1, rel, rtol);
+  }
+  free(ra);
+  free(rb);
+  return worst;
 }
 
 int main(int argc, char **argv)
@@ -200,6 +252,18 @@ int main(int argc, char **argv)
   s2.numerics.time_scheme = SCENE_TIME_BDF2;
   same_after_restart(&s2, o.out, "restart_bdf2_1", 1);
   same_after_restart(&s2, o.out, "restart_bdf2_3", 3);
+  /* the block Stokes solver (numerics.stokes_solver = block) at its default tolerance 1e-9,
+   * stopped after 3 steps (between remeshes) */
+  scene sb3 = sc;
+  sb3.numerics.stokes_solver = SCENE_STOKES_BLOCK;
+  double worst = close_after_restart(&sb3, o.out, "restart_block", 3, 1e-5);
+  printf("restart: block solver, largest relative difference of a time-series column after a restart: %.3g\n", worst);
+  /* at tol 1e-9 a solve takes more than the default 30 iterations, so the factor is new at every
+   * step and the restart is bitwise; with stokes_refactor_its 1000 the factor is kept across
+   * steps, which the checkpoint cannot carry */
+  sb3.numerics.stokes_refactor_its = 1000;
+  worst = close_after_restart(&sb3, o.out, "restart_block_kept", 3, 1e-5);
+  printf("restart: block solver, factor kept: largest relative difference %.3g\n", worst);
   mesh_destroy(&ma);
   mesh_destroy(&mb);
   free(ra);

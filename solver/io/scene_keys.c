@@ -144,7 +144,7 @@ const key_info scene_keys[] = {
          "the Stokes system: lu: UMFPACK on the whole saddle-point system (with numerics.solver); block: FGMRES "
          "with a block-triangular preconditioner, the velocity block by CHOLMOD, the Schur complement by the "
          "1/eta-weighted lumped pressure mass (docs/time-stepping.md)"),
-  POS("numerics", "stokes_tol", numerics.stokes_tol, 1e-6,
+  POS("numerics", "stokes_tol", numerics.stokes_tol, 1e-9,
       "stokes_solver = block: relative true residual ||b - K x|| / ||b|| of each solve"),
   INT("numerics", "stokes_refactor_its", numerics.stokes_refactor_its, 1, 1000, 30,
       "stokes_solver = block: the velocity block is factorised anew when the last solve took more iterations"),

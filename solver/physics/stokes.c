@@ -21,7 +21,7 @@ struct stokes {
   /* stokes_solver = block (saddle.h): settings of the last assembly, the 1/eta-weighted lumped
    * pressure mass (inverted to D), the factor's state, the last solve's iterations */
   struct {
-    int on, refactor_its, last_its, failed, fresh, guess;
+    int on, refactor_its, last_its, failed, fresh;
     double tol, t_fresh;
     saddle *sd;
     double *D;
@@ -29,8 +29,8 @@ struct stokes {
   } blk;
 };
 
-/* FGMRES cycle length and iteration limit of the block solve: a fresh factor takes 15 to 30
- * iterations at tol 1e-6 (bench/bench_stokes_schur.c) */
+/* FGMRES cycle length and iteration limit of the block solve: a fresh factor takes about 26
+ * iterations to tol 1e-6 and 40 to 1e-9 (bench/bench_stokes_schur.c) */
 #define BLOCK_RESTART 60
 #define BLOCK_MAX_ITS 300
 
@@ -456,9 +456,10 @@ int stokes_factor(stokes *S)
   return block_needs_factor(S) ? block_factor(S) : PF_OK;
 }
 
-/* x = K \ b by the block solver (stokes_solver = block): FGMRES from the last solution (zero on
- * a new mesh) with the factor of an earlier step where it still serves; a fresh factor and a
- * second attempt when the first fails; UMFPACK if that fails too (an ill-conditioned system the
+/* x = K \ b by the block solver (stokes_solver = block): FGMRES from the first guess in L->x
+ * (stokes_solve puts the fields' u and p there: the last solution, transferred on a new mesh),
+ * with the factor of an earlier step where it still serves; a fresh factor and a second attempt
+ * when the first fails; UMFPACK if that fails too (an ill-conditioned system the
  * preconditioner does not reach: counted as a factorisation, never silent). */
 static int block_solve(stokes *S)
 {
@@ -472,7 +473,6 @@ static int block_solve(stokes *S)
   }
   if (S->blk.fresh) L->last.factored = 1, L->last.t_factor = S->blk.t_fresh; /* here or in stokes_factor */
   S->blk.fresh = 0;
-  if (!S->blk.guess) memset(L->x, 0, sizeof(double) * (size_t)L->sys->n);
   saddle_set_schur(S->blk.sd, S->blk.D, S->blk.pinned);
   krylov_report rep = {0, 0};
   int its = 0, ok = saddle_solve(S->blk.sd, L->sys->A, L->b, L->x, S->blk.tol, BLOCK_MAX_ITS, &rep) == PF_OK;
@@ -501,7 +501,6 @@ static int block_solve(stokes *S)
     S->blk.failed = 0;
   }
   S->blk.last_its = its;
-  S->blk.guess = 1;
   L->last.its = its;
   L->last.t_solve = pf_time() - t0 - t_inside;
   for (int i = 0; i < L->sys->n; i++)
@@ -515,7 +514,12 @@ int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p)
   int st = PF_OK;
   const mesh *m = S->m;
   int n2 = fe_ndof(m, FE_P2), n1 = m->nv;
-  if (S->blk.on) PF_TRY(block_solve(S));
+  if (S->blk.on) { /* the first guess: the fields as they stand (a checkpoint keeps them) */
+    memcpy(S->L->x, u_z, sizeof(double) * (size_t)n2);
+    memcpy(S->L->x + n2, u_rho, sizeof(double) * (size_t)n2);
+    memcpy(S->L->x + 2 * n2, p, sizeof(double) * (size_t)n1);
+    PF_TRY(block_solve(S));
+  }
   else PF_TRY(asm_lu_solve(S->L, "stokes_solve"));
   const lin_stats *ls = S->blk.on ? saddle_stats(S->blk.sd) : lin_lu_stats(S->L->lu);
   const asm_solve_info *li = &S->L->last;

@@ -94,9 +94,13 @@ int stokes_assemble(stokes *S, const stokes_params *P, const double *phi);
  * the force is not known yet (solver/step/step.c runs it beside Cahn-Hilliard). */
 int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi);
 int stokes_assemble_rhs(stokes *S, const stokes_params *P);
-/* Factorise the assembled matrix now; the next stokes_solve only solves. */
+/* Factorise the assembled matrix now; the next stokes_solve only solves (block: factorise the
+ * velocity block if the policy of stokes_params.block asks for it). */
 int stokes_factor(stokes *S);
-/* Factor (symbolic analysis reused while the mesh is unchanged) and solve. */
+/* Factor (symbolic analysis reused while the mesh is unchanged) and solve.  block: u_z, u_rho, p
+ * on entry are the first guess of the Krylov solve (the last solution; zeros will do), so the
+ * result depends on them and on the age of the factor to within block.tol: a restart from a
+ * checkpoint (which keeps u and p but no factor) continues to within that, not bit for bit. */
 int stokes_solve(stokes *S, double *u_z, double *u_rho, double *p);
 const stokes_timing *stokes_timings(const stokes *S);
 /* The last solve: iterations, factorisation, seconds (asm.h). */

@@ -25,9 +25,9 @@ static void flow_setup_mesh(flow *F, mesh *m, double pl, double pr)
   F->P.bc[MESH_LEFT] = (stokes_bc){STOKES_BC_PARALLEL, pl, NULL, NULL};
   F->P.bc[MESH_RIGHT] = (stokes_bc){STOKES_BC_PARALLEL, pr, NULL, NULL};
   F->n2 = fe_ndof(F->m, FE_P2);
-  F->uz = malloc(sizeof(double) * F->n2);
-  F->ur = malloc(sizeof(double) * F->n2);
-  F->p = malloc(sizeof(double) * F->m->nv);
+  F->uz = calloc((size_t)F->n2, sizeof(double)); /* zero: the block solver's first guess */
+  F->ur = calloc((size_t)F->n2, sizeof(double));
+  F->p = calloc((size_t)F->m->nv, sizeof(double));
   ck_assert(F->uz && F->ur && F->p);
 }
 
