@@ -146,6 +146,8 @@ static const char *const hash_new_keys[][2] = {
   {"[numerics]", "stokes_solver"},
   {"[numerics]", "stokes_tol"},
   {"[numerics]", "stokes_refactor_its"},
+  {"[numerics]", "capillary_stab"},
+  {"[numerics]", "capillary_stab_form"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

@@ -53,13 +53,14 @@ typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
 typedef enum { SCENE_STOKES_LU, SCENE_STOKES_BLOCK } scene_stokes_solver;
+typedef enum { SCENE_CAPSTAB_INCREMENT, SCENE_CAPSTAB_FULL } scene_capstab_form;
 typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
 typedef enum { SCENE_REMESH_INTERPOLATE, SCENE_REMESH_CONSERVE } scene_remesh_mass;
 typedef enum { SCENE_FRICTION_EXACT, SCENE_FRICTION_SAMPLED } scene_friction_rule;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 77        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 79        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -116,6 +117,8 @@ typedef struct {
     scene_stokes_solver stokes_solver; /* lu: UMFPACK; block: FGMRES, block preconditioner (saddle.h) */
     double stokes_tol;
     int stokes_refactor_its;
+    double capillary_stab;      /* theta of the semi-implicit surface tension (0: off) */
+    scene_capstab_form capillary_stab_form;
   } numerics;
   struct {
     double table_interval, field_interval, checkpoint_interval;

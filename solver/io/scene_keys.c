@@ -21,6 +21,7 @@ static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 static const char *const W_STOKES[] = {"lu", "block", NULL};
+static const char *const W_CAPSTAB[] = {"increment", "full", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
 static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
 static const char *const W_FRICTION[] = {"exact", "sampled", NULL};
@@ -148,6 +149,11 @@ const key_info scene_keys[] = {
       "stokes_solver = block: relative true residual ||b - K x|| / ||b|| of each solve"),
   INT("numerics", "stokes_refactor_its", numerics.stokes_refactor_its, 1, 1000, 30,
       "stokes_solver = block: the velocity block is factorised anew when the last solve took more iterations"),
+  NONNEG("numerics", "capillary_stab", numerics.capillary_stab, 0,
+         "semi-implicit surface tension: the Stokes operator gets theta dt Pe sigma(c) int |grad phi| grad u P : grad v P "
+         "(the curvature force of the interface moved by dt u; 0: off)"),
+  CHOICE("numerics", "capillary_stab_form", numerics.capillary_stab_form, W_CAPSTAB, SCENE_CAPSTAB_INCREMENT,
+         "capillary_stab: increment: the term acts on u^n - u^(n-1) (second order in dt); full: on u^n (first order)"),
   POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
   POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
   POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),

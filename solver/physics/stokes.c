@@ -6,6 +6,7 @@
 
 #include "pf_util.h"
 #include "saddle.h"
+#include "surface_force.h"
 
 #define NL 15 /* local unknowns: u_z 0..5, u_rho 6..11, p 12..14 */
 
@@ -156,6 +157,34 @@ static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
 /* Element matrix of the bulk Stokes operator, friction and surface viscosity.  The velocity
  * block (12 x 12) is symmetric: its upper triangle is summed over the quadrature points and
  * copied to the lower one at the end. */
+/* The capillary stabilisation's element matrix (stokes_params.capstab) added into the velocity
+ * block of K (upper triangle; element_matrix mirrors it): at each point with |grad phi| above
+ * grad_cut, coef sigma(c) w |grad phi| [ (P g_i).(P g_j) delta_cc' + (phi_i / rho)(phi_j / rho) for
+ * c = c' = rho ]. */
+static void capstab_matrix(const stokes_params *P, const fe_elem *E, const double *phil, const double *cl, double *K)
+{
+  for (int q = 0; q < E->nq; q++) {
+    double gphi[2];
+    fe_eval_grad(E, FE_P2, phil, q, gphi);
+    double ng = hypot(gphi[0], gphi[1]);
+    if (ng <= P->grad_cut) continue;
+    double n[2] = {gphi[0] / ng, gphi[1] / ng}, sig = cl ? sforce_sigma(fe_eval(E, FE_P2, cl, q)) : 1.0;
+    double wc = P->capstab.coef * sig * E->w[q] * ng, rho = E->x[q][1], pg[6][2];
+    for (int i = 0; i < 6; i++) {
+      const double *g = E->dp2[q][i];
+      double gn = g[0] * n[0] + g[1] * n[1];
+      pg[i][0] = g[0] - gn * n[0];
+      pg[i][1] = g[1] - gn * n[1];
+    }
+    for (int i = 0; i < 6; i++)
+      for (int j = i; j < 6; j++) {
+        double a = wc * (pg[i][0] * pg[j][0] + pg[i][1] * pg[j][1]);
+        K[i * NL + j] += a;
+        K[(6 + i) * NL + 6 + j] += a + wc * E->p2[q][i] * E->p2[q][j] / (rho * rho);
+      }
+  }
+}
+
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K,
                            double *Ml)
 {
@@ -210,6 +239,15 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
                       M[b][1][1] * M[a][1][1] + hoop[b] * hoop[a];
         K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
       }
+  }
+  if (phil && P->capstab.coef > 0) {
+    double cl[6];
+    if (P->capstab.c) {
+      int d[6];
+      fe_dofs(m, FE_P2, E->t, d);
+      for (int i = 0; i < 6; i++) cl[i] = P->capstab.c[d[i]];
+    }
+    capstab_matrix(P, E, phil, P->capstab.c ? cl : NULL, K);
   }
   for (int a = 0; a < 12; a++)
     for (int b = a + 1; b < 12; b++) K[b * NL + a] = K[a * NL + b];
@@ -411,6 +449,33 @@ int stokes_assemble_rhs(stokes *S, const stokes_params *P)
     element_rhs(P, &E, F);
     asm_local_dofs(S->L->sys, t, g);
     for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
+  }
+  if (P->capstab.coef > 0 && P->capstab.u_old_z && P->capstab.phi) { /* the increment form */
+    int d[6];
+    double phil[6], cl[6], uo[12], Ks[NL * NL];
+    for (int t = 0; t < m->nt; t++) {
+      fe_dofs(m, FE_P2, t, d);
+      double pmax = 0, pmin = 1;
+      for (int i = 0; i < 6; i++) {
+        phil[i] = P->capstab.phi[d[i]];
+        pmax = fmax(pmax, phil[i]), pmin = fmin(pmin, phil[i]);
+        cl[i] = P->capstab.c ? P->capstab.c[d[i]] : 1.0;
+        uo[i] = P->capstab.u_old_z[d[i]];
+        uo[6 + i] = P->capstab.u_old_rho[d[i]];
+      }
+      if (pmax - pmin < 1e-12) continue; /* grad phi = 0 in the element: no stabilisation */
+      fe_elem_eval(m, t, q, &E);
+      memset(Ks, 0, sizeof Ks);
+      capstab_matrix(P, &E, phil, P->capstab.c ? cl : NULL, Ks);
+      for (int a = 0; a < 12; a++)
+        for (int b2 = a + 1; b2 < 12; b2++) Ks[b2 * NL + a] = Ks[a * NL + b2];
+      asm_local_dofs(S->L->sys, t, g);
+      for (int a = 0; a < 12; a++) {
+        double s = 0;
+        for (int b2 = 0; b2 < 12; b2++) s += Ks[a * NL + b2] * uo[b2];
+        S->L->b[g[a]] += s;
+      }
+    }
   }
   PF_TRY(stokes_boundary(m, P, S->L->b, S->dir_idx, S->dir_val, &nd));
   asm_dirichlet_rhs(&S->lift, S->L->b);

@@ -72,6 +72,13 @@ typedef struct {
    * not apply); tol its relative true residual; the velocity block is factorised anew when the
    * previous solve took more than refactor_its iterations (or failed) */
   struct { int on; double tol; int refactor_its; } block;
+  /* The semi-implicit surface tension (numerics.capillary_stab; Hysing 2006, Baensch 2001): the
+   * operator gets coef sigma(c) int |grad phi| (grad u P) : (grad v P) rho dA, P = I - n n the
+   * tangential projection (hoop entry 1), i.e. the curvature force of the interface moved by
+   * dt u^n: coef = theta dt Pe.  sigma(c) from c (NULL: sigma = 1).  u_old (increment form):
+   * the same operator applied to (u_old_z, u_old_rho) goes to the right-hand side, so that only
+   * the change u^n - u_old is penalised (second order in dt).  coef 0: off. */
+  struct { double coef; const double *phi, *c, *u_old_z, *u_old_rho; } capstab; /* phi: the rhs's geometry */
 } stokes_params;
 
 typedef struct {

@@ -102,13 +102,29 @@ done:
   return st;
 }
 
+/* numerics.capillary_stab on the geometry phi with c: theta dt Pe, dt the (sub-)step's. */
+static void capstab_params(const sim *S, const double *phi, const double *c, stokes_params *P)
+{
+  const scene *sc = &S->sc;
+  if (sc->numerics.capillary_stab <= 0 || sc->model.surface == SCENE_SURFACE_OFF) return;
+  P->capstab.coef = sc->numerics.capillary_stab * S->dt_sub * sc->model.Pe;
+  P->capstab.phi = phi;
+  P->capstab.c = sc->model.surface == SCENE_SURFACE_ACTIVE ? c : NULL;
+  if (sc->numerics.capillary_stab_form == SCENE_CAPSTAB_INCREMENT) {
+    P->capstab.u_old_z = S->F->f[FIELD_UZ];
+    P->capstab.u_old_rho = S->F->f[FIELD_UR];
+  }
+}
+
 /* 2a. The Stokes matrix on the geometry phi, factorised unless the solver reuses factors: it
- * does not depend on mu^n or c, so it may run beside step 1 (split_euler). */
-static int stokes_matrix(sim *S, const double *phi, int factor)
+ * does not depend on mu^n (with capillary_stab it depends on c, which step 1 leaves as it is), so
+ * it may run beside step 1 (split_euler). */
+static int stokes_matrix(sim *S, const double *phi, const double *c, int factor)
 {
   int st = PF_OK;
   stokes_params P;
   params_stokes(&S->sc, &P);
+  capstab_params(S, phi, c, &P);
   PF_TRY(stokes_assemble_matrix(S->st, &P, phi));
   if (factor && P.reuse.max_its == 0) PF_TRY(stokes_factor(S->st));
 done:
@@ -122,6 +138,7 @@ static int stokes_rhs_solve(sim *S, const double *phi, const double *c)
   fields *F = S->F;
   stokes_params P;
   params_stokes(&S->sc, &P);
+  capstab_params(S, phi, c, &P);
   sforce_ctx fc = surface_force(S, phi, c, 1);
   if (S->sc.model.surface != SCENE_SURFACE_OFF) {
     P.force = sforce_eval;
@@ -144,7 +161,7 @@ static int stokes_flow(sim *S, const double *phi, const double *c)
 {
   int st = PF_OK;
   if (!stokes_on(S)) return PF_OK;
-  PF_TRY(stokes_matrix(S, phi, 0));
+  PF_TRY(stokes_matrix(S, phi, c, 0));
   PF_TRY(stokes_rhs_solve(S, phi, c));
 done:
   return st;
@@ -259,7 +276,7 @@ static int ch_beside_stokes_matrix(sim *S, const double *phi_old, int *ext_prepa
   if (!two) { /* no OpenMP region at all: CHOLMOD's supernodal factorisation runs some 20 times
                  slower inside even an inactive one (measured: 5 s against 0.25 s) */
     ch_section(S, phi_old, 0, &st_ch);
-    if (st_ch == PF_OK && stokes_on(S)) st_st = stokes_matrix(S, phi_old, 1);
+    if (st_ch == PF_OK && stokes_on(S)) st_st = stokes_matrix(S, phi_old, S->F->f[FIELD_C], 1);
     return st_ch != PF_OK ? st_ch : st_st;
   }
 #ifdef _OPENMP
@@ -273,7 +290,7 @@ static int ch_beside_stokes_matrix(sim *S, const double *phi_old, int *ext_prepa
 #ifdef _OPENMP
 #pragma omp section
 #endif
-    st_st = stokes_matrix(S, phi_old, 1);
+    st_st = stokes_matrix(S, phi_old, S->F->f[FIELD_C], 1);
   }
   return st_ch != PF_OK ? st_ch : st_st;
 }

@@ -252,6 +252,88 @@ START_TEST(test_stokes_block)
 }
 END_TEST
 
+/* stokes_params.capstab (numerics.capillary_stab) on the droplet of test_stokes_block: the term
+ * it adds to the operator is symmetric, positive semidefinite (x' (K1 - K0) x >= 0 for a few
+ * fields x) and zero on a rigid translation u = e_z (grad u = 0: it penalises only the surface
+ * gradient of the velocity); in the increment form, with u_old the solution without it, the
+ * solution is unchanged (the term acts on u - u_old only), to 1e-9 of max |u|. */
+static double pseudo(int i) { return sin(12.9898 * i + 78.233) * 43758.5453 - floor(sin(12.9898 * i + 78.233) * 43758.5453) - 0.5; }
+
+START_TEST(test_stokes_capstab)
+{
+  flow F0, F1;
+  flow_setup_mesh(&F0, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+  flow_setup_mesh(&F1, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+  double *phi = malloc(sizeof(double) * F0.n2), *c = malloc(sizeof(double) * F0.n2);
+  ck_assert(phi && c);
+  drop_x0 = 0;
+  fe_interpolate(F0.m, FE_P2, drop_phi, NULL, phi);
+  for (int i = 0; i < F0.n2; i++) c[i] = 1 + 0.5 * pseudo(i);
+  for (int l = 0; l < MESH_NLABEL; l++) F0.P.bc[l].type = F1.P.bc[l].type = STOKES_BC_NONE;
+  F1.P.capstab.coef = 0.5;
+  F1.P.capstab.c = c;
+  ck_assert_int_eq(stokes_assemble(F0.S, &F0.P, phi), PF_OK);
+  ck_assert_int_eq(stokes_assemble(F1.S, &F1.P, phi), PF_OK);
+  const sp_mat *K0 = stokes_system(F0.S)->A, *K1 = stokes_system(F1.S)->A;
+  int n = K0->n;
+  double *x = calloc((size_t)n, sizeof(double)), *y0 = malloc(sizeof(double) * n), *y1 = malloc(sizeof(double) * n);
+  ck_assert(x && y0 && y1);
+  /* rigid translation: no contribution */
+  for (int i = 0; i < F0.n2; i++) x[i] = 1;
+  sp_matvec(K0, x, y0);
+  sp_matvec(K1, x, y1);
+  double big = 0, d = 0;
+  for (int i = 0; i < n; i++) big = fmax(big, fabs(y1[i] - y0[i]));
+  for (int k = 0; k < K1->nnz; k++) d = fmax(d, fabs(K1->Ax[k]));
+  ck_assert_msg(big < 1e-12 * d, "translation: max |(K1 - K0) e_z| = %g (matrix scale %g)", big, d);
+  /* positive semidefinite and symmetric, on a few pseudo-random velocity fields */
+  for (int k = 0; k < 4; k++) {
+    double *z = malloc(sizeof(double) * n);
+    ck_assert(z);
+    for (int i = 0; i < n; i++) x[i] = i < 2 * F0.n2 ? pseudo(i + 1000 * k) : 0, z[i] = i < 2 * F0.n2 ? pseudo(i + 7 + 1000 * k) : 0;
+    sp_matvec(K0, x, y0);
+    sp_matvec(K1, x, y1);
+    double q = 0, qa = 0, xz = 0, zx = 0;
+    for (int i = 0; i < n; i++) q += x[i] * (y1[i] - y0[i]), qa += fabs(x[i] * y1[i]), xz += z[i] * (y1[i] - y0[i]);
+    sp_matvec(K0, z, y0);
+    sp_matvec(K1, z, y1);
+    for (int i = 0; i < n; i++) zx += x[i] * (y1[i] - y0[i]);
+    ck_assert_msg(q > 0, "field %d: x'(K1 - K0)x = %g", k, q);
+    ck_assert_msg(fabs(xz - zx) <= 1e-12 * qa, "field %d: z'(K1 - K0)x = %.15g, x'(K1 - K0)z = %.15g", k, xz, zx);
+    free(z);
+  }
+  free(x), free(y0), free(y1);
+  flow_teardown(&F0);
+  flow_teardown(&F1);
+  /* the increment form leaves the solution alone when u_old is it */
+  flow_setup_mesh(&F0, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+  flow_setup_mesh(&F1, unit_channel(-1, 1, 1, 0, 24, 12), 1, 0);
+  F0.P.force = F1.P.force = drop_force;
+  F0.P.nu = F1.P.nu = 1;
+  ck_assert_int_eq(stokes_assemble(F0.S, &F0.P, phi), PF_OK);
+  ck_assert_int_eq(stokes_solve(F0.S, F0.uz, F0.ur, F0.p), PF_OK);
+  F1.P.capstab.coef = 0.5;
+  F1.P.capstab.c = c;
+  F1.P.capstab.phi = phi;
+  F1.P.capstab.u_old_z = F0.uz;
+  F1.P.capstab.u_old_rho = F0.ur;
+  ck_assert_int_eq(stokes_assemble(F1.S, &F1.P, phi), PF_OK);
+  ck_assert_int_eq(stokes_solve(F1.S, F1.uz, F1.ur, F1.p), PF_OK);
+  double umax, du = fmax(max_abs_diff(F1.n2, F1.uz, F0.uz, &umax), max_abs_diff(F1.n2, F1.ur, F0.ur, &umax));
+  max_abs_diff(F1.n2, F1.uz, F0.uz, &umax);
+  ck_assert_msg(umax > 0 && du < 1e-9 * umax, "increment form: max |u1 - u0| = %g of max |u| %g", du, umax);
+  /* and the full form (no u_old) does change it */
+  F1.P.capstab.u_old_z = F1.P.capstab.u_old_rho = NULL;
+  ck_assert_int_eq(stokes_assemble(F1.S, &F1.P, phi), PF_OK);
+  ck_assert_int_eq(stokes_solve(F1.S, F1.uz, F1.ur, F1.p), PF_OK);
+  du = max_abs_diff(F1.n2, F1.uz, F0.uz, &umax);
+  ck_assert_msg(du > 1e-4 * umax, "full form: max |u1 - u0| = %g of max |u| %g: the term did nothing", du, umax);
+  free(phi), free(c);
+  flow_teardown(&F0);
+  flow_teardown(&F1);
+}
+END_TEST
+
 Suite *suite_stokes(void)
 {
   Suite *s = suite_create("stokes");
@@ -262,6 +344,7 @@ Suite *suite_stokes(void)
   tcase_add_test(tc, test_stokes_reuse);
   tcase_add_test(tc, test_stokes_energy);
   tcase_add_test(tc, test_stokes_block);
+  tcase_add_test(tc, test_stokes_capstab);
   suite_add_tcase(s, tc);
   return s;
 }
