@@ -148,6 +148,7 @@ static const char *const hash_new_keys[][2] = {
   {"[numerics]", "stokes_refactor_its"},
   {"[numerics]", "capillary_stab"},
   {"[numerics]", "capillary_stab_form"},
+  {"[numerics]", "marangoni_stab"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

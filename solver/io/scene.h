@@ -60,7 +60,7 @@ typedef enum { SCENE_FRICTION_EXACT, SCENE_FRICTION_SAMPLED } scene_friction_rul
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 79        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 80        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -119,6 +119,7 @@ typedef struct {
     int stokes_refactor_its;
     double capillary_stab;      /* theta of the semi-implicit surface tension (0: off) */
     scene_capstab_form capillary_stab_form;
+    double marangoni_stab; /* theta_M of the semi-implicit Marangoni force (0: off) */
   } numerics;
   struct {
     double table_interval, field_interval, checkpoint_interval;

@@ -154,6 +154,9 @@ const key_info scene_keys[] = {
          "(the curvature force of the interface moved by dt u; 0: off)"),
   CHOICE("numerics", "capillary_stab_form", numerics.capillary_stab_form, W_CAPSTAB, SCENE_CAPSTAB_INCREMENT,
          "capillary_stab: increment: the term acts on u^n - u^(n-1) (second order in dt); full: on u^n (first order)"),
+  NONNEG("numerics", "marangoni_stab", numerics.marangoni_stab, 0,
+         "semi-implicit Marangoni force: the Stokes operator gets theta dt Pe c sigma'(c) int |grad phi| div_s u div_s v "
+         "(the force of c moved by dt u; capillary_stab_form applies; 0: off)"),
   POS("output", "table_interval", output.table_interval, 0.1, "time between table and profile rows"),
   POS("output", "field_interval", output.field_interval, 1, "time between field snapshots"),
   POS("output", "checkpoint_interval", output.checkpoint_interval, 1, "time between checkpoints"),

@@ -168,8 +168,10 @@ static void capstab_matrix(const stokes_params *P, const fe_elem *E, const doubl
     fe_eval_grad(E, FE_P2, phil, q, gphi);
     double ng = hypot(gphi[0], gphi[1]);
     if (ng <= P->grad_cut) continue;
-    double n[2] = {gphi[0] / ng, gphi[1] / ng}, sig = cl ? sforce_sigma(fe_eval(E, FE_P2, cl, q)) : 1.0;
+    double cq = cl ? fe_eval(E, FE_P2, cl, q) : 1.0, n[2] = {gphi[0] / ng, gphi[1] / ng};
+    double sig = cl ? sforce_sigma(cq) : 1.0;
     double wc = P->capstab.coef * sig * E->w[q] * ng, rho = E->x[q][1], pg[6][2];
+    double wm = cl ? P->capstab.mcoef * cq * sforce_dsigma(cq) * E->w[q] * ng : 0.0;
     for (int i = 0; i < 6; i++) {
       const double *g = E->dp2[q][i];
       double gn = g[0] * n[0] + g[1] * n[1];
@@ -182,6 +184,11 @@ static void capstab_matrix(const stokes_params *P, const fe_elem *E, const doubl
         K[i * NL + j] += a;
         K[(6 + i) * NL + 6 + j] += a + wc * E->p2[q][i] * E->p2[q][j] / (rho * rho);
       }
+    if (wm == 0) continue;
+    double dv[12]; /* div_s of each basis function: (P g)_c, plus the hoop phi / rho for rho */
+    for (int i = 0; i < 6; i++) dv[i] = pg[i][0], dv[6 + i] = pg[i][1] + E->p2[q][i] / rho;
+    for (int a = 0; a < 12; a++)
+      for (int b = a; b < 12; b++) K[a * NL + b] += wm * dv[a] * dv[b];
   }
 }
 
@@ -240,7 +247,7 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
         K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
       }
   }
-  if (phil && P->capstab.coef > 0) {
+  if (phil && (P->capstab.coef > 0 || P->capstab.mcoef > 0)) {
     double cl[6];
     if (P->capstab.c) {
       int d[6];
@@ -450,7 +457,7 @@ int stokes_assemble_rhs(stokes *S, const stokes_params *P)
     asm_local_dofs(S->L->sys, t, g);
     for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
   }
-  if (P->capstab.coef > 0 && P->capstab.u_old_z && P->capstab.phi) { /* the increment form */
+  if ((P->capstab.coef > 0 || P->capstab.mcoef > 0) && P->capstab.u_old_z && P->capstab.phi) { /* increment form */
     int d[6];
     double phil[6], cl[6], uo[12], Ks[NL * NL];
     for (int t = 0; t < m->nt; t++) {

@@ -78,7 +78,11 @@ typedef struct {
    * dt u^n: coef = theta dt Pe.  sigma(c) from c (NULL: sigma = 1).  u_old (increment form):
    * the same operator applied to (u_old_z, u_old_rho) goes to the right-hand side, so that only
    * the change u^n - u_old is penalised (second order in dt).  coef 0: off. */
-  struct { double coef; const double *phi, *c, *u_old_z, *u_old_rho; } capstab; /* phi: the rhs's geometry */
+  /* mcoef: the Marangoni counterpart (numerics.marangoni_stab): the force Pe sigma'(c) grad_s c of
+   * the concentration predicted at the end of the step, c - dt c div_s u^n, adds
+   * mcoef c sigma'(c) int |grad phi| div_s u div_s v rho dA (a surface dilatational viscosity),
+   * mcoef = theta_M dt Pe; it needs c. */
+  struct { double coef, mcoef; const double *phi, *c, *u_old_z, *u_old_rho; } capstab; /* phi: the rhs's geometry */
 } stokes_params;
 
 typedef struct {

@@ -102,12 +102,15 @@ done:
   return st;
 }
 
-/* numerics.capillary_stab on the geometry phi with c: theta dt Pe, dt the (sub-)step's. */
+/* numerics.capillary_stab and marangoni_stab on the geometry phi with c: theta dt Pe, dt the
+ * (sub-)step's. */
 static void capstab_params(const sim *S, const double *phi, const double *c, stokes_params *P)
 {
   const scene *sc = &S->sc;
-  if (sc->numerics.capillary_stab <= 0 || sc->model.surface == SCENE_SURFACE_OFF) return;
+  if ((sc->numerics.capillary_stab <= 0 && sc->numerics.marangoni_stab <= 0) || sc->model.surface == SCENE_SURFACE_OFF)
+    return;
   P->capstab.coef = sc->numerics.capillary_stab * S->dt_sub * sc->model.Pe;
+  if (sc->model.surface == SCENE_SURFACE_ACTIVE) P->capstab.mcoef = sc->numerics.marangoni_stab * S->dt_sub * sc->model.Pe;
   P->capstab.phi = phi;
   P->capstab.c = sc->model.surface == SCENE_SURFACE_ACTIVE ? c : NULL;
   if (sc->numerics.capillary_stab_form == SCENE_CAPSTAB_INCREMENT) {

@@ -252,7 +252,7 @@ START_TEST(test_stokes_block)
 }
 END_TEST
 
-/* stokes_params.capstab (numerics.capillary_stab) on the droplet of test_stokes_block: the term
+/* stokes_params.capstab (numerics.capillary_stab and marangoni_stab, both on) on the droplet of test_stokes_block: the term
  * it adds to the operator is symmetric, positive semidefinite (x' (K1 - K0) x >= 0 for a few
  * fields x) and zero on a rigid translation u = e_z (grad u = 0: it penalises only the surface
  * gradient of the velocity); in the increment form, with u_old the solution without it, the
@@ -271,6 +271,7 @@ START_TEST(test_stokes_capstab)
   for (int i = 0; i < F0.n2; i++) c[i] = 1 + 0.5 * pseudo(i);
   for (int l = 0; l < MESH_NLABEL; l++) F0.P.bc[l].type = F1.P.bc[l].type = STOKES_BC_NONE;
   F1.P.capstab.coef = 0.5;
+  F1.P.capstab.mcoef = 0.3;
   F1.P.capstab.c = c;
   ck_assert_int_eq(stokes_assemble(F0.S, &F0.P, phi), PF_OK);
   ck_assert_int_eq(stokes_assemble(F1.S, &F1.P, phi), PF_OK);
@@ -313,6 +314,7 @@ START_TEST(test_stokes_capstab)
   ck_assert_int_eq(stokes_assemble(F0.S, &F0.P, phi), PF_OK);
   ck_assert_int_eq(stokes_solve(F0.S, F0.uz, F0.ur, F0.p), PF_OK);
   F1.P.capstab.coef = 0.5;
+  F1.P.capstab.mcoef = 0.3;
   F1.P.capstab.c = c;
   F1.P.capstab.phi = phi;
   F1.P.capstab.u_old_z = F0.uz;
