@@ -247,7 +247,7 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
         K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
       }
   }
-  if (phil && (P->capstab.coef > 0 || P->capstab.mcoef > 0)) {
+  if (phil && (P->capstab.coef > 0 || P->capstab.mcoef != 0)) {
     double cl[6];
     if (P->capstab.c) {
       int d[6];
@@ -457,7 +457,7 @@ int stokes_assemble_rhs(stokes *S, const stokes_params *P)
     asm_local_dofs(S->L->sys, t, g);
     for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
   }
-  if ((P->capstab.coef > 0 || P->capstab.mcoef > 0) && P->capstab.u_old_z && P->capstab.phi) { /* increment form */
+  if ((P->capstab.coef > 0 || P->capstab.mcoef != 0) && P->capstab.u_old_z && P->capstab.phi) { /* increment form */
     int d[6];
     double phil[6], cl[6], uo[12], Ks[NL * NL];
     for (int t = 0; t < m->nt; t++) {

@@ -249,12 +249,6 @@ static int concentration(sim *S, const double *phi_old, const double *phi_old2, 
   return st;
 }
 
-/* Steps 1 and 3a beside 2a: the Stokes matrix of the split step lives on phi^{n-1}, so its
- * assembly and factorisation need nothing from Cahn-Hilliard, whose mu^n only the force of 2b
- * needs; the extension operator (3a) needs only phi^n.  With two threads (OpenMP: OMP_NUM_THREADS,
- * default every core) Cahn-Hilliard and then 3a run beside 2a;
- * each runs on one thread in the order of the serial code, so the results are bitwise those of
- * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
 /* The Cahn-Hilliard section of ch_beside_stokes_matrix, and with two threads the extension
  * operator on phi^n after it. */
 static void ch_section(sim *S, const double *phi_old, int two, int *st)
@@ -268,6 +262,12 @@ static void ch_section(sim *S, const double *phi_old, int two, int *st)
   S->tm.extension += pf_time() - t1;
 }
 
+/* Steps 1 and 3a beside 2a: the Stokes matrix of the split step lives on phi^{n-1}, so its
+ * assembly and factorisation need nothing from Cahn-Hilliard, whose mu^n only the force of 2b
+ * needs; the extension operator (3a) needs only phi^n.  With two threads (OpenMP: OMP_NUM_THREADS,
+ * default every core) Cahn-Hilliard and then 3a run beside 2a;
+ * each runs on one thread in the order of the serial code, so the results are bitwise those of
+ * one thread.  Their phase timings then overlap (timing.dat: the total is the wall clock). */
 static int ch_beside_stokes_matrix(sim *S, const double *phi_old, int *ext_prepared)
 {
   int st_ch = PF_OK, st_st = PF_OK, two = 0;
