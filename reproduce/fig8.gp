@@ -6,7 +6,7 @@
 if (!exists("dir")) dir = 'reports/fig8'
 pes = "pe0 pe5 pe10 pe15 pe17p5 pe20 pe22p5 pe25 pe30"
 pev = "0 5 10 15 17.5 20 22.5 25 30"
-groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e04 viscosity_e04 friction_e02 viscosity_e02"
+groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e04 friction_e03 friction_e02 viscosity_e04 viscosity_e03 viscosity_e02"
 set terminal pngcairo size 1500,460 font ",11"
 set grid lc rgb "#dddddd"
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
@@ -67,10 +67,15 @@ set ylabel "lambda"
 set key top left
 set key noenhanced
 set title "Growth rate of c_R - c_L (fit window in summary.dat; open: the window's first half, where c_R - c_L\nchanges sign in the second) against Pe" noenhanced
+# colour: the rung (e04, e03, e02, e02h); dash: the channel (plain solid, friction dashed, viscosity dotted)
+rungs = "e04 e03 e02 e02h"
+rung_of(G) = (p = strstrt(G, '_'), G[p + 1:])
+rc(G) = sum [r = 1:words(rungs)] (word(rungs, r) eq rung_of(G) ? r : 0)
+chdash(G) = strstrt(G, 'friction') ? 2 : strstrt(G, 'viscosity') ? 3 : 1
 plot for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
-       u 2:(valid(8) ? $8 : $10) w l lw 2 lc g title word(groups, g), \
+       u 2:(valid(8) ? $8 : $10) w l lw 2 lc rc(word(groups, g)) dt chdash(word(groups, g)) title word(groups, g), \
      for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
-       u 2:(valid(8) ? $8 : 1/0) w p pt 7 lc g notitle, \
+       u 2:(valid(8) ? $8 : 1/0) w p pt 7 lc rc(word(groups, g)) notitle, \
      for [g = 1:words(groups)] '< grep "^'.word(groups, g).'_" '.dir.'/summary.dat | sort -k2,2g' \
-       u 2:(valid(8) ? 1/0 : $10) w p pt 6 ps 1.5 lc g notitle, \
+       u 2:(valid(8) ? 1/0 : $10) w p pt 6 ps 1.5 lc rc(word(groups, g)) notitle, \
      0 w l lc rgb "black" notitle
