@@ -14,6 +14,7 @@
 #   make bench        benchmarks; rewrites reports/bench/
 #   make bench-step   the Fig. 2 step, today's method against a candidate (bench/step.sh; -full: to t = 2)
 #   make bench-stability  the stability map of the Fig. 2 step, dt against h_int (bench/stability.sh)
+#   make bench-stokes-solvers  the Stokes system by UMFPACK against block-preconditioned FGMRES (bench/stokes_solvers.sh)
 #   make sanitize     Debug build with AddressSanitizer + UBSan, unit tests and fast checks
 #   make pilots       the guidance pilots of Figs. 3 to 6 (reproduce/pilots.sh; resumable, hours)
 #   make nightly      the fast tests and a short case of every figure against data/reference/
@@ -24,7 +25,7 @@ JOBS     ?= 2
 OUT      ?= out
 CMAKE    ?= cmake
 
-.PHONY: all deps deps-slurm build run test verify verify-full verify-machines reproduce-table2 noise-modes test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability sanitize nightly nightly-bless pilots clean
+.PHONY: all deps deps-slurm build run test verify verify-full verify-machines reproduce-table2 noise-modes test-bless verify-bless verify-full-bless bench bench-step bench-step-full bench-stability bench-stokes-solvers sanitize nightly nightly-bless pilots clean
 
 reproduce-fig%: deps build
 	$(CMAKE) --build $(BUILD) --target $@
@@ -80,7 +81,7 @@ verify-full-bless: build
 bench: build
 	$(CMAKE) --build $(BUILD) --target bench
 
-bench-step bench-step-full bench-stability pilots: build
+bench-step bench-step-full bench-stability bench-stokes-solvers pilots: build
 	$(CMAKE) --build $(BUILD) --target $@
 
 sanitize: deps

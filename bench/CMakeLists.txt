@@ -29,3 +29,9 @@ add_custom_target(bench-stability
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability.sh $<TARGET_FILE:pfcell>
   DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
   COMMENT "Stability map of the Fig. 2 step into reports/bench/stability.dat")
+# make bench-stokes-solvers: the Stokes system by UMFPACK against the block-preconditioned FGMRES
+# (bench/stokes_solvers.sh, reports/bench/stokes_solvers.dat)
+add_custom_target(bench-stokes-solvers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stokes_solvers.sh $<TARGET_FILE:bench_stokes_schur>
+  DEPENDS bench_stokes_schur WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
+  COMMENT "Stokes solvers on real steps into reports/bench/stokes_solvers.dat")

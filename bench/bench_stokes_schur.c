@@ -85,7 +85,7 @@ static int precond(void *ctx, const double *r, double *z)
 static void apply(void *ctx, const double *x, double *y) { sp_matvec(((blockpc *)ctx)->K, x, y); }
 
 /* Lumped rho-weighted P1 mass with weight wfun (1 or 1/eta_eff) at the quadrature points. */
-static double sweight = 2;
+static double sweight = 0; /* the solver's choice (stokes.c: 1/eta alone) */
 static void pressure_mass(const sim *S, const stokes_params *P, int weighted, double *d)
 {
   const mesh *m = S->F->m;
