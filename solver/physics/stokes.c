@@ -28,6 +28,10 @@ struct stokes {
     double *D;
     char *pinned;
   } blk;
+  /* capstab's increment form: the stabilisation applied to u_old, summed with the matrix (the
+   * same element matrices) and added by stokes_assemble_rhs; has_cap_rhs: the last matrix had it */
+  double *cap_rhs;
+  int has_cap_rhs;
 };
 
 /* FGMRES cycle length and iteration limit of the block solve: a fresh factor takes about 26
@@ -74,6 +78,7 @@ void stokes_destroy(stokes **S)
   saddle_destroy(&(*S)->blk.sd);
   free((*S)->blk.D);
   free((*S)->blk.pinned);
+  free((*S)->cap_rhs);
   free((*S)->dir_idx);
   free((*S)->dir_val);
   free(*S);
@@ -192,8 +197,10 @@ static void capstab_matrix(const stokes_params *P, const fe_elem *E, const doubl
   }
 }
 
+/* Ml (may be NULL): the block solver's 1/eta-weighted lumped pressure mass of the element; Ks (may
+ * be NULL): the capillary stabilisation's part of K on its own, full (both triangles). */
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K,
-                           double *Ml)
+                           double *Ml, double *Ks)
 {
   memset(K, 0, sizeof(double) * NL * NL);
   if (Ml) Ml[0] = Ml[1] = Ml[2] = 0;
@@ -247,14 +254,22 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
         K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
       }
   }
+  if (Ks) memset(Ks, 0, sizeof(double) * NL * NL);
   if (phil && (P->capstab.coef > 0 || P->capstab.mcoef != 0)) {
-    double cl[6];
+    double cl[6], Kc[NL * NL];
     if (P->capstab.c) {
       int d[6];
       fe_dofs(m, FE_P2, E->t, d);
       for (int i = 0; i < 6; i++) cl[i] = P->capstab.c[d[i]];
     }
-    capstab_matrix(P, E, phil, P->capstab.c ? cl : NULL, K);
+    double *T = Ks ? Ks : Kc;
+    if (!Ks) memset(Kc, 0, sizeof Kc);
+    capstab_matrix(P, E, phil, P->capstab.c ? cl : NULL, T);
+    for (int a = 0; a < 12; a++)
+      for (int b = a; b < 12; b++) K[a * NL + b] += T[a * NL + b];
+    if (Ks)
+      for (int a = 0; a < 12; a++)
+        for (int b = a + 1; b < 12; b++) Ks[b * NL + a] = Ks[a * NL + b];
   }
   for (int a = 0; a < 12; a++)
     for (int b = a + 1; b < 12; b++) K[b * NL + a] = K[a * NL + b];
@@ -347,7 +362,7 @@ static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char
 
 void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F)
 {
-  element_matrix(P, m, E, phil, K, NULL);
+  element_matrix(P, m, E, phil, K, NULL, NULL);
   element_rhs(P, E, F);
 }
 
@@ -403,10 +418,13 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
   const mesh *m = S->m;
   const fe_quad *q = fe_quad_degree(8);
   int n2 = fe_ndof(m, FE_P2);
-  double K[NL * NL], phil[6], Ml[3];
+  double K[NL * NL], phil[6], Ml[3], Ks[NL * NL];
   fe_elem E;
   double t0 = pf_time();
   asm_zero(S->L->sys);
+  S->has_cap_rhs = phi && (P->capstab.coef > 0 || P->capstab.mcoef != 0) && P->capstab.u_old_z;
+  if (S->has_cap_rhs && !S->cap_rhs) PF_ALLOC(S->cap_rhs, S->L->sys->n);
+  if (S->has_cap_rhs) memset(S->cap_rhs, 0, sizeof(double) * (size_t)S->L->sys->n);
   S->blk.on = P->block.on;
   S->blk.tol = P->block.tol;
   S->blk.refactor_its = P->block.refactor_its;
@@ -422,8 +440,20 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
       fe_dofs(m, FE_P2, t, d);
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
-    element_matrix(P, m, &E, phi ? phil : NULL, K, S->blk.on ? Ml : NULL);
+    element_matrix(P, m, &E, phi ? phil : NULL, K, S->blk.on ? Ml : NULL, S->has_cap_rhs ? Ks : NULL);
     asm_add(S->L->sys, t, K);
+    if (S->has_cap_rhs) { /* the increment form's right-hand side: Ks u_old */
+      int g[NL], d[6];
+      double uo[12];
+      fe_dofs(m, FE_P2, t, d);
+      for (int i = 0; i < 6; i++) uo[i] = P->capstab.u_old_z[d[i]], uo[6 + i] = P->capstab.u_old_rho[d[i]];
+      asm_local_dofs(S->L->sys, t, g);
+      for (int a = 0; a < 12; a++) {
+        double s = 0;
+        for (int b = 0; b < 12; b++) s += Ks[a * NL + b] * uo[b];
+        S->cap_rhs[g[a]] += s;
+      }
+    }
     if (S->blk.on) {
       int d[3];
       fe_dofs(m, FE_P1, t, d);
@@ -457,33 +487,8 @@ int stokes_assemble_rhs(stokes *S, const stokes_params *P)
     asm_local_dofs(S->L->sys, t, g);
     for (int i = 0; i < NL; i++) S->L->b[g[i]] += F[i];
   }
-  if ((P->capstab.coef > 0 || P->capstab.mcoef != 0) && P->capstab.u_old_z && P->capstab.phi) { /* increment form */
-    int d[6];
-    double phil[6], cl[6], uo[12], Ks[NL * NL];
-    for (int t = 0; t < m->nt; t++) {
-      fe_dofs(m, FE_P2, t, d);
-      double pmax = 0, pmin = 1;
-      for (int i = 0; i < 6; i++) {
-        phil[i] = P->capstab.phi[d[i]];
-        pmax = fmax(pmax, phil[i]), pmin = fmin(pmin, phil[i]);
-        cl[i] = P->capstab.c ? P->capstab.c[d[i]] : 1.0;
-        uo[i] = P->capstab.u_old_z[d[i]];
-        uo[6 + i] = P->capstab.u_old_rho[d[i]];
-      }
-      if (pmax - pmin < 1e-12) continue; /* grad phi = 0 in the element: no stabilisation */
-      fe_elem_eval(m, t, q, &E);
-      memset(Ks, 0, sizeof Ks);
-      capstab_matrix(P, &E, phil, P->capstab.c ? cl : NULL, Ks);
-      for (int a = 0; a < 12; a++)
-        for (int b2 = a + 1; b2 < 12; b2++) Ks[b2 * NL + a] = Ks[a * NL + b2];
-      asm_local_dofs(S->L->sys, t, g);
-      for (int a = 0; a < 12; a++) {
-        double s = 0;
-        for (int b2 = 0; b2 < 12; b2++) s += Ks[a * NL + b2] * uo[b2];
-        S->L->b[g[a]] += s;
-      }
-    }
-  }
+  if (S->has_cap_rhs) /* the increment form (stokes_assemble_matrix) */
+    for (int i = 0; i < n; i++) S->L->b[i] += S->cap_rhs[i];
   PF_TRY(stokes_boundary(m, P, S->L->b, S->dir_idx, S->dir_val, &nd));
   asm_dirichlet_rhs(&S->lift, S->L->b);
   S->tm.assemble = S->t_matrix + pf_time() - t0;

@@ -77,12 +77,13 @@ typedef struct {
    * tangential projection (hoop entry 1), i.e. the curvature force of the interface moved by
    * dt u^n: coef = theta dt Pe.  sigma(c) from c (NULL: sigma = 1).  u_old (increment form):
    * the same operator applied to (u_old_z, u_old_rho) goes to the right-hand side, so that only
-   * the change u^n - u_old is penalised (second order in dt).  coef 0: off. */
+   * the change u^n - u_old is penalised (second order in dt); stokes_assemble_matrix forms that
+   * product from its own element matrices and stokes_assemble_rhs adds it.  coef 0: off. */
   /* mcoef: the Marangoni counterpart (numerics.marangoni_stab): the force Pe sigma'(c) grad_s c of
    * the concentration predicted at the end of the step, c - dt c div_s u^n, adds
    * mcoef c sigma'(c) int |grad phi| div_s u div_s v rho dA (a surface dilatational viscosity),
    * mcoef = theta_M dt Pe; it needs c. */
-  struct { double coef, mcoef; const double *phi, *c, *u_old_z, *u_old_rho; } capstab; /* phi: the rhs's geometry */
+  struct { double coef, mcoef; const double *c, *u_old_z, *u_old_rho; } capstab;
 } stokes_params;
 
 typedef struct {

@@ -102,16 +102,15 @@ done:
   return st;
 }
 
-/* numerics.capillary_stab and marangoni_stab on the geometry phi with c: theta dt Pe, dt the
- * (sub-)step's. */
-static void capstab_params(const sim *S, const double *phi, const double *c, stokes_params *P)
+/* numerics.capillary_stab and marangoni_stab with c: theta dt Pe, dt the (sub-)step's; the
+ * increment form's old velocity is u^{n-1}, the fields' u until the solve. */
+static void capstab_params(const sim *S, const double *c, stokes_params *P)
 {
   const scene *sc = &S->sc;
   if ((sc->numerics.capillary_stab <= 0 && sc->numerics.marangoni_stab <= 0) || sc->model.surface == SCENE_SURFACE_OFF)
     return;
   P->capstab.coef = sc->numerics.capillary_stab * S->dt_sub * sc->model.Pe;
   if (sc->model.surface == SCENE_SURFACE_ACTIVE) P->capstab.mcoef = sc->numerics.marangoni_stab * S->dt_sub * sc->model.Pe;
-  P->capstab.phi = phi;
   P->capstab.c = sc->model.surface == SCENE_SURFACE_ACTIVE ? c : NULL;
   if (sc->numerics.capillary_stab_form == SCENE_CAPSTAB_INCREMENT) {
     P->capstab.u_old_z = S->F->f[FIELD_UZ];
@@ -127,7 +126,7 @@ static int stokes_matrix(sim *S, const double *phi, const double *c, int factor)
   int st = PF_OK;
   stokes_params P;
   params_stokes(&S->sc, &P);
-  capstab_params(S, phi, c, &P);
+  capstab_params(S, c, &P);
   PF_TRY(stokes_assemble_matrix(S->st, &P, phi));
   if (factor && P.reuse.max_its == 0) PF_TRY(stokes_factor(S->st));
 done:
@@ -141,7 +140,6 @@ static int stokes_rhs_solve(sim *S, const double *phi, const double *c)
   fields *F = S->F;
   stokes_params P;
   params_stokes(&S->sc, &P);
-  capstab_params(S, phi, c, &P);
   sforce_ctx fc = surface_force(S, phi, c, 1);
   if (S->sc.model.surface != SCENE_SURFACE_OFF) {
     P.force = sforce_eval;

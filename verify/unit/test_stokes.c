@@ -316,7 +316,6 @@ START_TEST(test_stokes_capstab)
   F1.P.capstab.coef = 0.5;
   F1.P.capstab.mcoef = 0.3;
   F1.P.capstab.c = c;
-  F1.P.capstab.phi = phi;
   F1.P.capstab.u_old_z = F0.uz;
   F1.P.capstab.u_old_rho = F0.ur;
   ck_assert_int_eq(stokes_assemble(F1.S, &F1.P, phi), PF_OK);
