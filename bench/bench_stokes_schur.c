@@ -29,60 +29,12 @@
 #include "lin.h"
 #include "params.h"
 #include "pf_util.h"
+#include "saddle.h"
 #include "scene.h"
 #include "sim.h"
 #include "sp.h"
 #include "step.h"
 #include "stokes.h"
-
-typedef struct {
-  int n, nu, np;       /* all, velocity, pressure unknowns */
-  const sp_mat *K;     /* the whole system */
-  sp_mat *A;           /* velocity block (possibly augmented) */
-  int *bp, *bi;        /* B (np x nu) in CSC by velocity column: column j of B' */
-  double *bx;
-  double *sdiag;       /* diagonal Schur approximation, inverse: z_p = -sinv * r_p (0 for pinned) */
-  char *pinned;        /* pressure rows eliminated (identity in K) */
-  lin_chol *ch;
-  double *w1, *w2;
-  int napply;
-} blockpc;
-
-/* Velocity block of K (first nu rows and columns) as its own CSC matrix. */
-static sp_mat *velocity_block(const sp_mat *K, int nu)
-{
-  int nnz = 0;
-  for (int j = 0; j < nu; j++)
-    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
-      if (K->Ai[k] < nu) nnz++;
-  sp_mat *A = NULL;
-  if (sp_create(nu, nnz, &A) != PF_OK) return NULL;
-  nnz = 0;
-  for (int j = 0; j < nu; j++) {
-    A->Ap[j] = nnz;
-    for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
-      if (K->Ai[k] < nu) A->Ai[nnz] = K->Ai[k], A->Ax[nnz++] = K->Ax[k];
-  }
-  A->Ap[nu] = nnz;
-  return A;
-}
-
-static int precond(void *ctx, const double *r, double *z)
-{
-  blockpc *P = ctx;
-  int nu = P->nu;
-  const double *rp = r + nu;
-  double *zp = z + nu;
-  for (int i = 0; i < P->np; i++) zp[i] = P->pinned[i] ? rp[i] : -P->sdiag[i] * rp[i];
-  /* w1 = r_u - B' z_p */
-  memcpy(P->w1, r, sizeof(double) * (size_t)nu);
-  for (int j = 0; j < nu; j++)
-    for (int k = P->bp[j]; k < P->bp[j + 1]; k++) P->w1[j] -= P->bx[k] * zp[P->bi[k]];
-  P->napply++;
-  return lin_chol_solve(P->ch, 1, P->w1, z);
-}
-
-static void apply(void *ctx, const double *x, double *y) { sp_matvec(((blockpc *)ctx)->K, x, y); }
 
 /* Lumped rho-weighted P1 mass with weight wfun (1 or 1/eta_eff) at the quadrature points. */
 static double sweight = 0; /* the solver's choice (stokes.c: 1/eta alone) */
@@ -163,34 +115,29 @@ int main(int argc, char **argv)
   double unorm = 0;
   for (int i = 0; i < nu; i++) unorm = fmax(unorm, fabs(xlu[i]));
 
-  /* B' by velocity column, pinned pressure rows */
-  blockpc P = {0};
-  P.n = n, P.nu = nu, P.np = np, P.K = K;
-  P.bp = calloc(nu + 1, sizeof(int));
+  /* B' by velocity column (for the augmented matrix) and the pinned pressure rows (identity rows
+   * of K: no velocity entry in their column) */
+  int *bp = calloc(nu + 1, sizeof(int));
   for (int j = 0; j < nu; j++)
     for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
-      if (K->Ai[k] >= nu) P.bp[j + 1]++;
-  for (int j = 0; j < nu; j++) P.bp[j + 1] += P.bp[j];
-  P.bi = malloc(sizeof(int) * (P.bp[nu] + 1));
-  P.bx = malloc(sizeof(double) * (P.bp[nu] + 1));
+      if (K->Ai[k] >= nu) bp[j + 1]++;
+  for (int j = 0; j < nu; j++) bp[j + 1] += bp[j];
+  int *bi = malloc(sizeof(int) * (bp[nu] + 1));
+  double *bx = malloc(sizeof(double) * (bp[nu] + 1));
   for (int j = 0, c = 0; j < nu; j++)
     for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
-      if (K->Ai[k] >= nu) P.bi[c] = K->Ai[k] - nu, P.bx[c++] = K->Ax[k];
-  P.pinned = calloc(np, 1);
+      if (K->Ai[k] >= nu) bi[c] = K->Ai[k] - nu, bx[c++] = K->Ax[k];
+  char *pinned = calloc(np, 1);
   for (int j = nu; j < n; j++) {
     int off = 0;
     for (int k = K->Ap[j]; k < K->Ap[j + 1]; k++)
       if (K->Ai[k] < nu && K->Ax[k] != 0) off = 1;
-    if (!off) P.pinned[j - nu] = 1;
+    if (!off) pinned[j - nu] = 1;
   }
-  P.sdiag = malloc(sizeof(double) * np);
-  P.w1 = malloc(sizeof(double) * n);
-  double *wlump = malloc(sizeof(double) * np), *meta = malloc(sizeof(double) * np);
+  double *D = malloc(sizeof(double) * np), *wlump = malloc(sizeof(double) * np), *meta = malloc(sizeof(double) * np);
   pressure_mass(S, &SP, 0, wlump);
   pressure_mass(S, &SP, 1, meta);
-  krylov *Kr = NULL;
-  PF_TRY(krylov_create(n, 60, &Kr));
-  krylov_op op = {apply, precond, &P};
+  saddle *sd = NULL; /* the block solver of numerics.stokes_solver = block (saddle.h) */
 
   for (int pass = -1; pass < ngam; pass++) {
     double g = pass < 0 ? 0 : gam[pass];
@@ -202,14 +149,14 @@ int main(int argc, char **argv)
       cholmod_common cm;
       cholmod_start(&cm);
       /* Bc = W^-1/2 B as np x n (pressure columns empty); B' W^-1 B = Bc' Bc = aat(Bc') */
-      cholmod_sparse *Bc = cholmod_allocate_sparse(np, n, P.bp[nu], 1, 1, 0, CHOLMOD_REAL, &cm);
+      cholmod_sparse *Bc = cholmod_allocate_sparse(np, n, bp[nu], 1, 1, 0, CHOLMOD_REAL, &cm);
       int *bcp = Bc->p;
-      memcpy(bcp, P.bp, sizeof(int) * (nu + 1));
+      memcpy(bcp, bp, sizeof(int) * (nu + 1));
       for (int j = nu + 1; j <= n; j++) bcp[j] = bcp[nu];
-      memcpy(Bc->i, P.bi, sizeof(int) * P.bp[nu]);
+      memcpy(Bc->i, bi, sizeof(int) * bp[nu]);
       double *bcx = Bc->x;
       for (int j = 0; j < nu; j++)
-        for (int k = P.bp[j]; k < P.bp[j + 1]; k++) bcx[k] = P.bx[k] / sqrt(wlump[P.bi[k]]);
+        for (int k = bp[j]; k < bp[j + 1]; k++) bcx[k] = bx[k] / sqrt(wlump[bi[k]]);
       cholmod_sparse *Bct = cholmod_transpose(Bc, 1, &cm);
       cholmod_sparse *G = cholmod_aat(Bct, NULL, 0, 1, &cm); /* n x n, velocity block only */
       cholmod_free_sparse(&Bct, &cm);
@@ -225,35 +172,31 @@ int main(int argc, char **argv)
       memcpy(Ka->Ax, Kg->x, sizeof(double) * Ka->nnz);
       /* rhs: b_u += g B' W^-1 b_p (pinned rows: B row is zero) */
       for (int j = 0; j < nu; j++)
-        for (int k = P.bp[j]; k < P.bp[j + 1]; k++) bb[j] += g * P.bx[k] * b[nu + P.bi[k]] / wlump[P.bi[k]];
+        for (int k = bp[j]; k < bp[j + 1]; k++) bb[j] += g * bx[k] * b[nu + bi[k]] / wlump[bi[k]];
       cholmod_free_sparse(&G, &cm);
       cholmod_free_sparse(&Kg, &cm);
       cholmod_finish(&cm);
       Kuse = Ka;
     }
-    for (int i = 0; i < np; i++) P.sdiag[i] = 1.0 / meta[i] + g / wlump[i];
-    sp_destroy(&P.A);
-    P.A = velocity_block(Kuse, nu);
+    for (int i = 0; i < np; i++) D[i] = 1.0 / meta[i] + g / wlump[i];
     double tb = pf_time() - t0;
-    if (P.ch) lin_chol_destroy(&P.ch);
-    PF_TRY(lin_chol_create(&P.ch));
-    double ta = pf_time();
-    PF_TRY(lin_chol_factor(P.ch, P.A)); /* analysis + numeric */
-    fprintf(stderr, "first chol factor %.3f s (symbolic %.3f)\n", pf_time() - ta, lin_chol_stats(P.ch)->t_symbolic);
+    saddle_destroy(&sd);
+    PF_TRY(saddle_create(Kuse, nu, 60, &sd));
+    PF_TRY(saddle_factor(sd, Kuse)); /* analysis + numeric */
     t0 = pf_time();
-    PF_TRY(lin_chol_factor(P.ch, P.A)); /* numeric only */
+    PF_TRY(saddle_factor(sd, Kuse)); /* numeric only */
     tf = pf_time() - t0 + (g > 0 ? tb : 0);
-    P.K = Kuse;
+    saddle_set_schur(sd, D, pinned);
     memset(x, 0, sizeof(double) * n);
     krylov_report rep;
-    P.napply = 0;
     t0 = pf_time();
-    int ks = krylov_fgmres(Kr, &op, bb, x, tol, 500, &rep);
+    int ks = saddle_solve(sd, Kuse, bb, x, tol, 500, &rep);
     ts = pf_time() - t0;
     double du = 0;
     for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
     printf("%s%g %.4f %.4f %.4f %d %d %.2e %.2e %s\n", g > 0 ? "al_g" : "schur", g > 0 ? g : 0.0, tf, ts, tf + ts,
-           rep.its, P.napply, rep.relres, du / unorm, ks == PF_OK ? "" : "(not converged)");
+           rep.its, rep.its, rep.relres, du / unorm, ks == PF_OK ? "" : "(not converged)");
+    if (ks != PF_OK) pf_error_clear();
     sp_destroy(&Ka);
     fflush(stdout);
   }
@@ -263,12 +206,13 @@ int main(int argc, char **argv)
       memset(x, 0, sizeof(double) * n);
       krylov_report rep;
       t0 = pf_time();
-      int ks = krylov_fgmres(Kr, &op, b, x, tols[it], 500, &rep);
+      int ks = saddle_solve(sd, K, b, x, tols[it], 500, &rep);
       ts = pf_time() - t0;
       double du = 0;
       for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
       printf("schur_tol%.0e 0 %.4f %.4f %d %d %.2e %.2e %s\n", tols[it], ts, ts, rep.its, rep.its, rep.relres,
              du / unorm, ks == PF_OK ? "" : "(not converged)");
+      if (ks != PF_OK) pf_error_clear();
     }
     /* later steps on the same mesh (no remesh in between), preconditioned by this step's factor;
      * each against its own LU solution, from the previous step's solution as the first guess */
@@ -279,17 +223,17 @@ int main(int argc, char **argv)
       PF_TRY(step_split(S));
       K = stokes_system(S->st)->A;
       b = stokes_rhs(S->st);
-      P.K = K;
       PF_TRY(lin_lu_factor(lu, K));
       PF_TRY(lin_lu_solve(lu, K, b, xlu));
       krylov_report rep;
       t0 = pf_time();
-      int ks = krylov_fgmres(Kr, &op, b, x, tol, 500, &rep);
+      int ks = saddle_solve(sd, K, b, x, tol, 500, &rep);
       ts = pf_time() - t0;
       double du = 0;
       for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
       printf("reuse%d 0 %.4f %.4f %d %d %.2e %.2e %s\n", r, ts, ts, rep.its, rep.its, rep.relres, du / unorm,
              ks == PF_OK ? "" : "(not converged)");
+      if (ks != PF_OK) pf_error_clear();
       fflush(stdout);
     }
   }

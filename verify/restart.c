@@ -102,24 +102,27 @@ static void same_after_restart(const scene *sc, const char *out, const char *nam
  * magnitude or 0.01, whichever is larger (the block Stokes solver: a restart has the fields, not the factor, so the Krylov
  * iterates of the two runs part at the solver's tolerance).  Returns the largest relative
  * difference found (also when it is within rtol). */
+/* The numbers of text, in order, into v (at most max); returns how many. */
+static int numbers(const char *text, double *v, int max)
+{
+  int n = 0;
+  for (const char *p = text; n < max;) {
+    char *e;
+    double x = strtod(p, &e);
+    if (e == p) break;
+    v[n++] = x;
+    p = e;
+  }
+  return n;
+}
+
 static double close_after_restart(const scene *sc, const char *out, const char *name, int first, double rtol)
 {
   char *ra, *rb;
   whole_and_split(sc, out, name, first, &ra, &rb);
   enum { MAXV = 4096 };
   static double va[MAXV], vb[MAXV];
-  int na = 0, nb = 0, ncol = 0;
-  for (char *p = ra, *e; na < MAXV; p = e) {
-    double v = strtod(p, &e);
-    if (e == p) break;
-    va[na++] = v;
-    if (na == 1) ncol = 0;
-  }
-  for (char *p = rb, *e; nb < MAXV; p = e) {
-    double v = strtod(p, &e);
-    if (e == p) break;
-    vb[nb++] = v;
-  }
+  int na = numbers(ra, va, MAXV), nb = numbers(rb, vb, MAXV), ncol = 0;
   for (char *p = ra; *p && *p != '\n'; p++) /* columns of the first row */
     if (*p != ' ' && (p == ra || p[-1] == ' ')) ncol++;
   vc_expect(na == nb && na > 0 && ncol > 0 && na % ncol == 0, "%s: %d and %d numbers in the two time series (%d columns)",
