@@ -6,7 +6,7 @@
 if (!exists("dir")) dir = 'reports/fig8'
 pes = "pe0 pe5 pe10 pe15 pe17p5 pe20 pe22p5 pe25 pe30"
 pev = "0 5 10 15 17.5 20 22.5 25 30"
-groups = "plain_e04 plain_e03 plain_e02 plain_e02h friction_e04 friction_e03 friction_e02 viscosity_e04 viscosity_e03 viscosity_e02"
+groups = "plain_e04 plain_e03 plain_e02 plain_e04h plain_e03h plain_e02h friction_e04 friction_e03 friction_e02 viscosity_e04 viscosity_e03 viscosity_e02"
 set terminal pngcairo size 1500,460 font ",11"
 set grid lc rgb "#dddddd"
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
@@ -14,7 +14,9 @@ colours = "#2b3a8c #1f78b4 #33a0c8 #2a9d3a #9acd32 #e6ab02 #f07c12 #d7301f #7a01
 col(k) = word(colours, k)
 do for [g = 1:words(groups)] {
   G = word(groups, g)
-  if (have(dir.'/runs/'.G.'_pe20/timeseries.dat')) {
+  nrun = 0
+  do for [k = 1:words(pes)] { nrun = nrun + have(dir.'/runs/'.G.'_'.word(pes, k).'/timeseries.dat') }
+  if (nrun > 0) {
     set output dir.'/fig8_'.G.'.png'
     set multiplot layout 1,3 title sprintf("Fig. 8, %s: 1-mode start c = 1 + 0.002 cos(theta), no noise", G) noenhanced
     set title "(a) c - <c> along the surface at t = 10"
@@ -67,8 +69,8 @@ set ylabel "lambda"
 set key top left
 set key noenhanced
 set title "Growth rate of c_R - c_L (fit window in summary.dat; open: the window's first half, where c_R - c_L\nchanges sign in the second) against Pe" noenhanced
-# colour: the rung (e04, e03, e02, e02h); dash: the channel (plain solid, friction dashed, viscosity dotted)
-rungs = "e04 e03 e02 e02h"
+# colour: the rung (e04, e03, e02; e04h, e03h, e02h on h_int = eps/2); dash: the channel (plain solid, friction dashed, viscosity dotted)
+rungs = "e04 e03 e02 e04h e03h e02h"
 rung_of(G) = (p = strstrt(G, '_'), G[p + 1:])
 rc(G) = sum [r = 1:words(rungs)] (word(rungs, r) eq rung_of(G) ? r : 0)
 chdash(G) = strstrt(G, 'friction') ? 2 : strstrt(G, 'viscosity') ? 3 : 1

@@ -12,7 +12,8 @@
  * the rate over the window's first half (lambda_first) stands in, and the row says so.  Where a
  * channel has Pe_c at three eps on h_int = eps, eps_1 > eps_2 > eps_3, the block "extrapolation"
  * fits Pe_c(eps) = Pe_c(0) + C eps^p through the three (p from the ratio of the two differences,
- * by bisection on p in (0.1, 8); nan when the differences do not have one sign) and gives Pe_c(0).
+ * by bisection on p in (0.1, 8); nan when the differences do not have one sign) and gives Pe_c(0);
+ * the same for three eps on h_int = eps/2, in a row named CHANNEL:h=eps/2.
  * Writes OUT (gnuplot-ready, two blocks).
  *
  * --suspects: the one-at-a-time table of issue 32.  Each NAME is a channel run with one choice
@@ -127,7 +128,8 @@ int main(int argc, char **argv)
              "# interpolation in lambda; nan: no sign change among the Pe run; groups with a single Pe are left out\n", argv[1]);
   fprintf(f, "# lambda_lo_from, lambda_hi_from: the column used (lambda, or lambda_first where lambda is nan)\n");
   fprintf(f, "# channel eps h_int n_Pe Pe_min Pe_max Pe_lo lambda_lo Pe_hi lambda_hi Pe_c lambda_lo_from lambda_hi_from\n");
-  char ch[64][64];
+  /* the ladders: per channel and mesh ratio (h_int = eps, h_int = eps/2) */
+  char ch[64][80];
   double ce[64][8], cp[64][8];
   int nch = 0, nce[64] = {0};
   for (int i = 0; i < nr;) {
@@ -153,13 +155,19 @@ int main(int argc, char **argv)
     }
     fprintf(f, "%s %g %g %d %g %g %g %.5e %g %.5e %.4f %s %s\n", R[i].channel, R[i].eps, R[i].h, j - i, R[i].Pe,
             R[j - 1].Pe, lo, llo, hi, lhi, pc, flo, fhi);
-    int c = 0;
-    while (c < nch && strcmp(ch[c], R[i].channel)) c++;
-    if (c == nch && nch < 64) snprintf(ch[nch++], 64, "%s", R[i].channel);
-    if (c < 64 && R[i].h == R[i].eps && nce[c] < 8) ce[c][nce[c]] = R[i].eps, cp[c][nce[c]++] = pc;
+    int full = R[i].h == R[i].eps, half = fabs(R[i].h - 0.5 * R[i].eps) < 1e-9 * R[i].eps;
+    if (full || half) {
+      char key[80];
+      snprintf(key, sizeof key, "%s%s", R[i].channel, half ? ":h=eps/2" : "");
+      int c = 0;
+      while (c < nch && strcmp(ch[c], key)) c++;
+      if (c == nch && nch < 64) snprintf(ch[nch++], sizeof ch[0], "%s", key);
+      if (c < 64 && nce[c] < 8) ce[c][nce[c]] = R[i].eps, cp[c][nce[c]++] = pc;
+    }
     i = j;
   }
-  fprintf(f, "\n\n# extrapolation: Pe_c(eps) = Pe_c0 + C eps^p through the first three eps on h_int = eps (widest first)\n");
+  fprintf(f, "\n\n# extrapolation: Pe_c(eps) = Pe_c0 + C eps^p through the first three eps on h_int = eps (widest first);\n"
+             "# CHANNEL:h=eps/2: the same on h_int = eps/2\n");
   fprintf(f, "# channel eps_1 eps_2 eps_3 Pe_c_1 Pe_c_2 Pe_c_3 p Pe_c0\n");
   for (int c = 0; c < nch; c++) {
     if (nce[c] < 3) continue;
