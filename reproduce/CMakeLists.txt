@@ -60,8 +60,9 @@ figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # the figures' method (decisions 24); then make reproduce-table2 for their rows of Table II
 figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
 figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
-# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27 (some 250
-# core-hours at r02: run it on a cluster through the Slurm runner, or wait for issue 34)
+# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27: 126 runs
+# of about 2.3 hours each at r02 (3.9 s per step in the pilots), some 290 core-hours: a cluster
+# through the Slurm runner, or issue 34's solver
 figure_reproduce(reproduce-fig3 reproduce/figures/fig3.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
