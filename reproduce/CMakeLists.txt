@@ -64,6 +64,9 @@ figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
 # of about 2.3 hours each at r02 (3.9 s per step in the pilots), some 290 core-hours: a cluster
 # through the Slurm runner, or issue 34's solver
 figure_reproduce(reproduce-fig3 reproduce/figures/fig3.ini)
+# Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
+# steps of 7.7 s in the pilots (290,000 unknowns, beside other work), about 6.4 hours per run
+figure_reproduce(reproduce-fig6 reproduce/figures/fig6.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
 figure_reproduce(reproduce-fig2-coarse reproduce/figures/fig2.ini --dir reports/fig2-coarse

@@ -394,6 +394,77 @@ static double last_turn(const series *s, int col)
 Q(q_uturn, "%g", last_turn(s, C_U))
 Q(q_dcturn, "%g", last_turn(s, -1))
 
+/* the first time |c_R - c_L| reaches 0.5 (polarised; nan if never) */
+static double t_polarised(const series *s)
+{
+  for (long i = 0; i < s->n; i++)
+    if (fabs(DC(s, i)) >= 0.5) return s->v[C_T][i];
+  return NAN;
+}
+Q(q_tpol, "%g", t_polarised(s))
+
+/* the row of the largest |u_cell| */
+static long peak_row(const series *s)
+{
+  long k = 0;
+  for (long i = 1; i < s->n; i++)
+    if (fabs(s->v[C_U][i]) > fabs(s->v[C_U][k])) k = i;
+  return k;
+}
+Q(q_upeak, "%.6e", s->v[C_U][peak_row(s)])
+Q(q_tpeak, "%g", s->v[C_T][peak_row(s)])
+
+/* Two cells (cells.dat): the rows where both are found (ncells 2), their u_cell; *t_pair the
+ * last time after t = 0.05 their signs differed (0: never), *u0, *u1 at the last such row.
+ * Returns the number of such rows (0: no cells.dat or never two cells). */
+static long pair_scan(const fig_run *r, double *t_pair, double *u0, double *u1)
+{
+  char path[PATHLEN + 32], line[1024];
+  snprintf(path, sizeof path, "%s/cells.dat", r->out);
+  FILE *f = fopen(path, "r");
+  long rows = 0;
+  double t_prev = NAN, ua = NAN, ub = NAN;
+  *t_pair = 0, *u0 = *u1 = NAN;
+  while (f && fgets(line, sizeof line, f)) {
+    long step;
+    int cell, nc;
+    double t, V, Vr, u;
+    if (line[0] == '#' || sscanf(line, "%ld %lf %d %d %lf %lf %lf", &step, &t, &cell, &nc, &V, &Vr, &u) != 7) continue;
+    if (nc != 2) continue;
+    if (t != t_prev) ua = ub = NAN, t_prev = t;
+    if (cell == 0) ua = u;
+    else if (cell == 1) ub = u;
+    if (!isnan(ua) && !isnan(ub)) {
+      rows++;
+      *u0 = ua, *u1 = ub;
+      if (t > 0.05 && ua * ub < 0) *t_pair = t;
+    }
+  }
+  if (f) fclose(f);
+  return rows;
+}
+static void q_pair_dir(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)sc, (void)s;
+  double tp, a, b;
+  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "none");
+  else snprintf(buf, n, "%s", a * b < 0 ? "opposite" : a + b > 0 ? "same_right" : "same_left");
+}
+static void q_pair_t(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)sc, (void)s;
+  double tp, a, b;
+  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "nan");
+  else snprintf(buf, n, "%g", tp);
+}
+static void q_pair_u(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
+{
+  (void)F, (void)sc, (void)s;
+  double tp, a, b;
+  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "nan");
+  else snprintf(buf, n, "%.6e", 0.5 * (a + b));
+}
+
 static const quantity QUANTITIES[] = {
   {"seed", NULL, q_seed},
   {"Pe", NULL, q_pe},
@@ -418,6 +489,12 @@ static const quantity QUANTITIES[] = {
   {"myosin", "rear or front: the side of the larger c at the end, against the motion", q_myosin},
   {"t_u_turn", "the last sign change of u_cell after t = 0.05 (0: none)", q_uturn},
   {"t_dc_turn", "the last sign change of c_R - c_L after t = 0.05 (0: none)", q_dcturn},
+  {"t_polarised", "the first time |c_R - c_L| >= 0.5 (nan: never)", q_tpol},
+  {"u_peak", "u_cell where |u_cell| is largest", q_upeak},
+  {"t_peak", "its time", q_tpeak},
+  {"pair_direction", "two cells (cells.dat) at the last row with both: same_left, same_right or opposite (none: never two)", q_pair_dir},
+  {"t_pair", "the last time after t = 0.05 the two cells' u_cell had opposite signs (0: never)", q_pair_t},
+  {"u_pair_end", "the mean of the two cells' u_cell at that last row", q_pair_u},
 };
 enum { NQUANT = (int)(sizeof QUANTITIES / sizeof QUANTITIES[0]) };
 

@@ -34,7 +34,7 @@ scene = scene.ini
 dir = out
 runs = runs
 profiles = 1
-summary = Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end u_cell_change_2 myosin t_u_turn t_dc_turn
+summary = Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end u_cell_change_2 myosin t_u_turn t_dc_turn t_polarised u_peak t_peak pair_direction t_pair u_pair_end
 fit = 1 3
 [levels]
 cue = model.Pe=2
@@ -60,17 +60,17 @@ grep -qx 'cue_passive scene.ini out/runs/cue_passive model.Pe=2 model.surface=pa
 
 # hand-made runs: finished, to t_end = 0.5 ... here the scene's t_end is overridden to 4
 "$fig" manifest fig.ini numerics.t_end=4 > /dev/null || fail "manifest t_end 4"
-mkrun() { # NAME U_END SIGN_OF_DC [turn: u = U_END (t - 1) / 3, through zero at t = 1]
+mkrun() { # NAME U_END SIGN_OF_DC [turn: u = U_END (t - 1) / 3, through zero at t = 1] [amplitude of dc, 0.004]
   local d=out/runs/$1
   mkdir -p "$d"
   echo "finished step=40 t=4" > "$d/run_status.txt"
-  awk -v u="$2" -v s="$3" -v turn="${4:-}" 'BEGIN {
+  awk -v u="$2" -v s="$3" -v turn="${4:-}" -v a="${5:-0.004}" 'BEGIN {
     print "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof cells axis_cells courant step_seconds"
-    for (i = 0; i <= 40; i++) { t = i / 10; dc = s * 0.004 * exp(0.3 * t); uc = turn ? u * (t - 1) / 3 : u * t / 4
+    for (i = 0; i <= 40; i++) { t = i / 10; dc = s * a * exp(0.3 * t); uc = turn ? u * (t - 1) / 3 : u * t / 4
       printf "%d %.6f 1 1 %.8e -1 1 0 0 %.12e %.12e 100 1 1 0 0.5\n", i, t, uc, 1 - dc / 2, 1 + dc / 2 } }' > "$d/timeseries.dat"
 }
 mkrun cue_grad_right_s1 0.01 1
-mkrun cue_grad_right_s2 0.02 1
+mkrun cue_grad_right_s2 0.02 1 '' 0.2  # |c_R - c_L| = 0.2 exp(0.3 t) reaches 0.5 at t = 3.05
 mkrun cue_grad_left_s1 -0.01 -1
 mkrun cue_grad_left_s2 -0.02 -1
 "$fig" summary fig.ini numerics.t_end=4 > /dev/null 2>&1
@@ -79,14 +79,24 @@ mkrun cue_grad_left_s2 -0.02 -1
 grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "partial header: $(head -3 out/summary.dat)"
 mkrun cue_passive 0.0009 -1 turn
 printf '# surface\n# cell s z rho\n0 0 -1 0\n0 1 -0.5 0.85\n0 2 0 0.9\n0 3 0.5 0.87\n0 4 1 0\n' > out/runs/cue_grad_right_s1/surface_t4.00.dat
+# two cells: cell 0 at -0.1 + 0.05 t (left until t = 2), cell 1 at 0.05; a row with one cell (merged) is not a pair's
+awk 'BEGIN { print "# step t cell ncells V V_rel u_cell"; n = split("0 0.5 1 1.5 2.5 3 4", T, " ")
+  for (i = 1; i <= n; i++) { t = T[i]; printf "%d %g 0 2 1 1 %.6f\n%d %g 1 2 1 1 0.05\n", 10 * t, t, -0.1 + 0.05 * t, 10 * t, t
+    if (t == 3) printf "35 3.5 0 1 2 2 -0.3\n" } }' > out/runs/cue_grad_right_s1/cells.dat
 "$fig" summary fig.ini numerics.t_end=4 > /dev/null || fail "summary"
 s=out/summary.dat
-grep -q '^# case Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end u_cell_change_2 myosin t_u_turn t_dc_turn (' $s || fail "header: $(grep '# case' $s)"
+grep -q '^# case Pe direction u_cell_end lambda lambda_first lambda_second dc_0 u_cell_mean film_end u_cell_change_2 myosin t_u_turn t_dc_turn t_polarised u_peak t_peak pair_direction t_pair u_pair_end (' $s || fail "header: $(grep '# case' $s)"
 awk '$1 == "cue_grad_right_s1" { if ($2 != 2 || $3 != "right") exit 1
        for (k = 5; k <= 7; k++) if ($k - 0.3 > 1e-6 || 0.3 - $k > 1e-6) exit 1
        if (($9 - 0.005)^2 > 1e-16 || ($10 - 0.1)^2 > 1e-16) exit 1
        if (($11 - 0.5)^2 > 1e-12 || $12 != "front" || $13 != 0 || $14 != 0) exit 1; exit 0 }
      END { }' $s || fail "lambda, direction, mean speed or film of cue_grad_right_s1: $(grep cue_grad_right_s1 $s)"
+awk '$1 == "cue_grad_right_s1" { exit !($15 == "nan" && ($16 - 0.01)^2 < 1e-16 && $17 == 4 &&
+       $18 == "same_right" && $19 == 1.5 && ($20 - 0.075)^2 < 1e-14) }' $s ||
+  fail "t_polarised (never), peak, or the pair of cue_grad_right_s1: $(grep cue_grad_right_s1 $s)"
+awk '$1 == "cue_grad_right_s2" { exit !($15 == 3.1 && ($16 - 0.02)^2 < 1e-16 && $17 == 4 && $18 == "none" && $19 == "nan") }' $s ||
+  fail "t_polarised, peak, or no cells.dat of cue_grad_right_s2: $(grep cue_grad_right_s2 $s)"
+awk '$1 == "cue_passive" { exit !(($16 - 0.0009)^2 < 1e-16 && $17 == 4) }' $s || fail "peak of cue_passive: $(grep cue_passive $s)"
 awk '$1 == "cue_grad_left_s1" { exit !($10 == "nan" && ($9 + 0.005)^2 < 1e-16) }' $s ||
   fail "mean speed, or film without a profile, of cue_grad_left_s1: $(grep cue_grad_left_s1 $s)"
 awk '$1 == "cue_passive" { exit !($12 == "rear" && ($13 - 1.1)^2 < 1e-12 && $14 == 0 && ($11 - 2 / 3)^2 < 1e-6) }' $s ||
