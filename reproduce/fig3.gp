@@ -5,12 +5,12 @@
 # seed, coloured by case (gradient right, gradient left, uniform), passive droplet dashed.
 if (!exists("dir")) dir = 'reports/fig3'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
-# gradient, its case names, its Pe levels (Pe x 1.10 first, then the paper's)
+# gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's)
 grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
-pes(g) = g eq 'friction' ? "pe24p2 pe22 pe25p6" : "pe16p5 pe15 pe17p45"
+pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p2 pe15 pe19p2"
 rungs = "r02 e02"
 run(g, c, p, s, r) = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r
 set grid lc rgb "#dddddd"
