@@ -10,7 +10,7 @@ grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
-pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p2 pe15 pe19p2"
+pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p6 pe15 pe19p7"
 rungs = "r02 e02"
 run(g, c, p, s, r) = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r
 set grid lc rgb "#dddddd"
