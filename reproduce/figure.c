@@ -414,17 +414,22 @@ static long peak_row(const series *s)
 Q(q_upeak, "%.6e", s->v[C_U][peak_row(s)])
 Q(q_tpeak, "%g", s->v[C_T][peak_row(s)])
 
-/* Two cells (cells.dat): the rows where both are found (ncells 2), their u_cell; *t_pair the
- * last time after t = 0.05 their signs differed (0: never), *u0, *u1 at the last such row.
- * Returns the number of such rows (0: no cells.dat or never two cells). */
-static long pair_scan(const fig_run *r, double *t_pair, double *u0, double *u1)
+/* Two cells (cells.dat), read once per run (the three pair columns share it): the rows where
+ * both are found (ncells 2), their u_cell; t_pair the last time after t = 0.05 their signs
+ * differed (0: never), u0, u1 at the last such row; rows 0: no cells.dat or never two cells. */
+typedef struct { long rows; double t_pair, u0, u1; } pair_info;
+
+static const pair_info *pair_scan(const fig_run *r)
 {
+  static char done_for[PATHLEN] = "";
+  static pair_info P;
+  if (!strcmp(done_for, r->out)) return &P;
+  snprintf(done_for, sizeof done_for, "%s", r->out);
   char path[PATHLEN + 32], line[1024];
   snprintf(path, sizeof path, "%s/cells.dat", r->out);
   FILE *f = fopen(path, "r");
-  long rows = 0;
   double t_prev = NAN, ua = NAN, ub = NAN;
-  *t_pair = 0, *u0 = *u1 = NAN;
+  P = (pair_info){0, 0, NAN, NAN};
   while (f && fgets(line, sizeof line, f)) {
     long step;
     int cell, nc;
@@ -435,35 +440,25 @@ static long pair_scan(const fig_run *r, double *t_pair, double *u0, double *u1)
     if (cell == 0) ua = u;
     else if (cell == 1) ub = u;
     if (!isnan(ua) && !isnan(ub)) {
-      rows++;
-      *u0 = ua, *u1 = ub;
-      if (t > 0.05 && ua * ub < 0) *t_pair = t;
+      P.rows++;
+      P.u0 = ua, P.u1 = ub;
+      if (t > 0.05 && ua * ub < 0) P.t_pair = t;
     }
   }
   if (f) fclose(f);
-  return rows;
+  return &P;
 }
-static void q_pair_dir(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
-{
-  (void)F, (void)sc, (void)s;
-  double tp, a, b;
-  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "none");
-  else snprintf(buf, n, "%s", a * b < 0 ? "opposite" : a + b > 0 ? "same_right" : "same_left");
-}
-static void q_pair_t(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
-{
-  (void)F, (void)sc, (void)s;
-  double tp, a, b;
-  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "nan");
-  else snprintf(buf, n, "%g", tp);
-}
-static void q_pair_u(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
-{
-  (void)F, (void)sc, (void)s;
-  double tp, a, b;
-  if (!pair_scan(r, &tp, &a, &b)) snprintf(buf, n, "nan");
-  else snprintf(buf, n, "%.6e", 0.5 * (a + b));
-}
+#define PAIR_Q(fname, none, fmt, expr)                                                                            \
+  static void fname(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)     \
+  {                                                                                                                 \
+    (void)F, (void)sc, (void)s;                                                                                     \
+    const pair_info *p = pair_scan(r);                                                                              \
+    if (!p->rows) snprintf(buf, n, "%s", none);                                                                     \
+    else snprintf(buf, n, fmt, expr);                                                                               \
+  }
+PAIR_Q(q_pair_dir, "none", "%s", p->u0 * p->u1 < 0 ? "opposite" : p->u0 + p->u1 > 0 ? "same_right" : "same_left")
+PAIR_Q(q_pair_t, "nan", "%g", p->t_pair)
+PAIR_Q(q_pair_u, "nan", "%.6e", 0.5 * (p->u0 + p->u1))
 
 static const quantity QUANTITIES[] = {
   {"seed", NULL, q_seed},
