@@ -10,6 +10,9 @@
 #include <time.h>
 #include <fcntl.h>
 #include <unistd.h>
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
 
 static char pf_msg[4096];
 static long pf_fail_countdown;
@@ -138,5 +141,23 @@ void pf_debug_init(void)
 {
 #ifdef PF_DEBUG
   feenableexcept(FE_DIVBYZERO | FE_INVALID | FE_OVERFLOW);
+#endif
+}
+
+int pf_memory_retain(int retain)
+{
+  if (!retain) return 0; /* the C library as it is (glibc adjusts its thresholds by itself) */
+#ifdef __GLIBC__
+  /* M_MMAP_MAX 0: no block is served by mmap (glibc caps M_MMAP_THRESHOLD at 32 MiB, so raising the
+   * threshold cannot keep the 100 MB blocks in the heap); M_TRIM_THRESHOLD: the free top of the heap
+   * is never given back (-1: no trimming); M_ARENA_MAX 1: a second thread (the two-thread step) allocates
+   * from the same heap, not from an arena of its own whose 64 MiB heaps are mapped and trimmed anew
+   * (the step allocates few, large blocks, so the shared lock costs nothing measurable). */
+  int ok = mallopt(M_MMAP_MAX, 0);
+  ok = mallopt(M_ARENA_MAX, 1) && ok;
+  ok = mallopt(M_TRIM_THRESHOLD, -1) && ok;
+  return ok ? 1 : 0;
+#else
+  return 0;
 #endif
 }

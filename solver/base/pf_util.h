@@ -71,6 +71,17 @@ int pf_atomic_commit(FILE *f, const char *tmp, const char *path);
  * pf_sync_path does the same for a closed file (or a directory).  0 on success. */
 int pf_sync_stream(FILE *f);
 int pf_sync_path(const char *path);
+/* Process-wide memory policy of the C library's allocator (pf_memory_retain).  retain = 1: large
+ * blocks come from the heap instead of fresh mmap regions and freed memory is not given back to
+ * the kernel, so the factorisations of every step (UMFPACK's numeric object of some 100 MB at
+ * 131,000 unknowns, its work arrays, CHOLMOD's factors) reuse pages that are already mapped,
+ * instead of page-faulting in fresh zeroed pages each time (notes/2026-12-24-performance-8.md:
+ * that was a third of a step's time at 131,000 unknowns).  The arithmetic is untouched: results
+ * are bitwise the same.  The price: the peak resident size can be higher (freed blocks are kept,
+ * and reused only where they fit).  retain = 0 leaves the allocator as it is (glibc's defaults,
+ * with its own dynamic thresholds; a policy set earlier in the process stays).  Returns 1 where
+ * the retain policy was applied (glibc), 0 otherwise. */
+int pf_memory_retain(int retain);
 /* Peak resident set size of this process in MiB (Linux), or -1. */
 double pf_peak_rss_mb(void);
 /* In Debug builds: trap FE_DIVBYZERO, FE_INVALID and FE_OVERFLOW.  No-op otherwise. */

@@ -52,6 +52,7 @@ typedef enum { SCENE_INIT_NOISE, SCENE_INIT_MODE, SCENE_INIT_UNIFORM } scene_ini
 typedef enum { SCENE_MASSCORR_RESTORING, SCENE_MASSCORR_PAPER } scene_masscorr;
 typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_ORDER_CHOLMOD } scene_ordering;
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
+typedef enum { SCENE_MEMORY_RETAIN, SCENE_MEMORY_SYSTEM } scene_memory;
 typedef enum { SCENE_STOKES_LU, SCENE_STOKES_BLOCK } scene_stokes_solver;
 typedef enum { SCENE_CAPSTAB_INCREMENT, SCENE_CAPSTAB_FULL } scene_capstab_form;
 typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
@@ -60,7 +61,7 @@ typedef enum { SCENE_FRICTION_EXACT, SCENE_FRICTION_SAMPLED } scene_friction_rul
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
 typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
 
-#define SCENE_NKEYS 80        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 81        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -109,6 +110,7 @@ typedef struct {
     scene_remesh_mass remesh_mass; /* c after a remesh: interpolated, or scaled to the old surface mass */
     scene_ordering ordering;
     scene_solver solver;
+    scene_memory memory; /* the allocator's policy (pf_memory_retain), applied by sim_create */
     scene_time_scheme time_scheme;
     double start_time; /* steps beginning before it are split into start_substeps sub-steps */
     int start_substeps;

@@ -20,6 +20,7 @@ static const char *const W_CONC[] = {"noise", "mode", "uniform", NULL};
 static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
+static const char *const W_MEMORY[] = {"retain", "system", NULL};
 static const char *const W_STOKES[] = {"lu", "block", NULL};
 static const char *const W_CAPSTAB[] = {"increment", "full", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
@@ -131,6 +132,10 @@ const key_info scene_keys[] = {
   CHOICE("numerics", "solver", numerics.solver, W_SOLVER, SCENE_SOLVER_DIRECT,
          "linear systems of a step: direct: a new factorisation every step; reuse: FGMRES preconditioned "
          "by the last factorisation, a new one only when that needs more than krylov_max_its iterations"),
+  CHOICE("numerics", "memory", numerics.memory, W_MEMORY, SCENE_MEMORY_RETAIN,
+         "the allocator's policy for the whole process: retain: freed memory stays mapped, so each step's "
+         "factorisations reuse pages instead of faulting in fresh ones (results bitwise the same, peak memory "
+         "higher); system: the allocator left as it is"),
   CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
          "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
          "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),

@@ -207,6 +207,8 @@ int sim_create(const scene *sc, sim **out)
   *out = NULL;
   PF_TRY(scene_validate(sc));
   PF_TRY(check_supported(sc));
+  /* process-wide, before the first large allocation; glibc only (elsewhere a no-op) */
+  pf_memory_retain(sc->numerics.memory == SCENE_MEMORY_RETAIN);
   PF_CALLOC(S, 1);
   S->sc = *sc;
   params_adapt(sc, &S->ap);
