@@ -23,6 +23,11 @@
 #          seconds of every measure (s_step and s_per_time count the steps, not the sub-steps)
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
+# Third method, issue 34's baseline: base = $BASE_METHOD (default: the new method with
+# numerics.memory = system, i.e. the figures' method as it ran before 2026-12-24,
+# notes/2026-12-24-performance-8.md) at the default rung (h_int = eps * $NEW_H_RATIO), at
+# h_int = eps/2 (scale) and at the paper's h_int 5.52e-3 (paper), beside new at the paper's mesh,
+# so that new/base is measured at the figures' rung, at r02 and at the paper's resolution.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
 # euler at dt/4 is itself 0.7% and 1.8% off at t = 0.2): the coarse rung's is computed here with
 # numerics.time_scheme = bdf2 at dt 0.0025; the default rung's is the committed bdf2 run at
@@ -44,6 +49,7 @@ runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
 NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2 numerics.adapt_margin=1}
 NEW_THREADS=${NEW_THREADS:-2}
+BASE_METHOD=${BASE_METHOD:-$NEW_METHOD numerics.memory=system}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
@@ -91,6 +97,16 @@ run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 "${today[@]
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 "${today[@]}"
 # shellcheck disable=SC2086
 RUN_THREADS=$NEW_THREADS run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
+# issue 34's baseline beside the new method (same threads)
+h_new=$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')
+# shellcheck disable=SC2086
+RUN_THREADS=$NEW_THREADS run default_base model.eps=0.02 "numerics.h_int=$h_new" numerics.dt=0.01 $BASE_METHOD
+# shellcheck disable=SC2086
+RUN_THREADS=$NEW_THREADS run scale_base model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $BASE_METHOD
+# shellcheck disable=SC2086
+RUN_THREADS=$NEW_THREADS run paper_new model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 $NEW_METHOD
+# shellcheck disable=SC2086
+RUN_THREADS=$NEW_THREADS run paper_base model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 $BASE_METHOD
 
 # row NAME SCENE METHOD REFERENCE_TIMESERIES: one line of step.dat
 row() {
@@ -133,7 +149,7 @@ fi
 tmp=$out/$base.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
-  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
+  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); base (issue 34's baseline) = $BASE_METHOD, $NEW_THREADS threads; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
   echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
   echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
   echo "# references: coarse: bdf2 at dt 0.0025 (run here); default and scale: ${ref_default#"$root"/}"
@@ -148,6 +164,10 @@ tmp=$out/$base.dat.tmp
   row default_new default new "$ref_default"
   row scale_today scale today "$ref_default"
   row scale_new scale new "$ref_default"
+  row default_base default base "$ref_default"
+  row scale_base scale base "$ref_default"
+  row paper_new paper new "$ref_default"
+  row paper_base paper base "$ref_default"
 } > "$tmp"
 mv "$tmp" "$out/$base.dat"
 log "wrote $out/$base.dat"

@@ -3,4 +3,5 @@
 # whose committed tables were made with the old step (bench/step.sh's "today", bench/stability.sh,
 # verify/film_mobility.sh, reproduce/fig2_ladder.sh) source this and add these overrides.
 # shellcheck disable=SC2034
-OLD_STEP=(numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0)
+# numerics.memory = system: the allocator as it was then (bitwise the same results, only slower).
+OLD_STEP=(numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 numerics.memory=system)
