@@ -61,11 +61,12 @@ figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
 figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
 # Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27: 126 runs
-# of about 2.3 hours each at r02 (3.9 s per step in the pilots), some 290 core-hours: a cluster
-# through the Slurm runner, or issue 34's solver
+# at r02 to t = 20, about 1.1 hours each with numerics.memory = retain (1.8 to 2.5 s per step,
+# two runs side by side, Fig. 8's r02 runs of 2026-12-24), some 140 core-hours
 figure_reproduce(reproduce-fig3 reproduce/figures/fig3.ini)
 # Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
-# steps of 7.7 s in the pilots (290,000 unknowns, beside other work), about 6.4 hours per run
+# steps of 7.7 s in the pilots (290,000 unknowns, beside other work, before numerics.memory =
+# retain, which makes a step of that size about 1.7 times cheaper), about 6.4 hours per run then
 figure_reproduce(reproduce-fig6 reproduce/figures/fig6.ini)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
