@@ -95,18 +95,17 @@ done
 RUN_THREADS=$NEW_THREADS run coarse_dt005_new model.eps=0.04 "numerics.h_int=$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.04 * k}')" numerics.dt=0.005 $NEW_METHOD
 run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 "${today[@]}" numerics.time_scheme=bdf2
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 "${today[@]}"
+# eps02 NAME H_INT METHOD...: a run at eps 0.02, dt 0.01 on the new method's threads
+eps02() { local name=$1 h=$2; shift 2; RUN_THREADS=$NEW_THREADS run "$name" model.eps=0.02 "numerics.h_int=$h" numerics.dt=0.01 "$@"; }
 # shellcheck disable=SC2086
-RUN_THREADS=$NEW_THREADS run scale_new model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $NEW_METHOD
-# issue 34's baseline beside the new method (same threads)
-h_new=$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')
-# shellcheck disable=SC2086
-RUN_THREADS=$NEW_THREADS run default_base model.eps=0.02 "numerics.h_int=$h_new" numerics.dt=0.01 $BASE_METHOD
-# shellcheck disable=SC2086
-RUN_THREADS=$NEW_THREADS run scale_base model.eps=0.02 numerics.h_int=0.01 numerics.dt=0.01 $BASE_METHOD
-# shellcheck disable=SC2086
-RUN_THREADS=$NEW_THREADS run paper_new model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 $NEW_METHOD
-# shellcheck disable=SC2086
-RUN_THREADS=$NEW_THREADS run paper_base model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 $BASE_METHOD
+{
+  eps02 scale_new 0.01 $NEW_METHOD
+  # issue 34's baseline beside the new method (same threads)
+  eps02 default_base "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $BASE_METHOD
+  eps02 scale_base 0.01 $BASE_METHOD
+  eps02 paper_new 5.52e-3 $NEW_METHOD
+  eps02 paper_base 5.52e-3 $BASE_METHOD
+}
 
 # row NAME SCENE METHOD REFERENCE_TIMESERIES: one line of step.dat
 row() {

@@ -152,7 +152,7 @@ int pf_memory_retain(int retain)
    * threshold cannot keep the 100 MB blocks in the heap); M_TRIM_THRESHOLD: the free top of the heap
    * is never given back (-1: no trimming); M_ARENA_MAX 1: a second thread (the two-thread step) allocates
    * from the same heap, not from an arena of its own whose 64 MiB heaps are mapped and trimmed anew
-   * (the step allocates few, large blocks, so the shared lock costs nothing measurable). */
+   * (the step allocates few, large blocks; the shared lock's cost was not measured apart). */
   int ok = mallopt(M_MMAP_MAX, 0);
   ok = mallopt(M_ARENA_MAX, 1) && ok;
   ok = mallopt(M_TRIM_THRESHOLD, -1) && ok;
