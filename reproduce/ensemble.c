@@ -11,7 +11,8 @@
  *                                                       one row per run, direction statistics
  *
  * Resume rules (every mode): a run whose directory says finished (run_status.txt and the last
- * table row at t_end) is skipped; an interrupted or killed one continues from its checkpoint;
+ * table row at t_end) or ended (a guard's end before t_end, such as the cell at the channel's
+ * opening: guard.h) is skipped; an interrupted or killed one continues from its checkpoint;
  * one a guard stopped or that failed is not rerun; an output directory whose scene.ini is
  * another scene (ens_scene_hash) is refused before anything starts.  numerics.t_end is not part
  * of a run's identity: raised in the manifest, a finished run continues from its checkpoint to

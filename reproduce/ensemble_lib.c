@@ -149,6 +149,8 @@ static const char *const hash_new_keys[][2] = {
   {"[numerics]", "capillary_stab"},
   {"[numerics]", "capillary_stab_form"},
   {"[numerics]", "marangoni_stab"},
+  {"[guards]", "opening"},
+  {"[guards]", "opening_action"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 
@@ -349,6 +351,10 @@ ens_state ens_run_state(const ens_run *r, char *why, size_t n)
   if (strncmp(status, "stopped", 7) == 0 || strncmp(status, "error", 5) == 0) {
     snprintf(why, n, "%s: %s (remove %s to run it again)", path, status, r->out);
     return ENS_FAILED;
+  }
+  if (strncmp(status, "ended", 5) == 0 && p.rows > 0) { /* a guard's end (guard.h): done before t_end */
+    snprintf(why, n, "ended at step %ld, t = %g, before t_end (%s)", p.step, p.t, status);
+    return ENS_DONE;
   }
   if (strncmp(status, "finished", 8) == 0 && p.rows > 0 && p.step >= r->n_end) {
     snprintf(why, n, "finished at step %ld, t = %g", p.step, p.t);

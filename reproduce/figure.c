@@ -167,6 +167,7 @@ static int engine(const figure *F, int argc, char **argv)
     fprintf(stderr, "figure: %s was stopped by a guard (%s/run_status.txt): it failed\n", out, out);
     return 3;
   }
+  if (stopped == RUN_ENDED) return 0; /* finished early: run_status.txt says ended (run_end_time) */
   if (stopped) return fprintf(stderr, "figure: stopped; checkpoint in %s\n", out), 130;
   return 0;
 fail:
@@ -332,14 +333,16 @@ static void q_umean(const figure *F, const fig_run *r, const scene *sc, const se
   snprintf(buf, n, "%.6e", k ? sum / k : NAN);
 }
 
-/* The film between the cell and the wall at t_end: the smallest R(z) - rho over the points of
- * the phi = 1/2 contour in RUN/surface_tT.dat, T = t_end (nan without that profile), R(z) the
- * wall radius (domain.radius + tan(slant_deg) z). */
+static double run_end_time(const char *dir, const scene *sc);
+
+/* The film between the cell and the wall at the end: the smallest R(z) - rho over the points of
+ * the phi = 1/2 contour in RUN/surface_tT.dat, T = t_end or the time a guard ended the run
+ * (run_end_time; nan without that profile), R(z) the wall radius (domain.radius + tan(slant_deg) z). */
 static void q_film(const figure *F, const fig_run *r, const scene *sc, const series *s, char *buf, size_t n)
 {
   (void)F, (void)s;
   char path[PATHLEN + 64], line[512];
-  snprintf(path, sizeof path, "%s/surface_t%.2f.dat", r->out, sc->numerics.t_end);
+  snprintf(path, sizeof path, "%s/surface_t%.2f.dat", r->out, run_end_time(r->out, sc));
   FILE *f = fopen(path, "r");
   double gap = INFINITY, ta = tan(sc->domain.slant_deg * PF_PI / 180);
   while (f && fgets(line, sizeof line, f)) {
@@ -500,8 +503,9 @@ static const quantity *quantity_find(const char *name)
   return NULL;
 }
 
-/* The run in dir is not known to have failed: its run_status.txt says finished, or says
- * interrupted (a resumable run), or is absent (runs older than the status file). */
+/* The run in dir is not known to have failed: its run_status.txt says finished or ended (a
+ * guard's end before t_end, guard.h), or says interrupted (a resumable run), or is absent (runs
+ * older than the status file). */
 static int run_usable(const char *dir)
 {
   char path[PATHLEN + 32], word[32] = "";
@@ -510,7 +514,24 @@ static int run_usable(const char *dir)
   if (!f) return 1;
   int n = fscanf(f, "%31s", word);
   fclose(f);
-  return n == 1 && (strcmp(word, "finished") == 0 || strcmp(word, "interrupted") == 0);
+  return n == 1 && (strcmp(word, "finished") == 0 || strcmp(word, "ended") == 0 || strcmp(word, "interrupted") == 0);
+}
+
+/* The time the run ends at: the t= of an "ended" run_status.txt (a guard ended it, guard.h), else
+ * t_end.  The profiles and quantities "at the end" are taken there. */
+static double run_end_time(const char *dir, const scene *sc)
+{
+  char path[PATHLEN + 32], line[512] = "";
+  snprintf(path, sizeof path, "%s/run_status.txt", dir);
+  FILE *f = fopen(path, "r");
+  if (f) {
+    if (!fgets(line, sizeof line, f)) line[0] = 0;
+    fclose(f);
+  }
+  const char *t = strstr(line, " t=");
+  double x;
+  if (strncmp(line, "ended", 5) == 0 && t && sscanf(t + 3, "%lf", &x) == 1) return x;
+  return sc->numerics.t_end;
 }
 
 /* "# run COLUMNS (NOTES)": one note in brackets as it is, several as "name: note; ..." */
@@ -537,7 +558,8 @@ static void profiles_complete(const figure *F, const fig_run *r, const scene *sc
   static const char *const what[] = {"surface", "centreline"};
   for (int i = 0; i < F->nprof; i++)
     for (int w = 0; w < 2; w++) {
-      double t = F->prof[i] < 0 ? sc->numerics.t_end : F->prof[i];
+      double t_end = run_end_time(r->out, sc), t = F->prof[i] < 0 ? t_end : F->prof[i];
+      if (t > t_end + 1e-9) continue; /* after a guard's end */
       char want[PATHLEN], from[PATHLEN], buf[65536];
       snprintf(want, sizeof want, "%s/%s_t%.2f.dat", r->out, what[w], t);
       snprintf(from, sizeof from, "%s/profiles/%s_%08ld.dat", r->out, what[w], lround(t / sc->numerics.dt));
@@ -551,14 +573,15 @@ static void profiles_complete(const figure *F, const fig_run *r, const scene *sc
     }
 }
 
-/* 0: run k has finished at t_end; 3: it failed (a guard, an error); 4: not yet at t_end */
+/* 0: run k has finished at t_end (or a guard ended it before, run_end_time); 3: it failed (a
+ * guard's stop, an error); 4: not yet at its end */
 static int run_done(const figure *F, int k)
 {
   series s;
   scene sc;
   const fig_run *r = &F->run[k];
   if (!run_usable(r->out)) return 3;
-  int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < sc.numerics.t_end - 0.5 * sc.numerics.dt;
+  int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < run_end_time(r->out, &sc) - 0.5 * sc.numerics.dt;
   series_free(&s);
   if (bad) return 4;
   profiles_complete(F, r, &sc);

@@ -9,7 +9,8 @@
 #   identity: a changed override on an existing output directory is refused (exit 2), the
 #     directory untouched; a raised t_end continues finished runs from their checkpoints to a
 #     table equal to the runs made straight to the new end;
-#   a run a guard stops is reported failed (exit 1) and not rerun;
+#   a run a guard stops is reported failed (exit 1) and not rerun; one the opening guard ends
+#     (its cell within the guard's distance of a channel end) is done, and stays done;
 #   --task, --done, --summary and its binomial direction statistics.
 # usage: test_ensemble.sh ENSEMBLE SOURCE_DIR WORK_DIR (helpers: test_lib.sh)
 set -euo pipefail
@@ -138,6 +139,17 @@ rc=0
 "$ens" G.txt > G2.log || rc=$?
 [ "$rc" = 1 ] || fail "failed run rerun: exit status $rc"
 grep -q '0 done, 1 failed earlier, 0 to run' G2.log || fail "failed run rerun: $(cat G2.log)"
+
+# a run the opening guard ends (the tiny runs' cigar is 0.88 from the ends: with the guard on at
+# its default distance 1 it ends at step 0) is done, with exit status 0, and is not rerun
+tiny_runs O.txt O "$scene" 0.8
+sed -i '1!d; s/ guards.opening_action=off//' O.txt
+"$ens" O.txt > O1.log || fail "opening-ended run: $(tail -3 O1.log)"
+grep -q '^ended guard=opening step=0 ' O/r1/run_status.txt || fail "opening guard: $(cat O/r1/run_status.txt)"
+grep -q '^ensemble: 1 done, 0 running, 0 failed, 0 left' O1.log || fail "opening-ended run not done: $(cat O1.log)"
+"$ens" O.txt > O2.log || fail "opening-ended run, second pass"
+grep -q '1 done, 0 failed earlier, 0 to run' O2.log || fail "opening-ended run rerun: $(cat O2.log)"
+"$ens" --done O.txt > /dev/null || fail "--done of an opening-ended run"
 
 # --task (the Slurm task), --done
 "$ens" --task 1 A.txt > T.log || fail "--task 1 of a finished run"

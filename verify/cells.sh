@@ -20,6 +20,7 @@
 # step 4: one event line "# event step=4 ... cells 2 -> 1 merged", the stderr line, ncells 2 then
 # 1 and V_rel nan after the merge; the same run stopped at steps 2 and 4 and restarted twice
 # writes the same cells.dat (no duplicate rows or events, the event after the first restart once).
+# The pair fills the channel of 8 (0.68 from its ends), so the opening guard is off.
 # Usage: cells.sh apart|merge PFCELL SOURCE_DIR OUT_DIR
 set -u
 mode=$1 pf=$2 src=$3 work=$4/cells_$1
@@ -76,7 +77,7 @@ if [ "$mode" = apart ]; then
 else
   args=("$src/data/scenes/smoke.ini" model.eps=0.08 numerics.h_int=0.04 cell.count=2 cell.spacing=3.41
         domain.length=8 init.concentration=mode init.amplitude=0.9 numerics.dt=0.08 output.table_interval=0.08
-        guards.volume_action=warn guards.courant_action=warn)
+        guards.volume_action=warn guards.courant_action=warn guards.opening_action=off)
   "$pf" run "${args[@]}" numerics.t_end=0.4 --out "$work/whole" --quiet 2> "$work/whole.stderr"
   rc=$?
   check "whole: exit status $rc" '[ $rc -eq 0 ]'

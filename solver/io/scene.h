@@ -59,9 +59,12 @@ typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
 typedef enum { SCENE_REMESH_INTERPOLATE, SCENE_REMESH_CONSERVE } scene_remesh_mass;
 typedef enum { SCENE_FRICTION_EXACT, SCENE_FRICTION_SAMPLED } scene_friction_rule;
 /* What a guard (guard.h) does when it trips; auto (topology only): stop with one cell, warn with two. */
-typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO } scene_guard_action;
+typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_AUTO, SCENE_GUARD_END } scene_guard_action;
+/* What the opening guard does (its words: off, warn, stop, end); end: the run ends as finished at
+ * the first table row at which it trips (guard.h).  The first three equal SCENE_GUARD_*. */
+typedef enum { SCENE_OPENING_OFF, SCENE_OPENING_WARN, SCENE_OPENING_STOP, SCENE_OPENING_END } scene_opening_action;
 
-#define SCENE_NKEYS 81        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 83        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -127,9 +130,10 @@ typedef struct {
     double table_interval, field_interval, checkpoint_interval;
   } output;
   struct {
-    double volume, mass, courant, c_negative; /* thresholds (guard.h) */
+    double volume, mass, courant, c_negative, opening; /* thresholds (guard.h) */
     scene_guard_action volume_action, mass_action, finite_action, courant_action, topology_action,
         c_negative_action;
+    scene_opening_action opening_action;
   } guards;
   /* Provenance, for messages only (not part of the scene's value): the file last loaded and,
    * per key in docs order, the line that set it (0: default, -1: command line). */

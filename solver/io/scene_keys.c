@@ -28,6 +28,7 @@ static const char *const W_REMESH[] = {"interpolate", "conserve", NULL};
 static const char *const W_FRICTION[] = {"exact", "sampled", NULL};
 static const char *const W_GUARD[] = {"off", "warn", "stop", NULL};
 static const char *const W_GUARD_AUTO[] = {"off", "warn", "stop", "auto", NULL};
+static const char *const W_GUARD_END[] = {"off", "warn", "stop", "end", NULL};
 
 #define OFF(m) offsetof(scene, m)
 #define REAL(sec, key, m, lo, hi, lo_open, hi_open, def, doc) \
@@ -186,6 +187,12 @@ const key_info scene_keys[] = {
       "(surface = active only)"),
   CHOICE("guards", "c_negative_action", guards.c_negative_action, W_GUARD, SCENE_GUARD_WARN,
          "what the concentration guard does"),
+  NONNEG("guards", "opening", guards.opening, 1,
+         "the opening guard trips when a cell's phi = 1/2 crossing on the axis comes within opening of a channel end "
+         "(z = -+length/2), checked at the table rows"),
+  CHOICE("guards", "opening_action", guards.opening_action, W_GUARD_END, SCENE_OPENING_END,
+         "what the opening guard does: off, warn (once), stop (a failure), end (the run ends as finished at that "
+         "table row: the cell has reached the channel's end)"),
 };
 _Static_assert(sizeof scene_keys / sizeof scene_keys[0] == SCENE_NKEYS, "SCENE_NKEYS in scene.h must match the key table");
 _Static_assert(sizeof(scene_shape) == sizeof(int), "choice fields are stored as int");

@@ -180,6 +180,11 @@ static void on_guard(const guard_event *ev, long checkpoint_step, void *ctx)
     g->stopped = 1;
     return;
   }
+  if (ev->action == SCENE_GUARD_END) {
+    fprintf(stderr, "pfcell: guard %s at step %ld, t = %g: %s: the run ends here (guards.%s_action = end)\n",
+            guard_name(ev->kind), ev->step, ev->t, what, guard_name(ev->kind));
+    return;
+  }
   fprintf(stderr, "pfcell: warning: guard %s at step %ld, t = %g: %s (reported once; guards.%s_action = stop "
                   "stops the run)\n", guard_name(ev->kind), ev->step, ev->t, what,
           ev->kind == GUARD_CELLS || ev->kind == GUARD_AXIS ? "topology" : guard_name(ev->kind));
@@ -263,6 +268,10 @@ static int cmd_run(int argc, char **argv, int check_only)
                     "%s/run_status.txt\n",
             guard_name(gs.stop.kind), gs.stop.step, gs.stop.t, what, gs.stop.step, ck, out);
     return PFCELL_EXIT_GUARD;
+  }
+  if (stopped == RUN_ENDED) {
+    if (!quiet) fprintf(stderr, "pfcell: ended before t_end by a guard (%s/run_status.txt); outputs in %s\n", out, out);
+    return 0;
   }
   if (stopped) {
     fprintf(stderr, "pfcell: stopped by signal %d; checkpoint written: continue with --restart %s/checkpoint.h5\n",

@@ -411,9 +411,11 @@ static void status_resume(const char *ckpt, long upto, run_log *lg, guard_state 
 }
 
 /* The guards on the state after a step: report each event (opt->on_guard), log the warnings,
- * and on a stop write the status and set *halt. */
+ * on a stop write the status and set *halt; an end (guard.h) counts at a table step only
+ * (at_table), where it sets *ending and keeps its event in *end (the first one; the run writes
+ * this step's outputs and then finishes, run_finish). */
 static int guard_step(const sim *S, const run_options *opt, guard_state *gs, run_log *lg, const char *out,
-                      long ckpt_step, guard_values *gv, int *halt)
+                      long ckpt_step, int at_table, guard_values *gv, int *halt, guard_event *end, int *ending)
 {
   int st = PF_OK, nev = 0;
   guard_event ev[GUARD_N];
@@ -421,6 +423,11 @@ static int guard_step(const sim *S, const run_options *opt, guard_state *gs, run
   *halt = 0;
   PF_TRY(guard_check(S, gs, ev, &nev, gv));
   for (int i = 0; i < nev; i++) {
+    if (ev[i].action == SCENE_GUARD_END) {
+      if (!at_table || *ending) continue;
+      *ending = 1;
+      *end = ev[i];
+    }
     if (opt->on_guard) opt->on_guard(&ev[i], ckpt_step, opt->on_guard_ctx);
     if (ev[i].action == SCENE_GUARD_WARN && lg->nwarn < GUARD_N)
       event_line(&ev[i], "warning", lg->warn[lg->nwarn++], sizeof lg->warn[0]);
@@ -514,6 +521,8 @@ typedef struct {
   guard_values gv;
   run_log lg;
   int have_dir, ncell, halt;
+  int ending;         /* a guard's end (guard.h) came at this step: it is the run's last */
+  guard_event end_ev; /* that guard's event */
   long ckpt_step; /* the checkpoint on disk, -1 none */
   long n_table, n_field, n_ckpt, n_end, steps_here;
   double wall0;
@@ -575,7 +584,7 @@ static int run_start(run_ctx *R, int *stopped)
 {
   int st = PF_OK;
   sim *S = R->S;
-  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, &R->gv, &R->halt));
+  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, 1, &R->gv, &R->halt, &R->end_ev, &R->ending));
   if (R->halt) *stopped = RUN_GUARD_STOP;
   PF_TRY(sim_observe(S, &R->o));
   PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, 0));
@@ -584,6 +593,7 @@ static int run_start(run_ctx *R, int *stopped)
     PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
     R->ckpt_step = 0;
   }
+  if (R->ending && !R->halt) *stopped = RUN_ENDED, R->halt = 1;
 done:
   return st;
 }
@@ -598,10 +608,10 @@ static int run_outputs(run_ctx *R, double secs, double t0, double t1)
     cells_event(R->cf, S, opt, R->ncell, (int)R->gv.value[GUARD_CELLS]);
     R->ncell = (int)R->gv.value[GUARD_CELLS];
   }
-  int table = S->step % R->n_table == 0 || S->step == R->n_end;
+  int table = S->step % R->n_table == 0 || S->step == R->n_end; /* an end comes at such a step */
   if (table || opt->progress) PF_TRY(sim_observe(S, &R->o)); /* once per step, shared by both */
   if (table) PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, secs));
-  if (S->step % R->n_field == 0 || S->step == R->n_end) PF_TRY(fields_append(S->F, S->t, R->fw));
+  if (S->step % R->n_field == 0 || S->step == R->n_end || R->ending) PF_TRY(fields_append(S->F, S->t, R->fw));
   if (S->step % R->n_ckpt == 0) {
     PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
     R->ckpt_step = S->step;
@@ -624,12 +634,15 @@ static int run_step(run_ctx *R, int *stopped)
   PF_TRY(step_advance(S));
   R->steps_here++;
   double t1 = pf_time(), secs = t1 - t0;
-  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, &R->gv, &R->halt));
+  int at_table = S->step % R->n_table == 0 || S->step == R->n_end;
+  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, at_table, &R->gv, &R->halt, &R->end_ev,
+                    &R->ending));
   if (R->halt) {
     *stopped = RUN_GUARD_STOP;
     goto done;
   }
   PF_TRY(run_outputs(R, secs, t0, t1));
+  if (R->ending) *stopped = RUN_ENDED, R->halt = 1;
   if (R->opt->progress) {
     double per = (pf_time() - R->wall0) / (double)R->steps_here;
     R->opt->progress(S, &R->o, secs, per * (double)(R->n_end - S->step), R->opt->progress_ctx);
@@ -638,15 +651,22 @@ done:
   return st;
 }
 
-/* The last checkpoint and the status line (a guard's stop wrote its own). */
+/* The last checkpoint and the status line (a guard's stop wrote its own): "finished ...",
+ * "interrupted ..." or, after a guard's end, "ended guard=NAME step=N t=T value=X threshold=H
+ * checkpoint_step=N". */
 static int run_finish(run_ctx *R, int stopped)
 {
   int st = PF_OK;
-  char line[256];
+  char line[512];
   if (stopped != RUN_GUARD_STOP) {
     PF_TRY(checkpoint_after_tables(R->S, R->ts, R->cf, R->out));
-    snprintf(line, sizeof line, "%s step=%ld t=%.10g checkpoint_step=%ld", stopped ? "interrupted" : "finished",
-             R->S->step, R->S->t, R->S->step);
+    if (stopped == RUN_ENDED) {
+      event_line(&R->end_ev, "ended", line, sizeof line - 64);
+      size_t len = strlen(line);
+      snprintf(line + len, sizeof line - len, " checkpoint_step=%ld", R->S->step);
+    } else
+      snprintf(line, sizeof line, "%s step=%ld t=%.10g checkpoint_step=%ld", stopped ? "interrupted" : "finished",
+               R->S->step, R->S->t, R->S->step);
   }
   PF_TRY(timing_write(&R->prof, R->tpath));
   if (stopped != RUN_GUARD_STOP) PF_TRY(status_set(R->out, &R->lg, line));

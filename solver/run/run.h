@@ -46,11 +46,13 @@ typedef struct {
 } run_options;
 
 /* How a run that returns PF_OK ended. */
-enum { RUN_FINISHED = 0, RUN_INTERRUPTED = 1, RUN_GUARD_STOP = 2 };
+enum { RUN_FINISHED = 0, RUN_INTERRUPTED = 1, RUN_GUARD_STOP = 2, RUN_ENDED = 3 };
 
 /* Returns PF_OK when t_end is reached (*stopped = RUN_FINISHED), the run was stopped by opt->stop
  * or max_steps (RUN_INTERRUPTED, checkpoint written) or by a guard (RUN_GUARD_STOP: no output of
- * the step that tripped it, the checkpoint of an earlier step kept). */
+ * the step that tripped it, the checkpoint of an earlier step kept), or ended by a guard whose
+ * action is end (RUN_ENDED: the opening guard; the step that tripped it, a table step, is the
+ * last one, with all its outputs and a checkpoint; run_status.txt says "ended"). */
 int run_scene(const scene *sc, const run_options *opt, int *stopped);
 /* Write the checkpoint of S to dir/checkpoint.h5 (atomically). */
 int run_checkpoint_write(const sim *S, const char *dir);

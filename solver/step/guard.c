@@ -10,7 +10,8 @@
 #include "fe.h"
 #include "pf_util.h"
 
-static const char *const NAMES[GUARD_N] = {"finite", "volume", "mass", "courant", "cells", "axis", "c_negative"};
+static const char *const NAMES[GUARD_N] = {"finite", "volume", "mass", "courant", "cells", "axis", "c_negative",
+                                           "opening"};
 
 const char *guard_name(guard_kind k) { return k >= 0 && k < GUARD_N ? NAMES[k] : NULL; }
 
@@ -34,6 +35,9 @@ void guard_describe(const guard_event *ev, char *buf, size_t n)
   case GUARD_CELLS: snprintf(buf, n, "%.0f cells (components of phi > 1/2) where the scene has %.0f", x, h); break;
   case GUARD_AXIS: snprintf(buf, n, "%.0f cell(s) no longer touch the axis (pinched to a ring)", x); break;
   case GUARD_C_NEGATIVE: snprintf(buf, n, "min c = %.4g < -%.4g (guards.c_negative)", -x, h); break;
+  case GUARD_OPENING:
+    snprintf(buf, n, "the cell's end on the axis is %.4g from the channel's end, < %.4g (guards.opening)", x, h);
+    break;
   default: snprintf(buf, n, "unknown guard"); break;
   }
 }
@@ -41,6 +45,7 @@ void guard_describe(const guard_event *ev, char *buf, size_t n)
 int guard_trips(guard_kind k, double x, double h)
 {
   if (k == GUARD_CELLS) return x != h;
+  if (k == GUARD_OPENING) return x < h;
   return x > h;
 }
 
@@ -88,18 +93,25 @@ int guard_measure(const sim *S, guard_values *g)
   PF_TRY(cells_count(F->m, F->f[FIELD_PHI], &ncell, &noff));
   g->value[GUARD_CELLS] = ncell;
   g->value[GUARD_AXIS] = noff;
+  double zl, zr, half = 0.5 * sc->domain.length;
+  sim_axis_extent(S, &zl, &zr);
+  int have_ends = sc->cell.count > 0 && isfinite(zl) && isfinite(zr);
+  g->value[GUARD_OPENING] = have_ends ? fmin(zl + half, half - zr) : INFINITY;
+  static const int opening[] = {SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_END};
   const scene_guard_action topo = sc->guards.topology_action == SCENE_GUARD_AUTO
                                       ? (sc->cell.count == 1 ? SCENE_GUARD_STOP : SCENE_GUARD_WARN)
                                       : sc->guards.topology_action;
   const double h[GUARD_N] = {0, sc->guards.volume, sc->guards.mass, sc->guards.courant, sc->cell.count, 0,
-                             sc->guards.c_negative};
+                             sc->guards.c_negative, sc->guards.opening};
   const int a[GUARD_N] = {sc->guards.finite_action, sc->guards.volume_action, sc->guards.mass_action,
-                          sc->guards.courant_action, topo, topo, sc->guards.c_negative_action};
+                          sc->guards.courant_action, topo, topo, sc->guards.c_negative_action,
+                          opening[sc->guards.opening_action]};
   for (int k = 0; k < GUARD_N; k++) {
     g->threshold[k] = h[k];
     g->action[k] = a[k];
     g->applies[k] = (k != GUARD_MASS && k != GUARD_C_NEGATIVE) || active;
   }
+  g->applies[GUARD_OPENING] = have_ends;
 done:
   return st;
 }
@@ -110,9 +122,10 @@ int guard_check(const sim *S, guard_state *gs, guard_event *ev, int *nev, guard_
   guard_values g;
   *nev = 0;
   PF_TRY(guard_measure(S, &g));
-  for (int pass = 0; pass < 2; pass++) /* stops first, then warnings */
+  static const int order[3] = {SCENE_GUARD_STOP, SCENE_GUARD_END, SCENE_GUARD_WARN};
+  for (int pass = 0; pass < 3; pass++) /* stops first, then ends, then warnings */
     for (int k = 0; k < GUARD_N; k++) {
-      int want = pass ? SCENE_GUARD_WARN : SCENE_GUARD_STOP;
+      int want = order[pass];
       if (!g.applies[k] || g.action[k] != want || !guard_trips(k, g.value[k], g.threshold[k])) continue;
       if (want == SCENE_GUARD_WARN && gs->warned[k]) continue;
       if (want == SCENE_GUARD_WARN) gs->warned[k] = 1;

@@ -345,6 +345,13 @@ static void phi_uz(const sim *S, const int *tri, int n, double *s)
   }
 }
 
+void sim_axis_extent(const sim *S, double *z_left, double *z_right)
+{
+  ends w;
+  axis_ends(S, NULL, 1, &w);
+  *z_left = w.z_left, *z_right = w.z_right;
+}
+
 int sim_observe(const sim *S, sim_obs *o)
 {
   const mesh *m = S->F->m;

@@ -91,6 +91,9 @@ void sim_destroy(sim **S);
  * centred on cell.center). */
 int sim_relax(sim *S, volatile sig_atomic_t *stop, int *stopped);
 int sim_observe(const sim *S, sim_obs *o);
+/* The leftmost and rightmost phi = 1/2 crossings on the axis (sim_obs's z_left, z_right; NaN
+ * without a crossing), without the rest of sim_observe. */
+void sim_axis_extent(const sim *S, double *z_left, double *z_right);
 /* o[k], k < C->n, for the cells C of the current state (cells_find on S->F's phi). */
 int sim_observe_cells(const sim *S, const cells *C, sim_cell_obs *o);
 /* Replace the fields (taking ownership of F) and the history (restart); rebuilds the solvers. */
