@@ -61,25 +61,35 @@ typedef struct {
   long every; /* progress line every this many steps */
 } engine_ctx;
 
-/* One grid file of the state: pass 0 the fields on spacing 0.02, pass 1 the arrows on 0.1. */
+/* One grid file of the state: pass 0 the fields on spacing 0.02, pass 1 the arrows on 0.1, over
+ * 3 on either side of the cell and out to the widest wall radius there.  A sloped wall (slant_deg)
+ * leaves grid points outside the channel: the field grid keeps its rectangle with nan there (so
+ * that gnuplot's image sees whole blocks), the arrows leave them out.  The header gives the wall,
+ * R(z) = radius + tan(slant_deg) z, for the picture. */
 static int write_grid(const sim *S, const sim_obs *o, locator *L, const char *dir, const char *tag, int pass)
 {
   double zc = 0.5 * (o->z_left + o->z_right), half = 0.5 * S->sc.domain.length;
   double z0 = fmax(-half, zc - 3), z1 = fmin(half, zc + 3), h = pass ? 0.1 : 0.02;
+  double R0 = S->sc.domain.radius, ta = tan(S->sc.domain.slant_deg * PF_PI / 180);
+  double Rmax = fmax(R0 + ta * z0, R0 + ta * z1);
   const int fld[4] = {FIELD_PHI, FIELD_C, FIELD_UZ, FIELD_UR};
   char path[PATHLEN], tmp[PATHLEN + 8];
   snprintf(path, sizeof path, "%s/%s_%s.dat", dir, pass ? "arrows" : "snap", tag);
   FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
   if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
-  fprintf(f, "# t = %.6f, cell ends z = %.6f %.6f; %s\n", S->t, o->z_left, o->z_right,
-          pass ? "z rho u_z u_rho (arrows, lab frame)" : "z rho phi c u_z u_rho (grid blocks per z, lab frame)");
-  int nz = (int)floor((z1 - z0) / h + 1e-9), nr = (int)lround(1.0 / h);
+  fprintf(f, "# t = %.6f, cell ends z = %.6f %.6f; %s; wall R(z) = %.9g + %.9g z\n", S->t, o->z_left, o->z_right,
+          pass ? "z rho u_z u_rho (arrows, lab frame)" : "z rho phi c u_z u_rho (grid blocks per z, lab frame)", R0, ta);
+  int nz = (int)floor((z1 - z0) / h + 1e-9), nr = (int)lround(Rmax / h);
   for (int i = 0; i <= nz; i++) {
     for (int j = pass; j <= nr - pass; j++) {
-      double x[2] = {z0 + h * i, h * j}, v[4] = {0, 0, 0, 0};
-      if (x[1] > 0.999) x[1] = 0.999; /* inside the wall */
-      int miss = 0;
-      for (int k = 0; k < 4; k++) miss |= locate_eval(L, FE_P2, S->F->f[fld[k]], x, &v[k]) != PF_OK;
+      double x[2] = {z0 + h * i, h * j}, v[4] = {0, 0, 0, 0}, Rz = R0 + ta * x[0];
+      int miss = x[1] > Rz + 1e-9;
+      if (!miss && x[1] > Rz - 1e-3) x[1] = Rz - 1e-3; /* inside the wall */
+      for (int k = 0; k < 4 && !miss; k++) miss |= locate_eval(L, FE_P2, S->F->f[fld[k]], x, &v[k]) != PF_OK;
+      if (miss && !pass) {
+        fprintf(f, "%.4f %.4f nan nan nan nan\n", x[0], x[1]);
+        continue;
+      }
       if (miss) continue;
       if (pass) fprintf(f, "%.4f %.4f %.5e %.5e\n", x[0], x[1], v[2], v[3]);
       else fprintf(f, "%.4f %.4f %.5f %.5f %.5e %.5e\n", x[0], x[1], v[0], v[1], v[2], v[3]);

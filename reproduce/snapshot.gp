@@ -1,7 +1,8 @@
 # Snapshots of one run: gnuplot's  call 'reproduce/snapshot.gp' RUN_DIR PNG_PREFIX LABEL
 # For every RUN_DIR/snap_tT.dat (reproduce/figure.c: the grid snapshots with arrows_tT.dat and
 # surface_tT.dat) draws PNG_PREFIX_tT.png: phi (grey), the surface coloured by c, the flow as
-# arrows (lab frame), the wall as black lines; used by fig2.gp, fig4.gp and fig5.gp.
+# arrows (lab frame), the wall as black lines (R(z) from the grid file's header: sloped in Fig. 5;
+# radius 1, straight, for files without it); used by fig2.gp to fig6.gp.
 snap_dir = ARG1
 snap_png = ARG2
 snap_label = ARG3
@@ -25,14 +26,21 @@ do for [s in snaps] {
   sc = STATS_max > 0 ? 0.09 / STATS_max : 1
   umax = STATS_max
   stats s u 1 nooutput
-  set xrange [STATS_min:STATS_max]
+  zl = STATS_min
+  zr = STATS_max
+  set xrange [zl:zr]
   stats sf u 5 nooutput
   set cbrange [STATS_min:STATS_max]
-  set yrange [-1:1]
+  w0 = system("sed -n '1s/.*wall R(z) = \\([^ ]*\\) + \\([^ ]*\\) z.*/\\1/p' ".s)
+  w1 = system("sed -n '1s/.*wall R(z) = \\([^ ]*\\) + \\([^ ]*\\) z.*/\\2/p' ".s)
+  w0 = strlen(w0) > 0 ? real(w0) : 1.0
+  w1 = strlen(w1) > 0 ? real(w1) : 0.0
+  wmax = w0 + w1 * zl > w0 + w1 * zr ? w0 + w1 * zl : w0 + w1 * zr
+  set yrange [-wmax:wmax]
   set title sprintf("%s, %s: phi (grey), c on the surface (colour), flow (arrows; longest = |u| %.3g), lab frame", snap_label, tag, umax) noenhanced
   set output snap_png.'_'.tag.'.png'
-  set arrow 1 from graph 0, first 1 to graph 1, first 1 nohead lw 3 lc rgb "black" front
-  set arrow 2 from graph 0, first -1 to graph 1, first -1 nohead lw 3 lc rgb "black" front
+  set arrow 1 from first zl, first (w0 + w1 * zl) to first zr, first (w0 + w1 * zr) nohead lw 3 lc rgb "black" front
+  set arrow 2 from first zl, first -(w0 + w1 * zl) to first zr, first -(w0 + w1 * zr) nohead lw 3 lc rgb "black" front
   plot s u 1:2:(snap_g($3)):(snap_g($3)):(snap_g($3)) w rgbimage notitle, \
        s u 1:(-$2):(snap_g($3)):(snap_g($3)):(snap_g($3)) w rgbimage notitle, \
        a u 1:2:($3 * sc):($4 * sc) w vectors head size 0.02,20 filled lc rgb "#222222", \
