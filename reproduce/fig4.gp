@@ -2,6 +2,7 @@
 # (a) snapshots at t = 3 of the first seed at u_in 0.1 and p_left 5; (b) c along the surface and
 # (c) u_z along the centreline at the profile times, same runs; (d) u_cell against t for both
 # inflows, active solid (every seed), passive dashed; (e) the same for both pressure drops.
+# fig4_length.png: seed 1 in the channels of 12 and 24 (decisions 28).
 if (!exists("dir")) dir = 'reports/fig4'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
 cases = "inflow_active_u01_s1 pressure_active_p5_s1"
@@ -66,3 +67,20 @@ do for [d = 1:2] {
        0 w l lc rgb "black" notitle
 }
 unset multiplot
+
+# The channel length (decisions 28): seed 1 in the channel of 12 (the figure's) and of 24, to t = 16
+set terminal pngcairo size 900,520 font ",11"
+set output dir.'/fig4_length.png'
+set title "Fig. 4, channel length (seed 1): length 12 solid (ends one radius from the end), 24 dashed"
+set xlabel "t"
+set ylabel "u_{cell}"
+set xrange [0:*]
+set key top left font ",9"
+rf(n) = (f = dir.'/runs/'.n.'/timeseries.dat', have(f) ? f : '/dev/null')
+plot rf('inflow_active_u025_s1') u 2:5 w l lw 2 lc rgb "#2b3a8c" title 'inflow u_in 0.25, length 12', \
+     rf('inflow_long_u025_s1') u 2:5 w l lw 2 dt 2 lc rgb "#2b3a8c" title 'inflow u_in 0.25, length 24', \
+     rf('pressure_active_p10_s1') u 2:5 w l lw 2 lc rgb "#d7301f" title 'p_left 10, length 12', \
+     rf('pressure_long_p20_s1') u 2:5 w l lw 2 dt 2 lc rgb "#d7301f" title 'p_left 20, length 24 (the same gradient)', \
+     rf('pressure_long_p10_s1') u 2:5 w l lw 2 dt 3 lc rgb "#fc8d59" title 'p_left 10, length 24 (the same drop)', \
+     rf('pressure_active_p5_s1') u 2:5 w l lw 2 lc rgb "#238b45" title 'p_left 5, length 12', \
+     0 w l lc rgb "black" notitle
