@@ -172,7 +172,7 @@ pf_study(NAME nightly_fig5 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig5 TABLE
 # a pair and the single cell on h_int 0.02 instead of the figure's 0.01, to t = 0.2
 pf_study(NAME nightly_fig3 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig3 TABLES fig3_short_summary.dat
   COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig3 fig3_short reproduce/figures/fig3.ini
-  friction_fright_pe30_s1_e02,viscosity_vright_pe19p7_s1_e02 0.1,0.2 numerics.t_end=0.2)
+  friction_fright_pe30_s1_e02_dt005,viscosity_vright_pe19p7_s1_e02 0.1,0.2 numerics.t_end=0.2)
 pf_study(NAME nightly_fig6 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig6 TABLES fig6_short_summary.dat
   COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig6 fig6_short reproduce/figures/fig6.ini
   pair_pe20_s1_r02,single_pe20_s1_r02 0.1,0.2 numerics.t_end=0.2 numerics.h_int=0.02)
