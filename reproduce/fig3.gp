@@ -12,7 +12,8 @@ cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
 pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p6 pe15 pe19p7"
 rungs = "r02 e02"
-run(g, c, p, s, r) = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r
+# a run the Courant guard stopped is rerun at dt 0.005 under the name with _dt005 (fig3.ini): prefer it
+run(g, c, p, s, r) = (rd = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r, have(rd.'_dt005/timeseries.dat') ? rd.'_dt005' : rd)
 set grid lc rgb "#dddddd"
 do for [g in grads] {
   do for [p in pes(g)] {
