@@ -86,11 +86,10 @@ static int write_grid(const sim *S, const sim_obs *o, locator *L, const char *di
       int miss = x[1] > Rz + 1e-9;
       if (!miss && x[1] > Rz - 1e-3) x[1] = Rz - 1e-3; /* inside the wall */
       for (int k = 0; k < 4 && !miss; k++) miss |= locate_eval(L, FE_P2, S->F->f[fld[k]], x, &v[k]) != PF_OK;
-      if (miss && !pass) {
-        fprintf(f, "%.4f %.4f nan nan nan nan\n", x[0], x[1]);
+      if (miss) {
+        if (!pass) fprintf(f, "%.4f %.4f nan nan nan nan\n", x[0], x[1]);
         continue;
       }
-      if (miss) continue;
       if (pass) fprintf(f, "%.4f %.4f %.5e %.5e\n", x[0], x[1], v[2], v[3]);
       else fprintf(f, "%.4f %.4f %.5f %.5f %.5e %.5e\n", x[0], x[1], v[0], v[1], v[2], v[3]);
     }
@@ -566,9 +565,10 @@ static void summary_header(FILE *f, const quantity *const *q, int nq)
 static void profiles_complete(const figure *F, const fig_run *r, const scene *sc)
 {
   static const char *const what[] = {"surface", "centreline"};
+  double t_end = run_end_time(r->out, sc);
   for (int i = 0; i < F->nprof; i++)
     for (int w = 0; w < 2; w++) {
-      double t_end = run_end_time(r->out, sc), t = F->prof[i] < 0 ? t_end : F->prof[i];
+      double t = F->prof[i] < 0 ? t_end : F->prof[i];
       if (t > t_end + 1e-9) continue; /* after a guard's end */
       char want[PATHLEN], from[PATHLEN], buf[65536];
       snprintf(want, sizeof want, "%s/%s_t%.2f.dat", r->out, what[w], t);

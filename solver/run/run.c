@@ -578,6 +578,9 @@ done:
   return st;
 }
 
+/* Whether this step writes the table rows (and so may end the run: guard.h). */
+static int table_step(const run_ctx *R) { return R->S->step % R->n_table == 0 || R->S->step == R->n_end; }
+
 /* A new run's step 0: guards, tables, fields and a first checkpoint (so that a run a guard
  * stops early still leaves one). */
 static int run_start(run_ctx *R, int *stopped)
@@ -608,7 +611,7 @@ static int run_outputs(run_ctx *R, double secs, double t0, double t1)
     cells_event(R->cf, S, opt, R->ncell, (int)R->gv.value[GUARD_CELLS]);
     R->ncell = (int)R->gv.value[GUARD_CELLS];
   }
-  int table = S->step % R->n_table == 0 || S->step == R->n_end; /* an end comes at such a step */
+  int table = table_step(R);
   if (table || opt->progress) PF_TRY(sim_observe(S, &R->o)); /* once per step, shared by both */
   if (table) PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, secs));
   if (S->step % R->n_field == 0 || S->step == R->n_end || R->ending) PF_TRY(fields_append(S->F, S->t, R->fw));
@@ -634,8 +637,7 @@ static int run_step(run_ctx *R, int *stopped)
   PF_TRY(step_advance(S));
   R->steps_here++;
   double t1 = pf_time(), secs = t1 - t0;
-  int at_table = S->step % R->n_table == 0 || S->step == R->n_end;
-  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, at_table, &R->gv, &R->halt, &R->end_ev,
+  PF_TRY(guard_step(S, R->opt, &R->gs, &R->lg, R->out, R->ckpt_step, table_step(R), &R->gv, &R->halt, &R->end_ev,
                     &R->ending));
   if (R->halt) {
     *stopped = RUN_GUARD_STOP;
