@@ -646,7 +646,7 @@ static int write_summary(const figure *F, int partial)
 /* ---- Table II from the summaries (reproduce/table2.ini) ---- */
 
 typedef struct {
-  char mode[32], paper[64], paper_passive[8], figure[FIG_STR], active[64], mirror[64], passive[64];
+  char mode[32], paper[64], paper_passive[8], figure[FIG_STR], active[64], mirror[64], passive[64], suffix[32];
 } t2_row;
 typedef struct { t2_row row[16]; int n; double vmin; } t2_set;
 
@@ -669,14 +669,16 @@ static int t2_entry(void *user, const char *section, const char *key, const char
   else if (!strcmp(key, "active")) snprintf(r->active, sizeof r->active, "%s", v);
   else if (!strcmp(key, "mirror")) snprintf(r->mirror, sizeof r->mirror, "%s", v);
   else if (!strcmp(key, "passive")) snprintf(r->passive, sizeof r->passive, "%s", v);
+  else if (!strcmp(key, "suffix")) snprintf(r->suffix, sizeof r->suffix, "%s", v);
   else return 0;
   return 1;
 }
 
-/* Runs of DIR/summary.dat whose names start with prefix: how many, how many go right, and the
- * smallest |u_cell_end| among them.  Returns -1 without a summary. */
-static int t2_count(const char *dir, const char *prefix, int *right, double *umin)
+/* Runs of DIR/summary.dat whose names start with prefix and end with suffix (may be empty): how
+ * many, how many go right, and the smallest |u_cell_end| among them.  Returns -1 without a summary. */
+static int t2_count(const char *dir, const char *prefix, const char *suffix, int *right, double *umin)
 {
+  size_t ls = strlen(suffix);
   char path[PATHLEN], line[8192];
   snprintf(path, sizeof path, "%s/summary.dat", dir);
   FILE *f = fopen(path, "r");
@@ -695,6 +697,8 @@ static int t2_count(const char *dir, const char *prefix, int *right, double *umi
       continue;
     }
     if (nw == 0 || w[0][0] == '#' || strncmp(w[0], prefix, strlen(prefix)) || idir < 0 || iu < 0 || nw <= iu) continue;
+    size_t lw = strlen(w[0]);
+    if (lw < ls || strcmp(w[0] + lw - ls, suffix)) continue;
     n++;
     *right += !strcmp(w[idir], "right");
     *umin = fmin(*umin, fabs(strtod(w[iu], NULL)));
@@ -727,9 +731,9 @@ static int write_table2(const char *tablepath, const char *outdir)
     int na = -1, nm = -1, np = -1, ra = 0, rm = 0, rp = 0;
     double ua, um, up;
     if (fig_read(r->figure, NULL, NULL, NULL, 0, &F, err, sizeof err) == 0) {
-      na = t2_count(F.dir, r->active, &ra, &ua);
-      nm = t2_count(F.dir, r->mirror, &rm, &um);
-      np = t2_count(F.dir, r->passive, &rp, &up);
+      na = t2_count(F.dir, r->active, r->suffix, &ra, &ua);
+      nm = t2_count(F.dir, r->mirror, r->suffix, &rm, &um);
+      np = t2_count(F.dir, r->passive, r->suffix, &rp, &up);
       fig_free(&F);
     }
     char a[32] = "-", m[32] = "-", p[32] = "-", follows[8] = "-", agree[16] = "not_run", paper[64];

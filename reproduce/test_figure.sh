@@ -114,6 +114,14 @@ figure = fig.ini
 active = cue_grad_right
 mirror = cue_grad_left
 passive = cue_passive
+[suffixed]
+paper = towards high friction
+paper_passive = no
+figure = fig.ini
+active = cue_grad_right
+mirror = cue_grad_left
+passive = cue_passive
+suffix = _s2
 [missing]
 paper = somewhere
 paper_passive = yes
@@ -124,6 +132,7 @@ passive = c
 EOF
 "$fig" table2 t2.ini --out . || fail "table2"
 grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
+grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
 grep -qx 'missing somewhere yes - - - - not_run' table2.dat || fail "missing row: $(grep missing table2.dat)"
 grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes |$' table2.md || fail "markdown: $(cat table2.md)"
 echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"
