@@ -104,32 +104,18 @@ awk '$1 == "cue_passive" { exit !($12 == "rear" && ($13 - 1.1)^2 < 1e-12 && $14 
 grep -q '^cue_grad_left_s1 2 left ' $s || fail "direction of cue_grad_left_s1"
 [ -e out/runs/cue_passive/surface_t1.00.dat ] && fail "a profile copied from a run that has none"
 
-cat > t2.ini <<'EOF'
-[table2]
-passive_min_speed = 1e-3
-[frictiotaxis]
-paper = towards high friction
-paper_passive = no
-figure = fig.ini
-active = cue_grad_right
-mirror = cue_grad_left
-passive = cue_passive
-[suffixed]
-paper = towards high friction
-paper_passive = no
-figure = fig.ini
-active = cue_grad_right
-mirror = cue_grad_left
-passive = cue_passive
-suffix = _s2
-[missing]
-paper = somewhere
-paper_passive = yes
-figure = nofig.ini
-active = a
-mirror = b
-passive = c
-EOF
+# the cue's row as the paper's frictiotaxis row, under the section name $1
+t2_row() {
+  printf '[%s]\npaper = towards high friction\npaper_passive = no\nfigure = fig.ini\n' "$1"
+  printf 'active = cue_grad_right\nmirror = cue_grad_left\npassive = cue_passive\n'
+}
+{
+  printf '[table2]\npassive_min_speed = 1e-3\n'
+  t2_row frictiotaxis
+  t2_row suffixed
+  printf 'suffix = _s2\n'
+  printf '[missing]\npaper = somewhere\npaper_passive = yes\nfigure = nofig.ini\nactive = a\nmirror = b\npassive = c\n'
+} > t2.ini
 "$fig" table2 t2.ini --out . || fail "table2"
 grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
 grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
