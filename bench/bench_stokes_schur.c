@@ -2,7 +2,7 @@
  * block-preconditioned Krylov methods, for issue 34 (which solver pays).
  *
  * Usage: bench_stokes_schur SCENE [key=value ...] [--steps N] [--tol T ...] [--gamma G ...]
- *        [--sweight W] [--reuse K]
+ *        [--sweight W] [--reuse K] [--ldl D ...]
  * Steps the scene N times (default 20), takes the Stokes matrix and right-hand side of the last
  * step (Dirichlet rows eliminated) and reports, on one thread:
  *   lu      UMFPACK numeric factorisation + solve (symbolic analysis reused, as in a run)
@@ -13,6 +13,9 @@
  *   al      augmented Lagrangian: A_g = A + g B' W^-1 B (W the lumped rho-weighted pressure mass),
  *           the right-hand side f + g B' W^-1 h, preconditioner [A_g B'; 0 -S_g]^-1 with
  *           S_g^-1 = -(M_eta^-1 + g W^-1)
+ *   ldl     the quasi-definite K - D [0 0; 0 M_eta] by CHOLMOD's LDL' without pivoting, then
+ *           iterative refinement on K (odd --ldl passes try the supernodal factorisation, which
+ *           is LL' only and so fails on it: the record that only the simplicial LDL' applies)
  * Each Krylov solve is to ||b - K x|| <= tol ||b|| (true residual), from x = 0, and its velocity
  * is compared with the LU's (du_rel: max difference over max |u|).  Further --tol values repeat
  * the block solve at those tolerances; --reuse K takes K more steps on the same mesh and solves
@@ -67,8 +70,8 @@ static void pressure_mass(const sim *S, const stokes_params *P, int weighted, do
 
 int main(int argc, char **argv)
 {
-  int st = PF_OK, steps = 20, ngam = 0, ntol = 0, reuse = 0;
-  double tol = 1e-8, gam[8], tols[8];
+  int st = PF_OK, steps = 20, ngam = 0, ntol = 0, reuse = 0, nldl = 0;
+  double tol = 1e-8, gam[8], tols[8], ldl[8];
   scene sc;
   sim *S = NULL;
   const char *path = NULL;
@@ -79,6 +82,7 @@ int main(int argc, char **argv)
     else if (!strcmp(argv[a], "--tol") && a + 1 < argc && ntol < 8) tols[ntol++] = atof(argv[++a]);
     else if (!strcmp(argv[a], "--reuse") && a + 1 < argc) reuse = atoi(argv[++a]);
     else if (!strcmp(argv[a], "--gamma") && a + 1 < argc && ngam < 8) gam[ngam++] = atof(argv[++a]);
+    else if (!strcmp(argv[a], "--ldl") && a + 1 < argc && nldl < 8) ldl[nldl++] = atof(argv[++a]);
     else if (!path) { path = argv[a]; PF_TRY(scene_load(path, &sc)); }
     else PF_TRY(scene_override(&sc, argv[a]));
   }
@@ -138,6 +142,68 @@ int main(int argc, char **argv)
   pressure_mass(S, &SP, 0, wlump);
   pressure_mass(S, &SP, 1, meta);
   saddle *sd = NULL; /* the block solver of numerics.stokes_solver = block (saddle.h) */
+
+  /* --ldl delta: the quasi-definite K_d = K - delta [0 0; 0 M_eta] (M_eta the lumped pressure
+   * mass weighted with 1/eta), factorised by CHOLMOD's LDL' without pivoting (a quasi-definite
+   * matrix has one for every symmetric ordering), then iterative refinement on K itself:
+   * x += K_d^-1 (b - K x) until ||b - K x|| <= tol ||b|| */
+  for (int pass = 0; pass < nldl; pass++) {
+    cholmod_common cm;
+    cholmod_start(&cm);
+    cm.supernodal = pass % 2 ? CHOLMOD_SUPERNODAL : CHOLMOD_SIMPLICIAL;
+    cm.final_ll = 0;
+    cholmod_sparse Kw = {0};
+    Kw.nrow = Kw.ncol = n, Kw.nzmax = K->nnz, Kw.p = K->Ap, Kw.i = K->Ai, Kw.x = K->Ax, Kw.stype = 0;
+    Kw.itype = CHOLMOD_INT, Kw.xtype = CHOLMOD_REAL, Kw.dtype = CHOLMOD_DOUBLE, Kw.sorted = 1, Kw.packed = 1;
+    cholmod_sparse *Ku = cholmod_copy(&Kw, 1, 1, &cm);
+    cholmod_sparse *Dg = cholmod_speye(n, n, CHOLMOD_REAL, &cm);
+    double *dx = Dg->x;
+    for (int j = 0; j < n; j++) dx[j] = j >= nu && !pinned[j - nu] ? -ldl[pass] * meta[j - nu] : 0.0;
+    Dg->stype = 1;
+    double one[2] = {1, 0};
+    cholmod_sparse *Kd = cholmod_add(Ku, Dg, one, one, 1, 1, &cm);
+    t0 = pf_time();
+    cholmod_factor *L = cholmod_analyze(Kd, &cm);
+    double ta = pf_time() - t0;
+    cholmod_factorize(Kd, L, &cm);
+    t0 = pf_time();
+    cholmod_factorize(Kd, L, &cm); /* numeric only, as in a run */
+    tf = pf_time() - t0;
+    int ok = cm.status == CHOLMOD_OK;
+    cholmod_dense *R = cholmod_zeros(n, 1, CHOLMOD_REAL, &cm);
+    double *r = R->x, bn = 0, rn = 0;
+    for (int i = 0; i < n; i++) bn += b[i] * b[i];
+    bn = sqrt(bn);
+    memset(x, 0, sizeof(double) * n);
+    memcpy(r, b, sizeof(double) * n);
+    int its = 0;
+    t0 = pf_time();
+    while (ok && its < 20) {
+      cholmod_dense *d = cholmod_solve(CHOLMOD_A, L, R, &cm);
+      double *dd = d->x;
+      for (int i = 0; i < n; i++) x[i] += dd[i];
+      cholmod_free_dense(&d, &cm);
+      its++;
+      sp_matvec(K, x, r);
+      rn = 0;
+      for (int i = 0; i < n; i++) r[i] = b[i] - r[i], rn += r[i] * r[i];
+      rn = sqrt(rn);
+      if (rn <= tol * bn) break;
+    }
+    ts = pf_time() - t0;
+    double du = 0;
+    for (int i = 0; i < nu; i++) du = fmax(du, fabs(x[i] - xlu[i]));
+    printf("ldl_%s_d%g %.4f %.4f %.4f %d %d %.2e %.2e %.0f (analyse %.3f s, %s)\n", pass % 2 ? "super" : "simpl",
+           ldl[pass], tf, ts, tf + ts, its, its, rn / bn, du / unorm, (double)cm.lnz, ta,
+           ok ? "ok" : "factorisation failed");
+    fflush(stdout);
+    cholmod_free_dense(&R, &cm);
+    cholmod_free_factor(&L, &cm);
+    cholmod_free_sparse(&Kd, &cm);
+    cholmod_free_sparse(&Dg, &cm);
+    cholmod_free_sparse(&Ku, &cm);
+    cholmod_finish(&cm);
+  }
 
   for (int pass = -1; pass < ngam; pass++) {
     double g = pass < 0 ? 0 : gam[pass];
