@@ -24,8 +24,8 @@
 # plus the scaling runs: today at the paper's h_int 5.52e-3 and new at h_int = eps/2 (default
 # rung), so each method has three sizes for the fitted exponent of the chart.
 # Third method, issue 34's baseline: base = $BASE_METHOD (default: the new method with
-# numerics.memory = system, i.e. the figures' method as it ran before 2026-12-24,
-# notes/2026-12-24-performance-8.md) at the default rung (h_int = eps * $NEW_H_RATIO), at
+# numerics.memory = system and numerics.cholesky = auto, i.e. the figures' method as it ran
+# before 2026-12-24, notes/2026-12-24-performance-8.md and -9.md) at the default rung (h_int = eps * $NEW_H_RATIO), at
 # h_int = eps/2 (scale) and at the paper's h_int 5.52e-3 (paper), beside new at the paper's mesh,
 # so that new/base is measured at the figures' rung, at r02 and at the paper's resolution.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
@@ -49,7 +49,7 @@ runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
 NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2 numerics.adapt_margin=1}
 NEW_THREADS=${NEW_THREADS:-2}
-BASE_METHOD=${BASE_METHOD:-$NEW_METHOD numerics.memory=system}
+BASE_METHOD=${BASE_METHOD:-$NEW_METHOD numerics.memory=system numerics.cholesky=auto}
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }

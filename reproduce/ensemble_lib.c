@@ -151,6 +151,7 @@ static const char *const hash_new_keys[][2] = {
   {"[numerics]", "marangoni_stab"},
   {"[guards]", "opening"},
   {"[guards]", "opening_action"},
+  {"[numerics]", "cholesky"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

@@ -3,5 +3,8 @@
 # whose committed tables were made with the old step (bench/step.sh's "today", bench/stability.sh,
 # verify/film_mobility.sh, reproduce/fig2_ladder.sh) source this and add these overrides.
 # shellcheck disable=SC2034
-# numerics.memory = system: the allocator as it was then (bitwise the same results, only slower).
-OLD_STEP=(numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 numerics.memory=system)
+# numerics.memory = system: the allocator as it was then; numerics.cholesky = auto: the
+# extension's supernodal CHOLMOD factorisations as they were then (both give the same results as
+# today's defaults to the tables' digits, only slower).
+OLD_STEP=(numerics.adapt_margin=2 numerics.remesh_mass=interpolate numerics.start_time=0 numerics.memory=system
+  numerics.cholesky=auto)

@@ -2,6 +2,7 @@
 
 #include <gsl/gsl_integration.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <string.h>
 
 #include "pf_util.h"
@@ -36,12 +37,17 @@ static void build_collapsed(int m, fe_quad *q)
  * basis per triangle (bitwise the values fe_basis and fe_basis_grad give). */
 static fe_quad rules[9];
 static int built[9];
+/* set (release) once rule m and its tables are complete: a reader that sees it (acquire) sees
+ * them, so only the first use of a rule takes the lock (the lock on every call, once per
+ * triangle and assembly, was 5% of an r02 step: notes/2026-12-24-performance-9.md) */
+static atomic_int ready[9];
 static double ref_p1[9][FE_MAXQ][3], ref_p2[9][FE_MAXQ][6], ref_g2[9][FE_MAXQ][6][2];
 
 const fe_quad *fe_quad_collapsed(int m)
 {
   if (m < 1) m = 1;
   if (m > 8) m = 8;
+  if (atomic_load_explicit(&ready[m], memory_order_acquire)) return &rules[m];
   /* built once, on first use; the step may assemble on two threads at once (solver/step/step.c) */
 #ifdef _OPENMP
 #pragma omp critical(fe_quad_rules)
@@ -54,6 +60,7 @@ const fe_quad *fe_quad_collapsed(int m)
       fe_basis_grad(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_g2[m][i]);
     }
     built[m] = 1;
+    atomic_store_explicit(&ready[m], 1, memory_order_release);
   }
   return &rules[m];
 }
@@ -62,7 +69,7 @@ const fe_quad *fe_quad_collapsed(int m)
 static int rule_index(const fe_quad *q)
 {
   for (int m = 1; m <= 8; m++)
-    if (q == &rules[m] && built[m]) return m;
+    if (q == &rules[m] && atomic_load_explicit(&ready[m], memory_order_acquire)) return m;
   return -1;
 }
 

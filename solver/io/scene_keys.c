@@ -21,6 +21,7 @@ static const char *const W_MASSCORR[] = {"restoring", "paper", NULL};
 static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL};
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 static const char *const W_MEMORY[] = {"retain", "system", NULL};
+static const char *const W_CHOL[] = {"simplicial", "supernodal", "auto", NULL};
 static const char *const W_STOKES[] = {"lu", "block", NULL};
 static const char *const W_CAPSTAB[] = {"increment", "full", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
@@ -137,6 +138,9 @@ const key_info scene_keys[] = {
          "the allocator's policy for the whole process: retain: freed memory stays mapped, so each step's "
          "factorisations reuse pages instead of faulting in fresh ones (results bitwise the same, peak memory "
          "higher); system: the allocator left as it is"),
+  CHOICE("numerics", "cholesky", numerics.cholesky, W_CHOL, SCENE_CHOL_SIMPLICIAL,
+         "the extension's two CHOLMOD factorisations: simplicial (2 to 2.6 times faster on these P2 systems), "
+         "supernodal, or auto (CHOLMOD's choice: supernodal here, the method before 2026-12-24)"),
   CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
          "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
          "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),

@@ -230,6 +230,16 @@ done:
   return st;
 }
 
+void lin_chol_set_method(lin_chol *ch, lin_chol_method method)
+{
+  int s = method == LIN_CHOL_SIMPLICIAL ? CHOLMOD_SIMPLICIAL : method == LIN_CHOL_SUPERNODAL ? CHOLMOD_SUPERNODAL
+                                                                                               : CHOLMOD_AUTO;
+  if (ch->cm.supernodal == s) return;
+  ch->cm.supernodal = s;
+  if (ch->L) cholmod_free_factor(&ch->L, &ch->cm);
+  pattern_free(&ch->pat);
+}
+
 void lin_chol_destroy(lin_chol **ch)
 {
   if (!ch || !*ch) return;

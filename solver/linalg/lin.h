@@ -53,6 +53,13 @@ const char *lin_ordering_name(lin_ordering ord);
 
 int lin_chol_create(lin_chol **out);
 void lin_chol_destroy(lin_chol **ch);
+/* The factorisation's method: LIN_CHOL_AUTO (CHOLMOD's choice by the flop count per entry of L,
+ * the default), LIN_CHOL_SIMPLICIAL or LIN_CHOL_SUPERNODAL.  A change drops the factor, so the
+ * next lin_chol_factor analyses anew.  On the extension's P2 systems the simplicial factorisation
+ * is 2 to 2.6 times faster than the supernodal one CHOLMOD picks (whose OpenMP regions, one per
+ * supernode, cost more than the dense kernels save there): notes/2026-12-24-performance-9.md. */
+typedef enum { LIN_CHOL_AUTO, LIN_CHOL_SIMPLICIAL, LIN_CHOL_SUPERNODAL } lin_chol_method;
+void lin_chol_set_method(lin_chol *ch, lin_chol_method method);
 int lin_chol_factor(lin_chol *ch, const sp_mat *A);
 /* Solve for nrhs right-hand sides stored one after the other (b and x of length n * nrhs). */
 int lin_chol_solve(lin_chol *ch, int nrhs, const double *b, double *x);

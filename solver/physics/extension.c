@@ -22,6 +22,7 @@ void ext_params_default(ext_params *P)
   P->delta_m = 1e-4;
   P->delta_d = 1e-4;
   P->wall = EXT_WALL_FREE;
+  P->chol = LIN_CHOL_SIMPLICIAL;
 }
 
 int ext_create(const mesh *m, ext **out)
@@ -140,6 +141,7 @@ static int factor_components(ext *e, const ext_params *P, double *vz, double *vr
     if (comp == 1) memcpy(e->sys->A->Ax, e->Ax, sizeof(double) * (size_t)e->sys->A->nnz);
     PF_TRY(asm_dirichlet_matrix(e->sys, nd, idx, val, &e->lift[comp]));
     lin_chol *ch = comp == 0 ? e->chz : e->chr;
+    lin_chol_set_method(ch, P->chol);
     PF_TRY(lin_chol_factor(ch, e->sys->A));
     if (!vz) continue;
     asm_dirichlet_rhs(&e->lift[comp], e->b + comp * n);

@@ -51,6 +51,7 @@ typedef struct {
   double grad_cut, d_floor;  /* paper: 1e-4 and 0.1 */
   ext_wall wall;             /* default EXT_WALL_FREE */
   double delta_m, delta_d;   /* regularisation, 1e-4 each */
+  lin_chol_method chol;      /* the factorisations' method (lin.h); default LIN_CHOL_SIMPLICIAL */
 } ext_params;
 
 typedef struct ext ext;

@@ -73,6 +73,9 @@ void params_ext(const scene *sc, ext_params *P)
   ext_params_default(P);
   P->grad_cut = sc->model.grad_cut;
   P->d_floor = sc->model.diffusion_floor;
+  P->chol = sc->numerics.cholesky == SCENE_CHOL_SUPERNODAL ? LIN_CHOL_SUPERNODAL
+            : sc->numerics.cholesky == SCENE_CHOL_AUTO     ? LIN_CHOL_AUTO
+                                                           : LIN_CHOL_SIMPLICIAL;
   P->wall = sc->boundary.wall_v == SCENE_WALLV_NORMAL ? EXT_WALL_NORMAL
             : sc->boundary.wall_v == SCENE_WALLV_FREE ? EXT_WALL_FREE
                                                       : EXT_WALL_NOSLIP;

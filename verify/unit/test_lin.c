@@ -366,6 +366,36 @@ START_TEST(test_chol_indefinite)
 }
 END_TEST
 
+/* Each factorisation method (lin_chol_set_method) solves the SPD system to the dense reference's
+ * accuracy and rejects the indefinite one; a change of method analyses anew, the same one not. */
+START_TEST(test_chol_methods)
+{
+  enum { n = 40 };
+  double *D = tridiag(n, 2.5), *Di = tridiag(n, 1.0), b[n], x[n], xr[n];
+  sp_mat *A = unit_csc_from_dense(n, D), *Ai = unit_csc_from_dense(n, Di);
+  lin_chol *ch = NULL;
+  ck_assert(A && Ai);
+  for (int i = 0; i < n; i++) b[i] = cos(0.3 * i);
+  dense_reference(n, D, b, xr);
+  ck_assert_int_eq(lin_chol_create(&ch), PF_OK);
+  const lin_chol_method methods[] = {LIN_CHOL_SIMPLICIAL, LIN_CHOL_SUPERNODAL, LIN_CHOL_AUTO};
+  for (int k = 0; k < 3; k++) {
+    lin_chol_set_method(ch, methods[k]);
+    lin_chol_set_method(ch, methods[k]); /* the same again: nothing to redo */
+    ck_assert_int_eq(lin_chol_factor(ch, A), PF_OK);
+    ck_assert_int_eq(lin_chol_stats(ch)->n_symbolic, k + 1);
+    ck_assert_int_eq(lin_chol_solve(ch, 1, b, x), PF_OK);
+    ck_assert_msg(unit_maxdiff(n, x, xr) < 1e-13, "method %d: %g from the dense solution", k, unit_maxdiff(n, x, xr));
+    ck_assert_int_eq(lin_chol_factor(ch, Ai), PF_ERR_SOLVER);
+    ck_assert_msg(strstr(pf_error_message(), "not positive definite"), "method %d: %s", k, pf_error_message());
+    pf_error_clear();
+  }
+  lin_chol_destroy(&ch);
+  sp_destroy(&A), sp_destroy(&Ai);
+  free(D), free(Di);
+}
+END_TEST
+
 Suite *suite_lin(void)
 {
   Suite *s = suite_create("lin");
@@ -382,6 +412,7 @@ Suite *suite_lin(void)
   tcase_add_test(tc, test_chol_spd);
   tcase_add_test(tc, test_chol_upper_only);
   tcase_add_test(tc, test_chol_indefinite);
+  tcase_add_test(tc, test_chol_methods);
   suite_add_tcase(s, tl);
   suite_add_tcase(s, tc);
   return s;
