@@ -621,8 +621,10 @@ static int write_summary(const figure *F, int partial)
   snprintf(path, sizeof path, "%s/summary.dat", F->dir);
   FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
   if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
-  fprintf(f, "# %s runs (%s, t_end = %g, dt = %g, eps = %g, h_int = %g); direction: sign of u_cell at the end\n",
-          F->title, F->run[0].scene, sc0.numerics.t_end, sc0.numerics.dt, sc0.model.eps, sc0.numerics.h_int);
+  fprintf(f, "# %s runs; the first, %s: %s, t_end = %g, dt = %g, eps = %g, h_int = %g (every run's overrides: "
+             "manifest.txt); direction: sign of u_cell at the end\n",
+          F->title, F->run[0].name, F->run[0].scene, sc0.numerics.t_end, sc0.numerics.dt, sc0.model.eps,
+          sc0.numerics.h_int);
   if (ndone < F->nrun) fprintf(f, "# partial: %d of the %d runs have finished\n", ndone, F->nrun);
   if (F->fit[1] > 0) fprintf(f, "# fit window of the growth rates: t in [%g, %g]\n", F->fit[0], F->fit[1]);
   summary_header(f, q, F->ncol);
