@@ -6,7 +6,10 @@ if (!exists("dir")) dir = 'out/polarised'
 ts = dir.'/timeseries.dat'
 stats ts u 1 nooutput
 nend = STATS_max
-tab = (STATS_records > 1) ? nend / (STATS_records - 1) : 1
+# steps between table rows: the second row's step (a start-up ramp's window has no rows, so the
+# row count does not give it)
+tab = 1
+if (STATS_records > 1) { stats ts u 1 every ::1::1 nooutput; tab = STATS_max }
 set terminal pngcairo size 1200,800 font ",11"
 set output dir.'/run.png'
 set multiplot layout 2,1 title sprintf("pfcell run %s: cell outlines at t = 0, 1/4, 1/2, 3/4 and 1 of the run (the leftmost last)", dir) noenhanced
