@@ -32,8 +32,8 @@ set_tests_properties(ensemble_slurm PROPERTIES LABELS full SKIP_RETURN_CODE 77 T
 # The figure driver (reproduce/figure.c, figure.h): every figure is a description in
 # reproduce/figures/ (its scene, runs, snapshot and profile times, summary columns, gnuplot file)
 # and `figure all` writes its manifest, runs it on every core (resumable: finished runs are
-# skipped, interrupted ones continue from their checkpoints), writes the summary, the runner's
-# summary (runs.dat, directions.dat) and the PNGs.  Paths stay relative to the source tree, so
+# skipped, interrupted ones continue from their checkpoints), writes the summary and the runs by
+# case (summary.dat, directions.dat), the runner's summary (runs.dat) and the PNGs.  Paths stay relative to the source tree, so
 # the manifest names no machine path.
 add_executable(figure figure.c figure_lib.c)
 target_compile_definitions(figure PRIVATE _DEFAULT_SOURCE)

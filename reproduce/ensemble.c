@@ -36,8 +36,6 @@
 #include <time.h>
 #include <unistd.h>
 
-#include <gsl/gsl_cdf.h>
-
 #include "ensemble.h"
 #include "pf_util.h"
 
@@ -459,11 +457,8 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
     ens_series_free(&s);
   }
   if (pf_atomic_commit(f, tmp, outpath) != PF_OK) return fprintf(stderr, "ensemble: %s\n", pf_error_message()), 1;
-  /* P(X >= k) for X ~ Binomial(n, 1/2), k the larger count: the chance of at least this bias
-   * towards that side without guidance; two-sided: towards either side */
   int nrun = left + right, k = left > right ? left : right;
-  double p1 = k > 0 ? gsl_cdf_binomial_Q((unsigned)(k - 1), 0.5, (unsigned)nrun) : 1.0;
-  double p2 = 2 * k == nrun ? 1.0 : fmin(1.0, 2 * p1);
+  double p2, p1 = ens_binomial_p(left, right, &p2);
   printf("ensemble: %s: %d runs left, %d right; P(at least %d of %d to one chosen side | no guidance) = %.4g, to "
          "either side %.4g\n", outpath, left, right, k, nrun, p1, p2);
   if (statspath) {

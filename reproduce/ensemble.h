@@ -76,6 +76,11 @@ typedef struct { double *v[ENS_MAXSER]; int ncol; long n, cap; } ens_series;
 int ens_series_read(const char *out, const char *const *want, int nwant, ens_series *s, char *err, size_t n);
 void ens_series_free(ens_series *s);
 
+/* P(X >= k) for X ~ Binomial(left + right, 1/2), k = max(left, right): the chance of at least
+ * this bias towards the majority's side without guidance (1 with no runs); *two_sided: towards
+ * either side. */
+double ens_binomial_p(int left, int right, double *two_sided);
+
 /* The leading numbers of a table row into v[0..max): returns how many. */
 int ens_row_numbers(const char *line, double *v, int max);
 

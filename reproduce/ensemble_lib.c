@@ -8,6 +8,8 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <gsl/gsl_cdf.h>
+
 #include "pf_util.h"
 
 static int bad_name(const char *s)
@@ -368,4 +370,12 @@ ens_state ens_run_state(const ens_run *r, char *why, size_t n)
   }
   snprintf(why, n, "%s without a checkpoint: starts over", *status ? status : "no run_status.txt");
   return ENS_FRESH;
+}
+
+double ens_binomial_p(int left, int right, double *two_sided)
+{
+  int n = left + right, k = left > right ? left : right;
+  double p1 = k > 0 ? gsl_cdf_binomial_Q((unsigned)(k - 1), 0.5, (unsigned)n) : 1.0;
+  *two_sided = 2 * k == n ? 1.0 : fmin(1.0, 2 * p1);
+  return p1;
 }

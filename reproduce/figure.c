@@ -18,9 +18,10 @@
  * summary writes DIR/summary.dat from the runs' timeseries.dat, one row per run with the
  * description's columns (QUANTITIES below); it refuses while a run has not finished (exit 3: a
  * guard stopped it or it failed; 4: not yet at t_end); --partial writes the rows of the runs that have
- * finished and says so in the header.  all does manifest, the runner (-j N, default
- * one per core; resumable), summary, the runner's summary (runs.dat, directions.dat, when the
- * description gives times) and gnuplot (when it gives a gnuplot file).  table2 writes DIR/table2.dat
+ * finished and says so in the header; with it DIR/directions.dat, the same runs by case (the
+ * name without its seed: split, binomial probability, speeds, polarisation, peak).  all does
+ * manifest, the runner (-j N, default one per core; resumable), summary, the runner's summary
+ * (runs.dat, when the description gives times) and gnuplot (when it gives a gnuplot file).  table2 writes DIR/table2.dat
  * and table2.md (default DIR reports) from the summaries that reproduce/table2.ini names: per
  * row of the paper's Table II the directions found with the fraction of runs, the mirror's, the
  * passive droplets' and whether they agree with the paper.  Paths are as given (run
@@ -598,7 +599,103 @@ static int run_done(const figure *F, int k)
   return 0;
 }
 
-/* DIR/summary.dat, one row per run; partial: the finished runs only (the header says how many) */
+/* ---- DIR/directions.dat: the runs by case ---- */
+
+/* A run's case: its name without the seed's level (a token s1, s2, ...), so that the seeds of
+ * one set of conditions share it. */
+static void case_of(const char *name, char *out, size_t n)
+{
+  char buf[64], *save = NULL;
+  size_t len = 0;
+  snprintf(buf, sizeof buf, "%s", name);
+  out[0] = 0;
+  for (char *w = strtok_r(buf, "_", &save); w; w = strtok_r(NULL, "_", &save)) {
+    if (w[0] == 's' && w[1] && strspn(w + 1, "0123456789") == strlen(w + 1)) continue;
+    len += (size_t)snprintf(out + len, len < n ? n - len : 0, "%s%s", len ? "_" : "", w);
+  }
+}
+
+/* mean and sample standard deviation of the finite values among v[0..n) (nan without; sd nan
+ * with one) */
+static void mean_sd(const double *v, int n, double *mean, double *sd)
+{
+  double s = 0, q = 0;
+  int m = 0;
+  for (int i = 0; i < n; i++)
+    if (isfinite(v[i])) s += v[i], m++;
+  *mean = m ? s / m : NAN;
+  for (int i = 0; i < n; i++)
+    if (isfinite(v[i])) q += (v[i] - *mean) * (v[i] - *mean);
+  *sd = m > 1 ? sqrt(q / (m - 1)) : NAN;
+}
+
+/* |u_cell| at t, nan if the run ended before t */
+static double speed_at(const series *s, double t)
+{
+  return LAST(s, C_T) < t - 1e-9 ? NAN : fabs(u_at(s, t));
+}
+
+/* |u_cell| at the end below this: no side chosen (above the drift of a relaxing cigar, 3e-4 to
+ * 8e-4: notes/2026-12-20-pilots.md; Table II's passive_min_speed) */
+#define FIG_UNDECIDED 1e-3
+
+/* One row per case over its finished runs (done[k]): how many go left, right (the sign of u_cell
+ * at the end) or are undecided (|u_cell| < FIG_UNDECIDED there), the two-sided binomial
+ * probability of the decided split without a cue, the speed |u_cell| at t = 10 and 20, the time
+ * to polarise (|c_R - c_L| >= 0.5) of those that did, the peak speed and its time. */
+static int write_directions(const figure *F, const int *done)
+{
+  char path[PATHLEN], tmp[PATHLEN + 8], key[FIG_MAXRUN][64];
+  snprintf(path, sizeof path, "%s/directions.dat", F->dir);
+  FILE *f = pf_atomic_open(path, tmp, sizeof tmp);
+  if (!f) return fprintf(stderr, "figure: cannot write %s\n", tmp), 1;
+  fprintf(f, "# %s by case (a case: the run name without its seed), finished runs only (figure summary); left,\n"
+             "# right: the sign of u_cell at the end, undecided: |u_cell| < %g there; p_two_sided: P(a split at\n"
+             "# least this uneven, to either side | Binomial(left + right, 1/2)), the chance of it without a cue;\n"
+             "# u10, u20: |u_cell| at t = 10, 20 (mean, sample sd; runs that reached it); polarised: runs with\n"
+             "# |c_R - c_L| >= 0.5 at some time, t_pol its first time (mean, sd); u_peak, t_peak: the largest\n"
+             "# |u_cell| and its time (means)\n"
+             "# case runs left right undecided p_two_sided u10_mean u10_sd u20_mean u20_sd polarised t_pol_mean "
+             "t_pol_sd u_peak_mean t_peak_mean\n",
+          F->title, FIG_UNDECIDED);
+  for (int k = 0; k < F->nrun; k++) case_of(F->run[k].name, key[k], sizeof key[k]);
+  for (int k = 0; k < F->nrun; k++) {
+    int first = 1;
+    for (int j = 0; j < k; j++) first &= strcmp(key[j], key[k]) != 0;
+    if (!first) continue;
+    int n = 0, left = 0, right = 0, und = 0, npol = 0;
+    double u10[FIG_MAXRUN], u20[FIG_MAXRUN], tp[FIG_MAXRUN], up[FIG_MAXRUN], tk[FIG_MAXRUN];
+    for (int j = k; j < F->nrun; j++) {
+      series s;
+      if (!done[j] || strcmp(key[j], key[k]) || series_read(F->run[j].out, &s)) continue;
+      double ue = LAST(&s, C_U);
+      if (fabs(ue) < FIG_UNDECIDED) und++;
+      else if (ue > 0) right++;
+      else left++;
+      u10[n] = speed_at(&s, 10), u20[n] = speed_at(&s, 20), tp[n] = t_polarised(&s);
+      npol += isfinite(tp[n]);
+      long pk = peak_row(&s);
+      up[n] = fabs(s.v[C_U][pk]), tk[n] = s.v[C_T][pk];
+      n++;
+      series_free(&s);
+    }
+    if (n == 0) continue;
+    double p2, m[10];
+    ens_binomial_p(left, right, &p2);
+    mean_sd(u10, n, &m[0], &m[1]);
+    mean_sd(u20, n, &m[2], &m[3]);
+    mean_sd(tp, n, &m[4], &m[5]);
+    mean_sd(up, n, &m[6], &m[7]);
+    mean_sd(tk, n, &m[8], &m[9]);
+    fprintf(f, "%s %d %d %d %d %.4g %.4e %.3e %.4e %.3e %d %.4g %.3g %.4e %.4g\n", key[k], n, left, right, und, p2,
+            m[0], m[1], m[2], m[3], npol, m[4], m[5], m[6], m[8]);
+  }
+  if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
+  return 0;
+}
+
+/* DIR/summary.dat, one row per run; partial: the finished runs only (the header says how many);
+ * then DIR/directions.dat from the same runs */
 static int write_summary(const figure *F, int partial)
 {
   const quantity *q[FIG_MAXCOL];
@@ -642,7 +739,7 @@ static int write_summary(const figure *F, int partial)
     series_free(&s);
   }
   if (pf_atomic_commit(f, tmp, path) != PF_OK) return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;
-  return 0;
+  return write_directions(F, done);
 }
 
 /* ---- Table II from the summaries (reproduce/table2.ini) ---- */
@@ -781,7 +878,7 @@ static int spawn(char *const *argv)
 
 static int run_all(const figure *F, const char *self, const char *jobs, const char *gnuplot)
 {
-  char ens[PATHLEN], man[PATHLEN], out[PATHLEN], stats[PATHLEN], expr[PATHLEN + 16];
+  char ens[PATHLEN], man[PATHLEN], out[PATHLEN], expr[PATHLEN + 16];
   const char *slash = strrchr(self, '/');
   snprintf(ens, sizeof ens, "%.*sensemble", slash ? (int)(slash - self + 1) : 0, self);
   snprintf(man, sizeof man, "%s/manifest.txt", F->dir);
@@ -790,10 +887,9 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
   char *run[] = {ens, "-j", (char *)jobs, man, NULL}, *run_default[] = {ens, man, NULL};
   if ((rc = spawn(jobs ? run : run_default))) return rc;
   if ((rc = write_summary(F, 0))) return rc;
-  if (F->times[0]) {
+  if (F->times[0]) { /* runs.dat; directions.dat is write_summary's, by case */
     snprintf(out, sizeof out, "%s/runs.dat", F->dir);
-    snprintf(stats, sizeof stats, "%s/directions.dat", F->dir);
-    char *sum[] = {ens, "--summary", man, "--times", (char *)F->times, "--out", out, "--stats", stats, NULL};
+    char *sum[] = {ens, "--summary", man, "--times", (char *)F->times, "--out", out, NULL};
     if ((rc = spawn(sum))) return rc;
   }
   if (F->gnuplot[0]) {

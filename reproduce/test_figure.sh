@@ -6,6 +6,8 @@
 #   - the summary from hand-made run tables: c_R - c_L = 0.004 exp(0.3 t) gives lambda 0.3 (to 1e-6)
 #     and its halves, the direction is the sign of u_cell at the end, an unfinished run stops it
 #     (exit 4) unless --partial, which writes the finished rows and says so;
+#   - directions.dat from the same runs, by case (seeds together): split, binomial probability,
+#     undecided runs, polarisation and peak;
 #   - Table II from that summary: active, mirror and passive counts and the agreement column.
 # usage: test_figure.sh FIGURE SOURCE_DIR WORK_DIR
 set -uo pipefail
@@ -103,6 +105,12 @@ awk '$1 == "cue_passive" { exit !($12 == "rear" && ($13 - 1.1)^2 < 1e-12 && $14 
   fail "myosin side, turn times or change of cue_passive (u through zero at t = 1): $(grep cue_passive $s)"
 grep -q '^cue_grad_left_s1 2 left ' $s || fail "direction of cue_grad_left_s1"
 [ -e out/runs/cue_passive/surface_t1.00.dat ] && fail "a profile copied from a run that has none"
+# directions.dat: the seeds of a case together (the name without its seed), the split, the
+# binomial probability, the speeds at t = 10 and 20 (nan: these runs end at 4), polarisation, peak
+d=out/directions.dat
+grep -qx 'cue_grad_right 2 0 2 0 0.5 nan nan nan nan 1 3.1 nan 1.5000e-02 4' $d || fail "case row: $(grep cue_grad_right $d)"
+grep -qx 'cue_grad_left 2 2 0 0 0.5 nan nan nan nan 0 nan nan 1.5000e-02 4' $d || fail "case row: $(grep cue_grad_left $d)"
+grep -qx 'cue_passive 1 0 0 1 1 nan nan nan nan 0 nan nan 9.0000e-04 4' $d || fail "undecided row: $(grep cue_passive $d)"
 
 # the cue's row as the paper's frictiotaxis row, under the section name $1
 t2_row() {
