@@ -36,10 +36,9 @@ static void build_collapsed(int m, fe_quad *q)
  * points: the same for every triangle, so fe_elem_eval looks them up instead of evaluating the
  * basis per triangle (bitwise the values fe_basis and fe_basis_grad give). */
 static fe_quad rules[9];
-static int built[9];
 /* set (release) once rule m and its tables are complete: a reader that sees it (acquire) sees
- * them, so only the first use of a rule takes the lock (the lock on every call, once per
- * triangle and assembly, was 5% of an r02 step: notes/2026-12-24-performance-9.md) */
+ * them, so only the first use of a rule takes the lock (once per triangle and assembly before;
+ * no measurable cost either way, notes/2026-12-24-performance-9.md) */
 static atomic_int ready[9];
 static double ref_p1[9][FE_MAXQ][3], ref_p2[9][FE_MAXQ][6], ref_g2[9][FE_MAXQ][6][2];
 
@@ -52,14 +51,13 @@ const fe_quad *fe_quad_collapsed(int m)
 #ifdef _OPENMP
 #pragma omp critical(fe_quad_rules)
 #endif
-  if (!built[m]) {
+  if (!atomic_load_explicit(&ready[m], memory_order_relaxed)) {
     build_collapsed(m, &rules[m]);
     for (int i = 0; i < rules[m].n; i++) {
       fe_basis(FE_P1, rules[m].xi[i], rules[m].eta[i], ref_p1[m][i]);
       fe_basis(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_p2[m][i]);
       fe_basis_grad(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_g2[m][i]);
     }
-    built[m] = 1;
     atomic_store_explicit(&ready[m], 1, memory_order_release);
   }
   return &rules[m];
