@@ -563,14 +563,14 @@ static void summary_header(FILE *f, const quantity *const *q, int nq)
  * RUN/centreline_tT.dat: the engine writes the surface during the run; for a run another engine
  * ran (pfcell), and for the centreline, the run's own profiles/ table of that step (the same
  * writers, run.c) is copied. */
-static void profiles_complete(const figure *F, const fig_run *r, const scene *sc)
+static void profiles_complete(const figure *F, const fig_run *r, const scene *sc, double t_last)
 {
   static const char *const what[] = {"surface", "centreline"};
   double t_end = run_end_time(r->out, sc);
   for (int i = 0; i < F->nprof; i++)
     for (int w = 0; w < 2; w++) {
       double t = F->prof[i] < 0 ? t_end : F->prof[i];
-      if (t > t_end + 1e-9) continue; /* after a guard's end */
+      if (t > t_end + 1e-9 || t > t_last + 0.5 * sc->numerics.dt) continue; /* after a guard's end, or not reached yet */
       char want[PATHLEN], from[PATHLEN], buf[65536];
       snprintf(want, sizeof want, "%s/%s_t%.2f.dat", r->out, what[w], t);
       snprintf(from, sizeof from, "%s/profiles/%s_%08ld.dat", r->out, what[w], lround(t / sc->numerics.dt));
@@ -591,12 +591,14 @@ static int run_done(const figure *F, int k)
   series s;
   scene sc;
   const fig_run *r = &F->run[k];
-  if (!run_usable(r->out)) return 3;
-  int bad = run_scene_of(r, &sc) || series_read(r->out, &s) || LAST(&s, C_T) < run_end_time(r->out, &sc) - 0.5 * sc.numerics.dt;
+  if (run_scene_of(r, &sc) || series_read(r->out, &s)) return run_usable(r->out) ? 4 : 3;
+  double t_last = s.n > 0 ? LAST(&s, C_T) : -1;
   series_free(&s);
-  if (bad) return 4;
-  profiles_complete(F, r, &sc);
-  return 0;
+  /* the profile times a running (or stopped) run has passed are copied as well, for the
+   * figures of --partial */
+  if (t_last >= 0) profiles_complete(F, r, &sc, t_last);
+  if (!run_usable(r->out)) return 3;
+  return t_last < 0 || t_last < run_end_time(r->out, &sc) - 0.5 * sc.numerics.dt ? 4 : 0;
 }
 
 /* ---- DIR/directions.dat: the runs by case ---- */

@@ -79,6 +79,21 @@ mkrun cue_grad_left_s2 -0.02 -1
 [ $? = 4 ] || fail "summary with an unfinished run should exit 4"
 "$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial"
 grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "partial header: $(head -3 out/summary.dat)"
+# a running run: --partial copies the profile times it has passed (profiles/ holds every 10th
+# step; the profile time 1 is step 100 at the default dt 0.01), not those ahead of its last row
+d=out/runs/cue_passive
+mkdir -p $d/profiles
+echo "running step=5 t=0.5" > $d/run_status.txt
+printf '# centreline (rho = 0) at t = 1\n# z u_z v_z phi c\n0 0.01 0.01 1 1\n' > $d/profiles/centreline_00000100.dat
+awk 'BEGIN { print "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof cells axis_cells courant step_seconds"
+  for (i = 0; i <= 5; i++) printf "%d %.6f 1 1 0 -1 1 0 0 1 1 100 1 1 0 0.5\n", i, i / 10 }' > $d/timeseries.dat
+"$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial, one run at t = 0.5"
+[ -e $d/centreline_t1.00.dat ] && fail "a profile time the running run has not reached was copied"
+awk 'BEGIN { for (i = 6; i <= 15; i++) printf "%d %.6f 1 1 0 -1 1 0 0 1 1 100 1 1 0 0.5\n", i, i / 10 }' >> $d/timeseries.dat
+"$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial, one run at t = 1.5"
+cmp -s $d/centreline_t1.00.dat $d/profiles/centreline_00000100.dat || fail "the passed profile time of a running run was not copied"
+grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "a running run counted as finished"
+rm -rf $d
 mkrun cue_passive 0.0009 -1 turn
 printf '# surface\n# cell s z rho\n0 0 -1 0\n0 1 -0.5 0.85\n0 2 0 0.9\n0 3 0.5 0.87\n0 4 1 0\n' > out/runs/cue_grad_right_s1/surface_t4.00.dat
 # two cells: cell 0 at -0.1 + 0.05 t (left until t = 2), cell 1 at 0.05; a row with one cell (merged) is not a pair's
