@@ -144,4 +144,18 @@ grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat |
 grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
 grep -qx 'missing somewhere yes - - - - not_run' table2.dat || fail "missing row: $(grep missing table2.dat)"
 grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes |$' table2.md || fail "markdown: $(cat table2.md)"
+# rung_check.sh: a run against a partner at fixed times (the partner ends at t = 2: nan after)
+rc=$(dirname "$0")/rung_check.sh
+mkdir -p rc_ref rc_a
+for d in rc_ref:1 rc_a:1.1; do
+  awk -v f="${d#*:}" -v n="$([ "${d%%:*}" = rc_a ] && echo 2 || echo 4)" 'BEGIN {
+    print "# step t V_rel m_rel u_cell z_left z_right u_left u_right c_left c_right ndof cells axis_cells courant step_seconds"
+    for (i = 0; i <= 10 * n; i++) printf "%d %.6f 1 1 %.8e -1 1 0 0 1 %.8e 100 1 1 0 0.5\n", i, i / 10, f * 0.01 * i, 1 + 0.001 * i }' > "${d%%:*}/timeseries.dat"
+done
+bash "$rc" rc.dat 1,2,3,9 rc_ref rc_a || fail "rung_check"
+[ "$(grep -vc '^#' rc.dat)" = 3 ] || fail "rung_check: rows at the reference's times only: $(cat rc.dat)"
+awk '$1 == 2 { exit !(($2 - 0.2)^2 < 1e-14 && ($3 - 0.02)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && $7^2 < 1e-14) }' rc.dat ||
+  fail "rung_check at t = 2: $(grep '^2 ' rc.dat)"
+grep -q '^3 0.3 0.03 nan nan nan nan$' rc.dat || fail "rung_check past the partner's end: $(grep '^3 ' rc.dat)"
+bash "$rc" rc.dat 1 rc_ref missing 2> /dev/null && fail "rung_check accepted a run without a table"
 echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"

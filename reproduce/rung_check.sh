@@ -1,0 +1,49 @@
+#!/bin/bash
+# rung_check.sh OUT TIMES REF RUN...: a run against its partners on other rungs (or steps).
+# REF and RUN are run directories (their timeseries.dat); TIMES a comma list. OUT gets, per time
+# that REF has reached, u_cell and c_R - c_L of REF, then per RUN its two values and their
+# differences to REF: du_rel = u / u_ref - 1, ddc = dc - dc_ref (nan: that run has not reached t).
+# Used for the cheaper rung's check of Fig. 3 (reports/fig3/rung_check.dat; issue 35).
+set -euo pipefail
+[ $# -ge 4 ] || { echo "usage: rung_check.sh OUT TIMES REF RUN..." >&2; exit 2; }
+out=$1 times=$2 ref=$3
+shift 3
+for d in "$ref" "$@"; do
+  [ -r "$d/timeseries.dat" ] || { echo "rung_check: no $d/timeseries.dat" >&2; exit 1; }
+done
+tmp=$(mktemp "$out.XXXXXX")
+trap 'rm -f "$tmp"' EXIT
+# the value of column 5 (u_cell) and 11 - 10 (c_right - c_left) at each time, one line per time
+at() {
+  awk -v times="$times" 'BEGIN { n = split(times, T, ",") }
+    /^#/ { next }
+    { for (i = 1; i <= n; i++) if (($2 - T[i])^2 < 1e-12) { u[i] = $5; dc[i] = $11 - $10; have[i] = 1 } }
+    END { for (i = 1; i <= n; i++) if (have[i]) printf "%.10g %.10g\n", u[i], dc[i]; else print "nan nan" }' "$1/timeseries.dat"
+}
+# the columns, one file per run, pasted beside the times
+cols=()
+at "$ref" > "$tmp.ref"
+cols+=("$tmp.ref")
+k=1
+for d in "$@"; do at "$d" > "$tmp.$k"; cols+=("$tmp.$k"); k=$((k + 1)); done
+tr ',' '\n' <<< "$times" > "$tmp.t"
+{
+  echo "# rung_check.sh: u_cell and c_R - c_L of the reference run and its partners at fixed times"
+  echo "# ref: $ref"
+  k=1
+  for d in "$@"; do echo "# run $k: $d"; k=$((k + 1)); done
+  printf "# t u_ref dc_ref"
+  k=1
+  for d in "$@"; do printf " u_%d dc_%d du_rel_%d ddc_%d" $k $k $k $k; k=$((k + 1)); done
+  echo
+  paste -d' ' "$tmp.t" "${cols[@]}" | awk '$2 != "nan" {
+      printf "%s %s %s", $1, $2, $3
+      for (i = 4; i < NF; i += 2) {
+        if ($i == "nan") printf " nan nan nan nan"
+        else printf " %s %s %.4e %.4e", $i, $(i + 1), $i / $2 - 1, $(i + 1) - $3
+      }
+      printf "\n" }'
+} > "$tmp"
+rm -f "$tmp.ref" "$tmp.t" "$tmp".[0-9]*
+mv "$tmp" "$out"
+trap - EXIT
