@@ -60,10 +60,19 @@ figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # the figures' method (decisions 24); then make reproduce-table2 for their rows of Table II
 figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
 figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
-# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27: 126 runs
-# at r02 to t = 20, about 1.1 hours each with numerics.memory = retain (1.8 to 2.5 s per step,
-# two runs side by side, Fig. 8's r02 runs of 2026-12-24), some 140 core-hours
-figure_reproduce(reproduce-fig3 reproduce/figures/fig3.ini)
+# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27: the
+# ensembles above our threshold to t = 30, those at the paper's Pe to t = 20; then the rung checks
+# (rung_check.sh: seed 1, gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe)
+set(FIG3_RUNS reports/fig3/runs)
+set(FIG3_T 2,6,10,14,18,20,22,24,25,26,27,28,28.5,29,29.5,30)
+add_custom_target(reproduce-fig3
+  COMMAND figure all reproduce/figures/fig3.ini --gnuplot ${GNUPLOT}
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction.dat ${FIG3_T}
+    ${FIG3_RUNS}/friction_fright_pe28p4_s1_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011
+    ${FIG3_RUNS}/friction_fright_pe28p4_s1_e02 ${FIG3_RUNS}/friction_fright_pe28p4_s1_p02
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_viscosity.dat ${FIG3_T}
+    ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011
+  DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 # Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
 # steps of 7.7 s in the pilots (290,000 unknowns, beside other work, before numerics.memory =
 # retain, which makes a step of that size about 1.7 times cheaper), about 6.4 hours per run then
