@@ -60,9 +60,10 @@ figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # the figures' method (decisions 24); then make reproduce-table2 for their rows of Table II
 figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
 figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
-# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27: the
-# ensembles above our threshold to t = 30, those at the paper's Pe to t = 20; then the rung checks
-# (rung_check.sh: seed 1, gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe)
+# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the Pe of decisions 27 on the rung of
+# decisions 29 (m011): the ensembles above our threshold to t = 30 (about 45 minutes per run), at
+# the paper's Pe to t = 20 (30 minutes), some 70 core-hours; then the rung checks (rung_check.sh:
+# seed 1, gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe)
 set(FIG3_RUNS reports/fig3/runs)
 set(FIG3_T 2,6,10,14,18,20,22,24,25,26,27,28,28.5,29,29.5,30)
 add_custom_target(reproduce-fig3

@@ -5,13 +5,14 @@
 # seed, coloured by case (gradient right, gradient left, uniform), passive droplet dashed.
 if (!exists("dir")) dir = 'reports/fig3'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
-# gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's)
+# gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's);
+# the rungs: the ensembles' (m011, decisions 29), r02 and e02 (their checks)
 grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
 pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p6 pe15 pe19p7"
-rungs = "r02 e02"
+rungs = "m011 r02 e02"
 # a run the Courant guard stopped is rerun at dt 0.005 under the name with _dt005 (fig3.ini): prefer it
 run(g, c, p, s, r) = (rd = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r, have(rd.'_dt005/timeseries.dat') ? rd.'_dt005' : rd)
 set grid lc rgb "#dddddd"
