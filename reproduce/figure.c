@@ -576,11 +576,23 @@ static void profiles_complete(const figure *F, const fig_run *r, const scene *sc
       snprintf(from, sizeof from, "%s/profiles/%s_%08ld.dat", r->out, what[w], lround(t / sc->numerics.dt));
       struct stat sb;
       if (stat(want, &sb) == 0 || stat(from, &sb) != 0) continue;
-      FILE *a = fopen(from, "rb"), *b = a ? fopen(want, "wb") : NULL;
+      /* through a temporary name, so that an interrupted copy never stands as the profile */
+      char tmp[PATHLEN + 8];
+      snprintf(tmp, sizeof tmp, "%s.tmp", want);
+      FILE *a = fopen(from, "rb"), *b = a ? fopen(tmp, "wb") : NULL;
       size_t n;
-      while (a && b && (n = fread(buf, 1, sizeof buf, a)) > 0) fwrite(buf, 1, n, b);
-      if (a) fclose(a);
-      if (b && fclose(b) != 0) fprintf(stderr, "figure: cannot write %s\n", want);
+      int bad = !a || !b;
+      while (!bad && (n = fread(buf, 1, sizeof buf, a)) > 0) bad = fwrite(buf, 1, n, b) != n;
+      if (a) {
+        bad |= ferror(a) != 0;
+        fclose(a);
+      }
+      if (b) bad |= fclose(b) != 0;
+      if (!bad) bad = rename(tmp, want) != 0;
+      if (bad) {
+        fprintf(stderr, "figure: cannot write %s\n", want);
+        if (b) remove(tmp);
+      }
     }
 }
 

@@ -3,7 +3,8 @@
 # REF and RUN are run directories (their timeseries.dat); TIMES a comma list. OUT gets, per time
 # that REF has reached, u_cell and c_R - c_L of REF, then per RUN its two values and their
 # differences to REF: du_rel = u / u_ref - 1, ddc = dc - dc_ref (nan: that run has not reached t).
-# Used for the cheaper rung's check of Fig. 3 (reports/fig3/rung_check.dat; issue 35).
+# Used for the cheaper rung's check of Fig. 3 (reports/fig3/rung_check_{friction,viscosity}.dat,
+# make reproduce-fig3; issue 35).
 set -euo pipefail
 [ $# -ge 4 ] || { echo "usage: rung_check.sh OUT TIMES REF RUN..." >&2; exit 2; }
 out=$1 times=$2 ref=$3
@@ -12,7 +13,7 @@ for d in "$ref" "$@"; do
   [ -r "$d/timeseries.dat" ] || { echo "rung_check: no $d/timeseries.dat" >&2; exit 1; }
 done
 tmp=$(mktemp "$out.XXXXXX")
-trap 'rm -f "$tmp"' EXIT
+trap 'rm -f "$tmp" "$tmp".*' EXIT
 # the value of column 5 (u_cell) and 11 - 10 (c_right - c_left) at each time, one line per time
 at() {
   awk -v times="$times" 'BEGIN { n = split(times, T, ",") }
@@ -40,10 +41,12 @@ tr ',' '\n' <<< "$times" > "$tmp.t"
       printf "%s %s %s", $1, $2, $3
       for (i = 4; i < NF; i += 2) {
         if ($i == "nan") printf " nan nan nan nan"
+        else if ($2 == 0) printf " %s %s nan %.4e", $i, $(i + 1), $(i + 1) - $3
         else printf " %s %s %.4e %.4e", $i, $(i + 1), $i / $2 - 1, $(i + 1) - $3
       }
       printf "\n" }'
 } > "$tmp"
 rm -f "$tmp.ref" "$tmp.t" "$tmp".[0-9]*
+chmod 644 "$tmp"
 mv "$tmp" "$out"
 trap - EXIT

@@ -154,8 +154,9 @@ for d in rc_ref:1 rc_a:1.1; do
 done
 bash "$rc" rc.dat 1,2,3,9 rc_ref rc_a || fail "rung_check"
 [ "$(grep -vc '^#' rc.dat)" = 3 ] || fail "rung_check: rows at the reference's times only: $(cat rc.dat)"
-awk '$1 == 2 { exit !(($2 - 0.2)^2 < 1e-14 && ($3 - 0.02)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && $7^2 < 1e-14) }' rc.dat ||
+awk '$1 == 2 { ok = ($2 - 0.2)^2 < 1e-14 && ($3 - 0.02)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && $7^2 < 1e-14 } END { exit !ok }' rc.dat ||
   fail "rung_check at t = 2: $(grep '^2 ' rc.dat)"
 grep -q '^3 0.3 0.03 nan nan nan nan$' rc.dat || fail "rung_check past the partner's end: $(grep '^3 ' rc.dat)"
 bash "$rc" rc.dat 1 rc_ref missing 2> /dev/null && fail "rung_check accepted a run without a table"
+[ -z "$(ls rc.dat.* 2> /dev/null)" ] || fail "rung_check left temporary files: $(ls rc.dat.*)"
 echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"
