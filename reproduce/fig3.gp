@@ -6,7 +6,7 @@
 if (!exists("dir")) dir = 'reports/fig3'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
 # gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's);
-# the rungs: the ensembles' (m011, decisions 29), r02 and e02 (their checks)
+# the rungs: the ensembles' (r02), m011 and e02 (their checks; decisions 29)
 grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
