@@ -576,23 +576,18 @@ static void profiles_complete(const figure *F, const fig_run *r, const scene *sc
       snprintf(from, sizeof from, "%s/profiles/%s_%08ld.dat", r->out, what[w], lround(t / sc->numerics.dt));
       struct stat sb;
       if (stat(want, &sb) == 0 || stat(from, &sb) != 0) continue;
-      /* through a temporary name, so that an interrupted copy never stands as the profile */
+      /* pf_atomic_*: an interrupted copy never stands as the profile */
       char tmp[PATHLEN + 8];
-      snprintf(tmp, sizeof tmp, "%s.tmp", want);
-      FILE *a = fopen(from, "rb"), *b = a ? fopen(tmp, "wb") : NULL;
+      FILE *a = fopen(from, "rb"), *b = a ? pf_atomic_open(want, tmp, sizeof tmp) : NULL;
       size_t n;
-      int bad = !a || !b;
-      while (!bad && (n = fread(buf, 1, sizeof buf, a)) > 0) bad = fwrite(buf, 1, n, b) != n;
-      if (a) {
-        bad |= ferror(a) != 0;
-        fclose(a);
+      while (b && (n = fread(buf, 1, sizeof buf, a)) > 0 && fwrite(buf, 1, n, b) == n) {}
+      int read_bad = a && ferror(a);
+      if (a) fclose(a);
+      if (b && read_bad) {
+        fclose(b);
+        remove(tmp);
       }
-      if (b) bad |= fclose(b) != 0;
-      if (!bad) bad = rename(tmp, want) != 0;
-      if (bad) {
-        fprintf(stderr, "figure: cannot write %s\n", want);
-        if (b) remove(tmp);
-      }
+      if (!b || read_bad || pf_atomic_commit(b, tmp, want) != PF_OK) fprintf(stderr, "figure: cannot write %s\n", want);
     }
 }
 
@@ -604,13 +599,13 @@ static int run_done(const figure *F, int k)
   scene sc;
   const fig_run *r = &F->run[k];
   if (run_scene_of(r, &sc) || series_read(r->out, &s)) return run_usable(r->out) ? 4 : 3;
-  double t_last = s.n > 0 ? LAST(&s, C_T) : -1;
+  double t_last = LAST(&s, C_T); /* series_read fails on a table without rows */
   series_free(&s);
   /* the profile times a running (or stopped) run has passed are copied as well, for the
    * figures of --partial */
-  if (t_last >= 0) profiles_complete(F, r, &sc, t_last);
+  profiles_complete(F, r, &sc, t_last);
   if (!run_usable(r->out)) return 3;
-  return t_last < 0 || t_last < run_end_time(r->out, &sc) - 0.5 * sc.numerics.dt ? 4 : 0;
+  return t_last < run_end_time(r->out, &sc) - 0.5 * sc.numerics.dt ? 4 : 0;
 }
 
 /* ---- DIR/directions.dat: the runs by case ---- */

@@ -21,23 +21,25 @@ at() {
     { for (i = 1; i <= n; i++) if (($2 - T[i])^2 < 1e-12) { u[i] = $5; dc[i] = $11 - $10; have[i] = 1 } }
     END { for (i = 1; i <= n; i++) if (have[i]) printf "%.10g %.10g\n", u[i], dc[i]; else print "nan nan" }' "$1/timeseries.dat"
 }
-# the columns, one file per run, pasted beside the times
-cols=()
+# the columns, one file per run, pasted beside the times; the header names the runs
 at "$ref" > "$tmp.ref"
-cols+=("$tmp.ref")
-k=1
-for d in "$@"; do at "$d" > "$tmp.$k"; cols+=("$tmp.$k"); k=$((k + 1)); done
 tr ',' '\n' <<< "$times" > "$tmp.t"
+cols=("$tmp.t" "$tmp.ref")
+names="" heads=""
+k=1
+for d in "$@"; do
+  at "$d" > "$tmp.$k"
+  cols+=("$tmp.$k")
+  names+="# run $k: $d"$'\n'
+  heads+=" u_$k dc_$k du_rel_$k ddc_$k"
+  k=$((k + 1))
+done
 {
   echo "# rung_check.sh: u_cell and c_R - c_L of the reference run and its partners at fixed times"
   echo "# ref: $ref"
-  k=1
-  for d in "$@"; do echo "# run $k: $d"; k=$((k + 1)); done
-  printf "# t u_ref dc_ref"
-  k=1
-  for d in "$@"; do printf " u_%d dc_%d du_rel_%d ddc_%d" $k $k $k $k; k=$((k + 1)); done
-  echo
-  paste -d' ' "$tmp.t" "${cols[@]}" | awk '$2 != "nan" {
+  printf "%s" "$names"
+  echo "# t u_ref dc_ref$heads"
+  paste -d' ' "${cols[@]}" | awk '$2 != "nan" {
       printf "%s %s %s", $1, $2, $3
       for (i = 4; i < NF; i += 2) {
         if ($i == "nan") printf " nan nan nan nan"
@@ -46,7 +48,5 @@ tr ',' '\n' <<< "$times" > "$tmp.t"
       }
       printf "\n" }'
 } > "$tmp"
-rm -f "$tmp.ref" "$tmp.t" "$tmp".[0-9]*
 chmod 644 "$tmp"
-mv "$tmp" "$out"
-trap - EXIT
+mv "$tmp" "$out" # the EXIT trap removes the column files
