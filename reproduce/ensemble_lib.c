@@ -154,6 +154,8 @@ static const char *const hash_new_keys[][2] = {
   {"[guards]", "opening"},
   {"[guards]", "opening_action"},
   {"[numerics]", "cholesky"},
+  {"[numerics]", "substep_courant"},
+  {"[numerics]", "max_substeps"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

@@ -537,6 +537,11 @@ static int validate_mesh(const scene *s)
             also(s, KEY("model", "eps"), a, sizeof a));
   if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->numerics.start_substeps > 1 && s->numerics.start_time > 0)
     FAIL_AT(KEY("numerics", "start_substeps"), " > 1 needs numerics.time_scheme = euler (bdf2 keeps a constant step)");
+  if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->numerics.substep_courant > 0)
+    FAIL_AT(KEY("numerics", "substep_courant"), " > 0 needs numerics.time_scheme = euler (bdf2 keeps a constant step)");
+  if (s->numerics.substep_courant > 0 && s->numerics.max_substeps < 2)
+    FAIL_AT(KEY("numerics", "max_substeps"), " leaves substep_courant = %g nothing to do: need max_substeps >= 2",
+            s->numerics.substep_courant);
   if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->model.coupling == SCENE_COUPLING_MONOLITHIC)
     FAIL_AT(KEY("numerics", "time_scheme"), " = bdf2 needs the split step (%s)",
             also(s, KEY("model", "coupling"), a, sizeof a));

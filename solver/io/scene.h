@@ -65,7 +65,7 @@ typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_
  * the first table row at which it trips (guard.h).  The first three equal SCENE_GUARD_*. */
 typedef enum { SCENE_OPENING_OFF, SCENE_OPENING_WARN, SCENE_OPENING_STOP, SCENE_OPENING_END } scene_opening_action;
 
-#define SCENE_NKEYS 84        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 86        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -119,6 +119,8 @@ typedef struct {
     scene_time_scheme time_scheme;
     double start_time; /* steps beginning before it are split into start_substeps sub-steps */
     int start_substeps;
+    double substep_courant; /* > 0: each step split so that max |v| dt_sub / h_int <= it (0: off) */
+    int max_substeps;       /* at most this many such sub-steps per step */
     double krylov_tol;
     int krylov_max_its;
     scene_stokes_solver stokes_solver; /* lu: UMFPACK; block: FGMRES, block preconditioner (saddle.h) */

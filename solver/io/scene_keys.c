@@ -148,6 +148,12 @@ const key_info scene_keys[] = {
          "start-up: every step that begins before this time is taken as start_substeps sub-steps"),
   INT("numerics", "start_substeps", numerics.start_substeps, 1, 64, 1,
       "start-up: sub-steps per step (of dt / start_substeps) before start_time; euler only"),
+  NONNEG("numerics", "substep_courant", numerics.substep_courant, 0,
+         "adaptive sub-steps: every step is split into the fewest equal sub-steps (at most max_substeps) "
+         "that keep the interface Courant number max |v| dt_sub / h_int of the velocity the step begins with "
+         "at or below this; 0: off (euler only; docs/time-stepping.md 2c)"),
+  INT("numerics", "max_substeps", numerics.max_substeps, 1, 64, 1,
+      "adaptive sub-steps: the most sub-steps of one step (dt / max_substeps is the smallest sub-step)"),
   POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),
   INT("numerics", "krylov_max_its", numerics.krylov_max_its, 1, 200, 8,
       "solver = reuse: iterations before the step factorises anew"),

@@ -60,8 +60,8 @@ static double count_nonfinite(const fields *F)
   return (double)bad;
 }
 
-/* max |v| dt / h_int and -min c over the band nodes 0.05 < phi < 0.95. */
-static void band_values(const sim *S, double *courant, double *cneg)
+/* max |v| and -min c over the band nodes 0.05 < phi < 0.95. */
+static void band_extrema(const sim *S, double *vmax_out, double *cneg)
 {
   const fields *F = S->F;
   const double *phi = F->f[FIELD_PHI], *vz = F->f[FIELD_VZ], *vr = F->f[FIELD_VR], *c = F->f[FIELD_C];
@@ -72,8 +72,25 @@ static void band_values(const sim *S, double *courant, double *cneg)
     vmax = fmax(vmax, hypot(vz[i], vr[i]));
     cmin = fmin(cmin, c[i]);
   }
-  *courant = vmax * S->sc.numerics.dt / S->sc.numerics.h_int;
+  *vmax_out = vmax;
   *cneg = -cmin;
+}
+
+double guard_band_speed(const sim *S)
+{
+  double vmax, cneg;
+  band_extrema(S, &vmax, &cneg);
+  return vmax;
+}
+
+/* max |v| dt / h_int and -min c over the band.  dt is numerics.dt, or with adaptive sub-steps
+ * (numerics.substep_courant) the last step's sub-step, the step the interface was moved by. */
+static void band_values(const sim *S, double *courant, double *cneg)
+{
+  double vmax, dt = S->sc.numerics.dt;
+  band_extrema(S, &vmax, cneg);
+  if (S->sc.numerics.substep_courant > 0 && S->nsub > 0) dt /= S->nsub;
+  *courant = vmax * dt / S->sc.numerics.h_int;
 }
 
 int guard_measure(const sim *S, guard_values *g)

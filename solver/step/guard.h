@@ -64,6 +64,10 @@ int guard_lookup(const char *name);
 void guard_describe(const guard_event *ev, char *buf, size_t n);
 /* Measure every guard on S. */
 int guard_measure(const sim *S, guard_values *g);
+
+/* max |v| over the band nodes 0.05 < phi < 0.95 (the speed of the Courant guard and of the
+ * adaptive sub-steps, numerics.substep_courant). */
+double guard_band_speed(const sim *S);
 /* Whether guard k trips with value x against threshold h. */
 int guard_trips(guard_kind k, double x, double h);
 /* Measure S and list the guards that report at this step (stops and ends always; warnings the

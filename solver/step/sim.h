@@ -59,6 +59,7 @@ typedef struct {
   coupled *cp; /* coupling = monolithic */
   sim_timing tm;
   double dt_sub; /* the size of the sub-step being taken (step_advance), 0 outside a step */
+  int nsub;      /* sub-steps of the last step (start-up or numerics.substep_courant; 0 before one) */
 } sim;
 
 /* Observables of docs/model.md at the current state. */

@@ -1,10 +1,12 @@
 #include "step.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "contour.h"
 #include "fe.h"
+#include "guard.h"
 #include "params.h"
 #include "pf_util.h"
 #include "surface_force.h"
@@ -381,12 +383,14 @@ done:
   return st;
 }
 
-int step_remesh(sim *S)
+/* Remesh if the interface nears the edge of its band, or (needed_only = 0) adapt_interval steps
+ * after the last remesh. */
+static int remesh_if(sim *S, int needed_only)
 {
   int st = PF_OK;
   if (S->sc.model.interface != SCENE_INTERFACE_CH || S->fixed_mesh) return PF_OK;
-  if (S->step - S->last_adapt < S->sc.numerics.adapt_interval && !adapt_needed(S->F->m, S->F->f[FIELD_PHI], &S->ap))
-    return PF_OK;
+  int due = !needed_only && S->step - S->last_adapt >= S->sc.numerics.adapt_interval;
+  if (!due && !adapt_needed(S->F->m, S->F->f[FIELD_PHI], &S->ap)) return PF_OK;
   double t0 = pf_time();
   PF_TRY(fields_transfer(S->F, S->macro, &S->ap, S->sc.model.grad_cut, &S->last_remesh));
   /* numerics.remesh_mass = conserve: the nodal transfer changes the surface mass
@@ -402,10 +406,12 @@ int step_remesh(sim *S)
   S->last_adapt = S->step;
   S->nremesh++;
   PF_TRY(sim_solvers_rebuild(S));
-  S->tm.adapt = pf_time() - t0;
+  S->tm.adapt += pf_time() - t0;
 done:
   return st;
 }
+
+int step_remesh(sim *S) { return remesh_if(S, 0); }
 
 int step_advance(sim *S)
 {
@@ -415,9 +421,23 @@ int step_advance(sim *S)
   /* the start-up: steps that begin before numerics.start_time are taken as start_substeps
    * sub-steps of dt / start_substeps (the strong initial transient; docs/time-stepping.md) */
   int nsub = S->t < sc->numerics.start_time - 1e-9 * sc->numerics.dt ? sc->numerics.start_substeps : 1;
+  int adaptive = sc->numerics.substep_courant > 0;
+  if (adaptive) {
+    /* adaptive sub-steps (docs/time-stepping.md 2c): the fewest that keep the Courant number of
+     * the velocity the step begins with at or below substep_courant, at most max_substeps */
+    double C = guard_band_speed(S) * sc->numerics.dt / sc->numerics.h_int;
+    double want = ceil(C / sc->numerics.substep_courant - 1e-12);
+    int na = want >= sc->numerics.max_substeps ? sc->numerics.max_substeps : want < 1 ? 1 : (int)want;
+    if (na > nsub) nsub = na;
+  }
   memset(&S->tm, 0, sizeof S->tm);
   S->dt_sub = sc->numerics.dt / nsub;
-  for (int k = 0; k < nsub; k++) PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
+  S->nsub = nsub;
+  for (int k = 0; k < nsub; k++) {
+    PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
+    /* the interface may leave its band within a long step: remesh between sub-steps where needed */
+    if (adaptive && k + 1 < nsub) PF_TRY(remesh_if(S, 1));
+  }
   S->step++;
   S->t = sc->numerics.dt * (double)S->step;
   PF_TRY(step_remesh(S));

@@ -85,6 +85,18 @@ START_TEST(test_node_noise_mesh_dependent)
 }
 END_TEST
 
+/* The small polarised cell of the step tests: eps = h_int = 0.16 in a channel 6 long, the mode
+ * start of the given amplitude. */
+static void small_cell(scene *sc, double amplitude)
+{
+  ck_assert_int_eq(scene_defaults(sc), PF_OK);
+  sc->model.eps = 0.16;
+  sc->numerics.h_int = 0.16;
+  sc->domain.length = 6;
+  sc->init.concentration = SCENE_INIT_MODE;
+  sc->init.amplitude = amplitude;
+}
+
 /* The start-up (numerics.start_time, start_substeps) takes each early step as sub-steps: on a
  * fixed mesh, 3 steps of dt 0.02 split in 2 are the 6 steps of dt 0.01, bit for bit (every
  * field), and after start_time the steps are whole again (the 4th step differs from 2 more
@@ -92,12 +104,7 @@ END_TEST
 START_TEST(test_start_substeps)
 {
   scene sc;
-  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
-  sc.model.eps = 0.16;
-  sc.numerics.h_int = 0.16;
-  sc.domain.length = 6;
-  sc.init.concentration = SCENE_INIT_MODE;
-  sc.init.amplitude = 0.5;
+  small_cell(&sc, 0.5);
   scene sub = sc;
   sc.numerics.dt = 0.01;
   sub.numerics.dt = 0.02;
@@ -126,6 +133,67 @@ START_TEST(test_start_substeps)
 }
 END_TEST
 
+/* Adaptive sub-steps (numerics.substep_courant, max_substeps): a step that begins with a zero
+ * velocity is whole; with a bound far below the flow's Courant number every later step is
+ * max_substeps sub-steps, and 3 steps of dt 0.2 split in 4 (the first by the start-up) are the
+ * 12 steps of dt 0.05 bit for bit, remeshing included (adapt_interval out of reach, so both
+ * remesh exactly where the interface nears its band's edge); with a moderate bound the count is
+ * the fewest that keep the starting velocity's Courant number at or below it. */
+START_TEST(test_substep_courant)
+{
+  scene sc;
+  small_cell(&sc, 0.9);
+  sc.numerics.adapt_interval = 1000000;
+  sc.numerics.adapt_margin = 0;
+  sc.numerics.h_bulk = 0.64;
+  scene sub = sc, whole = sc;
+  sc.numerics.dt = 0.05;
+  sub.numerics.dt = 0.2;
+  sub.numerics.substep_courant = 1e-9;
+  sub.numerics.max_substeps = 4;
+  sub.numerics.start_time = 0.01; /* the first step (v = 0) by the start-up */
+  sub.numerics.start_substeps = 4;
+  whole.numerics.dt = 0.2;
+  whole.numerics.substep_courant = 1e-9;
+  whole.numerics.max_substeps = 4;
+  sim *A = NULL, *B = NULL, *W = NULL;
+  ck_assert_int_eq(sim_create(&sc, &A), PF_OK);
+  ck_assert_int_eq(sim_create(&sub, &B), PF_OK);
+  ck_assert_int_eq(sim_create(&whole, &W), PF_OK);
+  ck_assert_int_eq(step_advance(W), PF_OK);
+  ck_assert_int_eq(W->nsub, 1); /* v = 0 at the start */
+  for (int k = 0; k < 12; k++) ck_assert_int_eq(step_advance(A), PF_OK);
+  for (int k = 0; k < 3; k++) {
+    ck_assert_int_eq(step_advance(B), PF_OK);
+    ck_assert_int_eq(B->nsub, 4);
+  }
+  ck_assert(fabs(A->t - B->t) < 1e-15 && B->step == 3);
+  ck_assert_int_eq(A->nremesh, B->nremesh);
+  ck_assert_msg(A->nremesh > 0, "no remesh in 12 steps: the test does not reach the remesh between sub-steps");
+  int n2 = fe_ndof(A->F->m, FE_P2);
+  ck_assert_int_eq(n2, fe_ndof(B->F->m, FE_P2));
+  for (int f = 0; f < FIELD_NOUT; f++)
+    for (int i = 0; i < n2; i++)
+      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g", fields_name(f),
+                    i, A->F->f[f][i], B->F->f[f][i]);
+  /* a moderate bound: the count follows the starting velocity */
+  B->sc.numerics.substep_courant = 0.05;
+  B->sc.numerics.max_substeps = 64;
+  int seen_more = 0;
+  for (int k = 0; k < 3; k++) {
+    double C = guard_band_speed(B) * B->sc.numerics.dt / B->sc.numerics.h_int;
+    ck_assert_int_eq(step_advance(B), PF_OK);
+    ck_assert_msg(C / B->nsub <= 0.05 * (1 + 1e-12) && (B->nsub == 1 || C / (B->nsub - 1) > 0.05),
+                  "Courant %g at dt: %d sub-steps", C, B->nsub);
+    seen_more |= B->nsub > 1;
+  }
+  ck_assert_msg(seen_more, "the flow is too slow for the bound: every step was whole");
+  sim_destroy(&A);
+  sim_destroy(&B);
+  sim_destroy(&W);
+}
+END_TEST
+
 /* init.relax_time: the pre-phase is the passive droplet's steps, bit for bit (every field after 3
  * steps of dt 0.01 equals a passive scene's with c = c0, on the same adapted mesh); then the clock
  * reads t = 0, step 0, c is the mode start on the relaxed shape, m0 its surface mass, V0 the
@@ -133,13 +201,8 @@ END_TEST
 START_TEST(test_relax)
 {
   scene sc;
-  ck_assert_int_eq(scene_defaults(&sc), PF_OK);
-  sc.model.eps = 0.16;
-  sc.numerics.h_int = 0.16;
+  small_cell(&sc, 0.5);
   sc.numerics.adapt_interval = 2;
-  sc.domain.length = 6;
-  sc.init.concentration = SCENE_INIT_MODE;
-  sc.init.amplitude = 0.5;
   scene pas = sc;
   sc.init.relax_time = 0.03;
   pas.model.surface = SCENE_SURFACE_PASSIVE;
@@ -256,6 +319,7 @@ Suite *suite_sim(void)
   TCase *ts = tcase_create("step");
   tcase_set_timeout(ts, 120);
   tcase_add_test(ts, test_start_substeps);
+  tcase_add_test(ts, test_substep_courant);
   tcase_add_test(ts, test_no_cell);
   tcase_add_test(ts, test_relax);
   suite_add_tcase(s, ts);
