@@ -535,10 +535,6 @@ static int validate_mesh(const scene *s)
   if (!(s->numerics.h_int <= eps))
     FAIL_AT(KEY("numerics", "h_int"), " is too coarse for eps = %g: need h_int <= eps (%s)", eps,
             also(s, KEY("model", "eps"), a, sizeof a));
-  if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->numerics.start_substeps > 1 && s->numerics.start_time > 0)
-    FAIL_AT(KEY("numerics", "start_substeps"), " > 1 needs numerics.time_scheme = euler (bdf2 keeps a constant step)");
-  if (s->numerics.time_scheme == SCENE_TIME_BDF2 && s->numerics.substep_courant > 0)
-    FAIL_AT(KEY("numerics", "substep_courant"), " > 0 needs numerics.time_scheme = euler (bdf2 keeps a constant step)");
   if (s->numerics.substep_courant > 0 && s->numerics.max_substeps < 2)
     FAIL_AT(KEY("numerics", "max_substeps"), " leaves substep_courant = %g nothing to do: need max_substeps >= 2",
             s->numerics.substep_courant);

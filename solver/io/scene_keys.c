@@ -147,11 +147,13 @@ const key_info scene_keys[] = {
   NONNEG("numerics", "start_time", numerics.start_time, 0,
          "start-up: every step that begins before this time is taken as start_substeps sub-steps"),
   INT("numerics", "start_substeps", numerics.start_substeps, 1, 64, 1,
-      "start-up: sub-steps per step (of dt / start_substeps) before start_time; euler only"),
+      "start-up: sub-steps per step (of dt / start_substeps) before start_time; backward Euler ones under "
+      "either scheme (bdf2 starts anew after them)"),
   NONNEG("numerics", "substep_courant", numerics.substep_courant, 0,
          "adaptive sub-steps: every step is split into the fewest equal sub-steps (at most max_substeps) "
          "that keep the interface Courant number max |v| dt_sub / h_int of the velocity the step begins with "
-         "at or below this; 0: off (euler only; docs/time-stepping.md 2c)"),
+         "at or below this; backward Euler sub-steps under either scheme (bdf2 starts anew after them); 0: off "
+         "(docs/time-stepping.md 2c)"),
   INT("numerics", "max_substeps", numerics.max_substeps, 1, 64, 1,
       "adaptive sub-steps: the most sub-steps of one step (dt / max_substeps is the smallest sub-step)"),
   POS("numerics", "krylov_tol", numerics.krylov_tol, 1e-8, "solver = reuse: relative residual of each solve"),

@@ -433,8 +433,15 @@ int step_advance(sim *S)
   memset(&S->tm, 0, sizeof S->tm);
   S->dt_sub = sc->numerics.dt / nsub;
   S->nsub = nsub;
+  int bdf2 = sc->numerics.time_scheme == SCENE_TIME_BDF2;
   for (int k = 0; k < nsub; k++) {
-    PF_TRY(S->cp ? step_monolithic(S) : step_split(S));
+    if (S->cp) PF_TRY(step_monolithic(S));
+    else if (bdf2 && nsub > 1) {
+      /* bdf2 keeps a constant step: a split step is taken as backward Euler sub-steps, and the
+       * next whole step starts the two-step history anew (docs/time-stepping.md 2c) */
+      PF_TRY(split_euler(S));
+      S->F->hist = 0;
+    } else PF_TRY(step_split(S));
     /* the interface may leave its band within a long step: remesh between sub-steps where needed */
     if (adaptive && k + 1 < nsub) PF_TRY(remesh_if(S, 1));
   }

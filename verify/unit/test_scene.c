@@ -353,8 +353,6 @@ static const bad_scene BAD[] = {
   {"[cell]\nheight = 2.1\nlength = 3.24\n", 1, 2, {"cell.height = 2.1", "does not fit"}},
   {"[cell]\nshape = sphere\nradius = 1\n", 1, 3, {"cell.radius = 1", "does not fit"}},
   {"[cell]\nlength = 1.5\n", 1, 2, {"cell.length = 1.5", "length >= height"}},
-  {"[numerics]\ntime_scheme = bdf2\nsubstep_courant = 0.1\nmax_substeps = 4\n", 1, 3,
-   {"numerics.substep_courant = 0.1", "needs numerics.time_scheme = euler"}},
   {"[numerics]\nsubstep_courant = 0.1\n", 1, 0, {"numerics.max_substeps = 1", "need max_substeps >= 2"}},
   {"[cell]\ncenter = 5\n", 1, 2, {"cell.center = 5", "cell spans z in [3.38, 6.62]"}},
   {"[domain]\nlength = 3.26\n", 1, 2, {"domain.length = 3.26", "within [-1.59, 1.59]"}},

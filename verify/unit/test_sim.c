@@ -85,6 +85,15 @@ START_TEST(test_node_noise_mesh_dependent)
 }
 END_TEST
 
+/* Every output field of A and B equal bit for bit at the n2 P2 nodes. */
+static void assert_fields_equal(const sim *A, const sim *B, int n2)
+{
+  for (int f = 0; f < FIELD_NOUT; f++)
+    for (int i = 0; i < n2; i++)
+      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g", fields_name(f),
+                    i, A->F->f[f][i], B->F->f[f][i]);
+}
+
 /* The small polarised cell of the step tests: eps = h_int = 0.16 in a channel 6 long, the mode
  * start of the given amplitude. */
 static void small_cell(scene *sc, double amplitude)
@@ -118,10 +127,7 @@ START_TEST(test_start_substeps)
   for (int k = 0; k < 3; k++) ck_assert_int_eq(step_advance(B), PF_OK);
   ck_assert(A->t == B->t && B->step == 3);
   int n2 = fe_ndof(A->F->m, FE_P2);
-  for (int f = 0; f < FIELD_NOUT; f++)
-    for (int i = 0; i < n2; i++)
-      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g", fields_name(f),
-                    i, A->F->f[f][i], B->F->f[f][i]);
+  assert_fields_equal(A, B, n2);
   ck_assert_int_eq(step_advance(A), PF_OK);
   ck_assert_int_eq(step_advance(A), PF_OK);
   ck_assert_int_eq(step_advance(B), PF_OK);
@@ -172,10 +178,7 @@ START_TEST(test_substep_courant)
   ck_assert_msg(A->nremesh > 0, "no remesh in 12 steps: the test does not reach the remesh between sub-steps");
   int n2 = fe_ndof(A->F->m, FE_P2);
   ck_assert_int_eq(n2, fe_ndof(B->F->m, FE_P2));
-  for (int f = 0; f < FIELD_NOUT; f++)
-    for (int i = 0; i < n2; i++)
-      ck_assert_msg(A->F->f[f][i] == B->F->f[f][i], "field %s differs at node %d: %.17g against %.17g", fields_name(f),
-                    i, A->F->f[f][i], B->F->f[f][i]);
+  assert_fields_equal(A, B, n2);
   /* a moderate bound: the count follows the starting velocity */
   B->sc.numerics.substep_courant = 0.05;
   B->sc.numerics.max_substeps = 64;
@@ -191,6 +194,37 @@ START_TEST(test_substep_courant)
   sim_destroy(&A);
   sim_destroy(&B);
   sim_destroy(&W);
+}
+END_TEST
+
+/* Sub-steps under bdf2 (the start-up or substep_courant): a split step is backward Euler
+ * sub-steps, bit for bit those of the euler scheme, and the next whole step starts the two-step
+ * history anew (F->hist 0 after the split step, 1 after the whole one, 2 after the next). */
+START_TEST(test_bdf2_substeps)
+{
+  scene sc;
+  small_cell(&sc, 0.5);
+  scene b = sc;
+  sc.numerics.dt = 0.01;
+  b.numerics.time_scheme = SCENE_TIME_BDF2;
+  b.numerics.dt = 0.02;
+  b.numerics.start_time = 0.01; /* the first step only */
+  b.numerics.start_substeps = 2;
+  sim *A = NULL, *B = NULL;
+  ck_assert_int_eq(sim_create(&sc, &A), PF_OK);
+  ck_assert_int_eq(sim_create(&b, &B), PF_OK);
+  A->fixed_mesh = B->fixed_mesh = 1;
+  for (int k = 0; k < 2; k++) ck_assert_int_eq(step_advance(A), PF_OK);
+  ck_assert_int_eq(step_advance(B), PF_OK);
+  ck_assert_int_eq(B->F->hist, 0);
+  int n2 = fe_ndof(A->F->m, FE_P2);
+  assert_fields_equal(A, B, n2);
+  ck_assert_int_eq(step_advance(B), PF_OK);
+  ck_assert_int_eq(B->F->hist, 1);
+  ck_assert_int_eq(step_advance(B), PF_OK);
+  ck_assert_int_eq(B->F->hist, 2);
+  sim_destroy(&A);
+  sim_destroy(&B);
 }
 END_TEST
 
@@ -320,6 +354,7 @@ Suite *suite_sim(void)
   tcase_set_timeout(ts, 120);
   tcase_add_test(ts, test_start_substeps);
   tcase_add_test(ts, test_substep_courant);
+  tcase_add_test(ts, test_bdf2_substeps);
   tcase_add_test(ts, test_no_cell);
   tcase_add_test(ts, test_relax);
   suite_add_tcase(s, ts);
