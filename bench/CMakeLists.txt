@@ -24,6 +24,12 @@ add_custom_target(bench-step-full
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/step.sh $<TARGET_FILE:pfcell> full
   DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
   COMMENT "Fig. 2 step benchmark (to t = 2) into reports/bench/step_full.dat")
+# make bench-slow: the time step in the slow phase of a Fig. 3 run (bench/slow_phase.sh,
+# reports/bench/slow_phase.dat; about an hour on one core)
+add_custom_target(bench-slow
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slow_phase.sh $<TARGET_FILE:pfcell>
+  DEPENDS pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} USES_TERMINAL
+  COMMENT "Slow-phase time-step benchmark into reports/bench/slow_phase.dat")
 # make bench-stability: the stability map, dt against h_int for both time schemes (bench/stability.sh)
 add_custom_target(bench-stability
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stability.sh $<TARGET_FILE:pfcell>
