@@ -9,7 +9,8 @@
  *    Asserted on every step without a remesh, to round-off: e_n = e_{n-1} (alpha = 0) and
  *    e_n = (1 - alpha) e_{n-1} (restoring), e = m/m0 - 1.
  *    The paper's printed correction, alpha = 0.25: m^n - m0 = (1 + alpha A)(m^{n-1} - m0) grows.
- *    numerics.remesh_mass = conserve, alpha = 0: the remeshes change m no more than round-off.
+ *    numerics.remesh_mass = conserve, alpha = 0: the remeshes change m no more than round-off,
+ *    with backward Euler and with BDF2 (whose history c_prev is rescaled as well).
  * 3. Stable range of alpha for the restoring form: an imposed 1% mass error on a fixed sphere
  *    (frozen interface, no flow) decays like |1 - alpha|^n for alpha = 0.5, 1, 1.5 and grows for
  *    alpha = 2.5.
@@ -142,6 +143,17 @@ int main(int argc, char **argv)
             "above 1e-10 (else the conserve case tests nothing)", d_none);
   vc_expect(d_cons < 1e-12, "alpha = 0, remesh_mass = conserve: max |m/m0 - 1| = %.3e over %d steps with remeshes, "
             "expected round-off (< 1e-12)", d_cons, n_adapt);
+  /* the same under bdf2: its step conserves (3 m^n - 4 m^(n-1) + m^(n-2)) / 2, so the history's
+   * mass (phi_prev, c_prev on the new mesh) must be restored too, or each remesh leaves a drift of
+   * half the history's transfer error (decisions 22) */
+  coarse(&sc);
+  sc.model.alpha = 0;
+  sc.numerics.remesh_mass = SCENE_REMESH_CONSERVE;
+  sc.numerics.time_scheme = SCENE_TIME_BDF2;
+  double d_cons2 = run("adaptive_alpha0_conserve_bdf2", &sc, 0, n_adapt, 1.0, t.f, &last, NULL, &k_cons);
+  vc_expect(k_cons < n_adapt, "conserve, bdf2: no remesh in %d steps", n_adapt);
+  vc_expect(d_cons2 < 1e-12, "alpha = 0, remesh_mass = conserve, bdf2: max |m/m0 - 1| = %.3e over %d steps with "
+            "remeshes, expected round-off (< 1e-12)", d_cons2, n_adapt);
   (void)d_none;
   (void)d_rest;
   (void)d_paper;

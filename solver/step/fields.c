@@ -56,10 +56,11 @@ done:
 }
 
 /* Sharp volume and surface mass of F (for the remesh report). */
-static void measure(const fields *F, double grad_cut, double *V, double *mass)
+static void measure(const fields *F, double grad_cut, double *V, double *mass, double *mass_prev)
 {
   *V = contour_volume(F->m, F->f[FIELD_PHI], 0.5);
   *mass = fe_surface_mass(F->m, F->f[FIELD_PHI], F->f[FIELD_C], grad_cut);
+  *mass_prev = F->hist ? fe_surface_mass(F->m, F->f[FIELD_PHI_PREV], F->f[FIELD_C_PREV], grad_cut) : 0;
 }
 
 int fields_transfer(fields *F, const mesh *macro, const adapt_params *p, double grad_cut, fields_report *rep)
@@ -70,7 +71,7 @@ int fields_transfer(fields *F, const mesh *macro, const adapt_params *p, double 
   fields G = {0};
   double t0 = pf_time();
   rep->nt_old = F->m->nt;
-  measure(F, grad_cut, &rep->V_old, &rep->m_old);
+  measure(F, grad_cut, &rep->V_old, &rep->m_old, &rep->mp_old);
   PF_TRY(adapt_rebuild(macro, F->m, F->f[FIELD_PHI], p, &G.m));
   double t1 = pf_time();
   PF_TRY(locate_create(F->m, &L));
@@ -86,7 +87,7 @@ int fields_transfer(fields *F, const mesh *macro, const adapt_params *p, double 
   rep->t_build = t1 - t0;
   rep->t_transfer = pf_time() - t1;
   rep->nt_new = F->m->nt;
-  measure(F, grad_cut, &rep->V_new, &rep->m_new);
+  measure(F, grad_cut, &rep->V_new, &rep->m_new, &rep->mp_new);
 done:
   free_arrays(&G);
   mesh_destroy(&G.m);

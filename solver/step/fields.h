@@ -34,10 +34,11 @@ void fields_destroy(fields **F);
 const char *fields_name(int k);
 
 /* What a remesh did: sizes, the sharp cell volume V = vol(phi > 1/2) and the surface mass
- * 2 pi int |grad phi|* c rho before and after the transfer, and its cost. */
+ * 2 pi int |grad phi|* c rho before and after the transfer, the same mass of the bdf2 history
+ * (phi_prev, c_prev; 0 when hist = 0), and its cost. */
 typedef struct {
   int nt_old, nt_new;
-  double V_old, V_new, m_old, m_new;
+  double V_old, V_new, m_old, m_new, mp_old, mp_new;
   double t_build, t_transfer;
 } fields_report;
 

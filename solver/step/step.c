@@ -396,12 +396,18 @@ static int remesh_if(sim *S, int needed_only)
   /* numerics.remesh_mass = conserve: the nodal transfer changes the surface mass
    * m = 2 pi int |grad phi|* c rho a little at every remesh (the only change of m the
    * concentration step does not make itself); scaling the new c by m_old / m_new removes it
-   * (docs/decisions.md 22; the bdf2 history c_prev is left as transferred) */
+   * (docs/decisions.md 22).  The bdf2 history c_prev is scaled to its own mass the same way: the
+   * bdf2 step conserves (3 m^(n+1) - 4 m^n + m^(n-1)) / 2, so a history mass changed by the
+   * transfer would shift every later m by half that change */
   const fields_report *rp = &S->last_remesh;
   if (S->sc.numerics.remesh_mass == SCENE_REMESH_CONSERVE && rp->m_new > 0) {
     double f = rp->m_old / rp->m_new;
     int n2 = fe_ndof(S->F->m, FE_P2);
     for (int i = 0; i < n2; i++) S->F->f[FIELD_C][i] *= f;
+    if (S->F->hist && rp->mp_new > 0) {
+      double fp = rp->mp_old / rp->mp_new;
+      for (int i = 0; i < n2; i++) S->F->f[FIELD_C_PREV][i] *= fp;
+    }
   }
   S->last_adapt = S->step;
   S->nremesh++;
