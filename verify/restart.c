@@ -5,6 +5,7 @@
  * timing.dat must hold one row per process segment (steps 0..4 and 4..8) whose phase times fit
  * within the segment's total.  Then a restart with a changed scene key must be refused before it
  * writes anything, and one that changes only t_end and an output interval must go on.
+ * The remesh table (remesh.dat) must continue the same way, but for its two wall-clock columns.
  * The two-step scheme (numerics.time_scheme = bdf2) keeps its history in the checkpoint: the
  * same droplet with bdf2, stopped after 1 step (history of phi and c only) and after 3, must
  * continue to the same time series as its uninterrupted run.  With the block Stokes solver
@@ -43,8 +44,8 @@ static void droplet(scene *sc)
   sc->output.checkpoint_interval = 1;
 }
 
-/* The rows of a time series without the last column, concatenated. */
-static char *rows(const char *path)
+/* The rows of a table without its last ndrop columns, concatenated. */
+static char *rows_drop(const char *path, int ndrop)
 {
   FILE *f = fopen(path, "r");
   if (!f) { fprintf(stderr, "restart: cannot read %s\n", path); exit(2); }
@@ -53,8 +54,10 @@ static char *rows(const char *path)
   out[0] = 0;
   while (fgets(line, sizeof line, f)) {
     if (line[0] == '#') continue;
-    char *last = strrchr(line, ' ');
-    if (last) *last = 0;
+    for (int k = 0; k < ndrop; k++) {
+      char *last = strrchr(line, ' ');
+      if (last) *last = 0;
+    }
     size_t l = strlen(line);
     if (n + l + 2 > cap) out = realloc(out, cap *= 2);
     memcpy(out + n, line, l);
@@ -66,9 +69,13 @@ static char *rows(const char *path)
   return out;
 }
 
+/* A time series' rows without the wall-clock step_seconds. */
+static char *rows(const char *path) { return rows_drop(path, 1); }
+
 /* sc run whole into OUT/NAME_whole and stopped after `first` steps and restarted into
  * OUT/NAME_split: the two time series' rows (all but the step_seconds column) into *ra, *rb. */
-static void whole_and_split(const scene *sc, const char *out, const char *name, int first, char **ra, char **rb)
+static void whole_and_split(const scene *sc, const char *out, const char *name, int first, int exact, char **ra,
+                            char **rb)
 {
   char a[1024], b[1024], ck[1100], ta[1100], tb[1100];
   int stopped = 0;
@@ -85,13 +92,24 @@ static void whole_and_split(const scene *sc, const char *out, const char *name, 
   snprintf(tb, sizeof tb, "%s/timeseries.dat", b);
   *ra = rows(ta);
   *rb = rows(tb);
+  /* remesh.dat (one row per remeshing step; run.c) continues across the restart as well: the same
+   * rows but for its two wall-clock columns, and at least one (adapt_interval 2); exact = 0 (the
+   * block solver) compares only the time series, to a tolerance */
+  snprintf(ta, sizeof ta, "%s/remesh.dat", a);
+  snprintf(tb, sizeof tb, "%s/remesh.dat", b);
+  char *ma = rows_drop(ta, 2), *mb = rows_drop(tb, 2);
+  vc_expect(strchr(ma, '\n') != NULL, "%s: no remesh row in %s (adapt_interval %d)", name, ta, sc->numerics.adapt_interval);
+  vc_expect(!exact || strcmp(ma, mb) == 0, "%s, restarted after %d steps: remesh tables differ:\n--- whole\n%s--- restarted\n%s",
+            name, first, ma, mb);
+  free(ma);
+  free(mb);
 }
 
 /* whole_and_split: the time series must agree. */
 static void same_after_restart(const scene *sc, const char *out, const char *name, int first)
 {
   char *ra, *rb;
-  whole_and_split(sc, out, name, first, &ra, &rb);
+  whole_and_split(sc, out, name, first, 1, &ra, &rb);
   vc_expect(strcmp(ra, rb) == 0, "%s, restarted after %d steps: time series differ:\n--- whole\n%s--- restarted\n%s",
             name, first, ra, rb);
   free(ra);
@@ -119,7 +137,7 @@ static int numbers(const char *text, double *v, int max)
 static double close_after_restart(const scene *sc, const char *out, const char *name, int first, double rtol)
 {
   char *ra, *rb;
-  whole_and_split(sc, out, name, first, &ra, &rb);
+  whole_and_split(sc, out, name, first, 0, &ra, &rb);
   enum { MAXV = 4096 };
   static double va[MAXV], vb[MAXV];
   int na = numbers(ra, va, MAXV), nb = numbers(rb, vb, MAXV), ncol = 0;

@@ -260,11 +260,11 @@ static void ts_row(FILE *f, long step, const sim_obs *o, const guard_values *g, 
 /* The tables on disk up to the step about to be checkpointed: a restart from that checkpoint
  * keeps their rows to its step and writes the later ones anew, so after a crash of the machine
  * (not only of the process) no row between the table's end and the checkpoint is missing. */
-static int checkpoint_after_tables(const sim *S, FILE *ts, FILE *cf, const char *out)
+static int checkpoint_after_tables(const sim *S, FILE *ts, FILE *cf, FILE *rf, const char *out)
 {
   int st = PF_OK;
-  PF_CHECK(pf_sync_stream(ts) == 0 && pf_sync_stream(cf) == 0, PF_ERR_IO, "cannot write the tables of %s to disk: %s", out,
-           strerror(errno));
+  PF_CHECK(pf_sync_stream(ts) == 0 && pf_sync_stream(cf) == 0 && pf_sync_stream(rf) == 0, PF_ERR_IO,
+           "cannot write the tables of %s to disk: %s", out, strerror(errno));
   PF_TRY(run_checkpoint_write(S, out));
 done:
   return st;
@@ -308,6 +308,23 @@ done:
   if (f) fclose(f);
   if (in) fclose(in);
   return st;
+}
+
+/* ---- remesh.dat ---- */
+
+static const char *REMESH_HEADER =
+    "# step t remesh nt_old nt_new V_old V_new m_old m_new m_change mp_change build_s transfer_s\n"
+    "# one row per step that remeshed (the last remesh of the step when sub-steps remeshed too; remesh: the run's count\n"
+    "# so far, so gaps show them); V the sharp volume vol(phi > 1/2), m the surface mass 2 pi int |grad phi|* c rho on\n"
+    "# the old and the new mesh before numerics.remesh_mass = conserve rescales c, m_change = m_new / m_old - 1, mp_change\n"
+    "# the same for the bdf2 history (phi_prev, c_prev; 0 without one); the seconds of the rebuild and the transfer\n";
+
+static void remesh_row(FILE *f, const sim *S)
+{
+  const fields_report *r = &S->last_remesh;
+  double dm = r->m_old > 0 ? r->m_new / r->m_old - 1 : 0, dp = r->mp_old > 0 ? r->mp_new / r->mp_old - 1 : 0;
+  fprintf(f, "%ld %.6f %d %d %d %.10e %.10e %.10e %.10e %.4e %.4e %.4f %.4f\n", S->step, S->t, S->nremesh, r->nt_old,
+          r->nt_new, r->V_old, r->V_new, r->m_old, r->m_new, dm, dp, r->t_build, r->t_transfer);
 }
 
 /* ---- cells.dat ---- */
@@ -514,7 +531,8 @@ typedef struct {
   const char *out;
   sim *S;
   io_h5 *fw;
-  FILE *ts, *cf;
+  FILE *ts, *cf, *rf;
+  int nremesh; /* S->nremesh at the last remesh.dat row */
   char tpath[PATHLEN];
   timing_table prof;
   guard_state gs;
@@ -560,6 +578,9 @@ static int run_open(run_ctx *R)
   PF_TRY(table_open(path, TS_HEADER, R->S->step, opt->restart == NULL, &R->ts));
   snprintf(path, sizeof path, "%s/cells.dat", R->out);
   PF_TRY(table_open(path, CELLS_HEADER, R->S->step, opt->restart == NULL, &R->cf));
+  snprintf(path, sizeof path, "%s/remesh.dat", R->out);
+  PF_TRY(table_open(path, REMESH_HEADER, R->S->step, opt->restart == NULL, &R->rf));
+  R->nremesh = R->S->nremesh;
   PF_TRY(cells_count(R->S->F->m, R->S->F->f[FIELD_PHI], &R->ncell, &noff)); /* for the events */
   snprintf(R->tpath, sizeof R->tpath, "%s/timing.dat", R->out);
   PF_TRY(timing_open(&R->prof, R->tpath, R->S->step, opt->restart == NULL));
@@ -593,7 +614,7 @@ static int run_start(run_ctx *R, int *stopped)
   PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, 0));
   PF_TRY(fields_append(S->F, S->t, R->fw));
   if (!R->halt) {
-    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
+    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->rf, R->out));
     R->ckpt_step = 0;
   }
   if (R->ending && !R->halt) *stopped = RUN_ENDED, R->halt = 1;
@@ -611,12 +632,16 @@ static int run_outputs(run_ctx *R, double secs, double t0, double t1)
     cells_event(R->cf, S, opt, R->ncell, (int)R->gv.value[GUARD_CELLS]);
     R->ncell = (int)R->gv.value[GUARD_CELLS];
   }
+  if (S->nremesh != R->nremesh) {
+    remesh_row(R->rf, S);
+    R->nremesh = S->nremesh;
+  }
   int table = table_step(R);
   if (table || opt->progress) PF_TRY(sim_observe(S, &R->o)); /* once per step, shared by both */
   if (table) PF_TRY(write_tables(S, &R->o, &R->gv, R->out, R->ts, R->cf, secs));
   if (S->step % R->n_field == 0 || S->step == R->n_end || R->ending) PF_TRY(fields_append(S->F, S->t, R->fw));
   if (S->step % R->n_ckpt == 0) {
-    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->out));
+    PF_TRY(checkpoint_after_tables(S, R->ts, R->cf, R->rf, R->out));
     R->ckpt_step = S->step;
   }
   double t2 = pf_time();
@@ -661,7 +686,7 @@ static int run_finish(run_ctx *R, int stopped)
   int st = PF_OK;
   char line[512];
   if (stopped != RUN_GUARD_STOP) {
-    PF_TRY(checkpoint_after_tables(R->S, R->ts, R->cf, R->out));
+    PF_TRY(checkpoint_after_tables(R->S, R->ts, R->cf, R->rf, R->out));
     if (stopped == RUN_ENDED) {
       event_line(&R->end_ev, "ended", line, sizeof line - 64);
       size_t len = strlen(line);
@@ -682,6 +707,7 @@ static int run_close(run_ctx *R, int st)
   timing_close(&R->prof);
   if (R->ts) fclose(R->ts);
   if (R->cf) fclose(R->cf);
+  if (R->rf) fclose(R->rf);
   if (R->fw) {
     int s2 = io_h5_close(&R->fw);
     if (st == PF_OK) st = s2;
