@@ -755,6 +755,8 @@ static int write_summary(const figure *F, int partial)
 
 typedef struct {
   char mode[32], paper[64], paper_passive[8], figure[FIG_STR], active[64], mirror[64], passive[64], suffix[32];
+  char passive_suffix[32]; /* the passive droplets' suffix; empty: suffix (they need no time step of their own) */
+  int has_passive_suffix;
 } t2_row;
 typedef struct { t2_row row[16]; int n; double vmin; } t2_set;
 
@@ -778,6 +780,8 @@ static int t2_entry(void *user, const char *section, const char *key, const char
   else if (!strcmp(key, "mirror")) snprintf(r->mirror, sizeof r->mirror, "%s", v);
   else if (!strcmp(key, "passive")) snprintf(r->passive, sizeof r->passive, "%s", v);
   else if (!strcmp(key, "suffix")) snprintf(r->suffix, sizeof r->suffix, "%s", v);
+  else if (!strcmp(key, "passive_suffix"))
+    snprintf(r->passive_suffix, sizeof r->passive_suffix, "%s", v), r->has_passive_suffix = 1;
   else return 0;
   return 1;
 }
@@ -841,7 +845,7 @@ static int write_table2(const char *tablepath, const char *outdir)
     if (fig_read(r->figure, NULL, NULL, NULL, 0, &F, err, sizeof err) == 0) {
       na = t2_count(F.dir, r->active, r->suffix, &ra, &ua);
       nm = t2_count(F.dir, r->mirror, r->suffix, &rm, &um);
-      np = t2_count(F.dir, r->passive, r->suffix, &rp, &up);
+      np = t2_count(F.dir, r->passive, r->has_passive_suffix ? r->passive_suffix : r->suffix, &rp, &up);
       fig_free(&F);
     }
     char a[32] = "-", m[32] = "-", p[32] = "-", follows[8] = "-", agree[16] = "not_run", paper[64];

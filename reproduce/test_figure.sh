@@ -137,11 +137,15 @@ t2_row() {
   t2_row frictiotaxis
   t2_row suffixed
   printf 'suffix = _s2\n'
+  t2_row passive_suffixed
+  printf 'suffix = _s2\npassive_suffix = _passive\n'
   printf '[missing]\npaper = somewhere\npaper_passive = yes\nfigure = nofig.ini\nactive = a\nmirror = b\npassive = c\n'
 } > t2.ini
 "$fig" table2 t2.ini --out . || fail "table2"
 grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
 grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
+grep -qx 'passive_suffixed towards_high_friction no 1/1 1/1 0/1 no yes' table2.dat ||
+  fail "passive_suffix row: $(grep passive_suffixed table2.dat)"
 grep -qx 'missing somewhere yes - - - - not_run' table2.dat || fail "missing row: $(grep missing table2.dat)"
 grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes |$' table2.md || fail "markdown: $(cat table2.md)"
 # rung_check.sh: a run against a partner at fixed times (the partner ends at t = 2: nan after)
