@@ -6,13 +6,16 @@
 if (!exists("dir")) dir = 'reports/fig3'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
 # gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's);
-# the rungs: the ensembles' (r02), m011 and e02 (their checks; decisions 29)
+# the rungs: the ensembles' (r02; the friction ensembles with the bdf2h step, r02_bdf2h,
+# decisions 30), m011 and e02 (their checks; decisions 29)
 grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
 pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p6 pe15 pe19p7"
-rungs = "m011 r02 e02"
+rungs = "m011 r02 r02_bdf2h e02"
+# the passive droplets are the same runs for both steps
+prung(rg) = rg eq 'r02_bdf2h' ? 'r02' : rg
 # a run the Courant guard stopped is rerun at dt 0.005 under the name with _dt005 (fig3.ini): prefer it
 run(g, c, p, s, r) = (rd = dir.'/runs/'.g.'_'.c.'_'.p.'_s'.s.'_'.r, have(rd.'_dt005/timeseries.dat') ? rd.'_dt005' : rd)
 set grid lc rgb "#dddddd"
@@ -51,7 +54,7 @@ do for [g in grads] {
              for [s = 1:10] (f = run(g, cleft(g), p, s, rg).'/timeseries.dat', have(f) ? f : '/dev/null') u 2:($11 - $10) w l lw 1.5 lc rgb "#d7301f", \
              for [s = 1:10] (f = run(g, cunif(g), p, s, rg).'/timeseries.dat', have(f) ? f : '/dev/null') u 2:($11 - $10) w l lw 1.5 lc rgb "#888888", \
              0 w l lc rgb "black" notitle
-        rp = dir.'/runs/'.g.'_passive_'.rg
+        rp = dir.'/runs/'.g.'_passive_'.prung(rg)
         set title "(c) u_{cell}: gradient right (blue), left (red), uniform (grey), passive (dashed)"
         set ylabel "u_{cell}"
         plot for [s = 1:10] (f = run(g, cright(g), p, s, rg).'/timeseries.dat', have(f) ? f : '/dev/null') u 2:5 w l lw 1.5 lc rgb "#2b3a8c", \
