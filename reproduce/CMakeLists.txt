@@ -64,7 +64,8 @@ figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
 # not adopted, decisions 29): the ensembles above our threshold to t = 30 (about 80 minutes per
 # run), at the paper's Pe to t = 20 (50 minutes), some 125 core-hours; then the rung checks
 # (rung_check.sh: seed 1, gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe;
-# seed 2 on r02 and m011, with the paper's grad_cut and with the wall layer kept out, gc05)
+# seed 2 on r02 and m011, with the paper's grad_cut and with the wall layer kept out, gc05; the
+# uniform friction case, seed 1)
 set(FIG3_RUNS reports/fig3/runs)
 set(FIG3_T 2,6,10,14,18,20,22,24,25,26,27,28,28.5,29,29.5,30)
 set(FIG3_T2 2,4,6,8,8.5,9,9.1,9.2,9.3,9.4,9.5,10,12,14,16,18,20,22,24,26,28,30)
@@ -80,6 +81,8 @@ add_custom_target(reproduce-fig3
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_s2_gc05.dat ${FIG3_T2}
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02_gc05 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011_gc05
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_uniform.dat ${FIG3_T2}
+    ${FIG3_RUNS}/friction_funiform_pe28p4_s1_r02 ${FIG3_RUNS}/friction_funiform_pe28p4_s1_m011
   DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 # Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
 # steps of 7.7 s in the pilots (290,000 unknowns, beside other work, before numerics.memory =
@@ -131,6 +134,13 @@ add_custom_target(reproduce-fig7-stability
 # The fluid column of the Fig. 2 channel runs (reproduce/fig2_column.c; used by fig2_ladder.sh)
 add_executable(fig2_column fig2_column.c)
 target_link_libraries(fig2_column PRIVATE pfcell_core)
+# Where the surface measure |grad phi|* sits in a checkpoint, by distance from the contour and cut
+# (reproduce/surface_support.c; decisions 31)
+add_executable(surface_support surface_support.c)
+target_link_libraries(surface_support PRIVATE pfcell_core)
+add_test(NAME surface_support COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_surface_support.sh
+  $<TARGET_FILE:surface_support> $<TARGET_FILE:pfcell> ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(surface_support PROPERTIES LABELS fast)
 
 # Fig. 2 speed against accuracy: the resolution ladder from a polarised start to t = 2, and the
 # figure's rung with other channel ends and lengths, with the figures' method (docs/decisions.md
