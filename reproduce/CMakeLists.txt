@@ -60,12 +60,13 @@ figure_reproduce(reproduce-fig2 reproduce/figures/fig2.ini)
 # the figures' method (decisions 24); then make reproduce-table2 for their rows of Table II
 figure_reproduce(reproduce-fig4 reproduce/figures/fig4.ini)
 figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
-# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the rung and Pe of decisions 27 (r02; m011
-# not adopted, decisions 29): the ensembles above our threshold to t = 30 (about 80 minutes per
-# run), at the paper's Pe to t = 20 (50 minutes), some 125 core-hours; then the rung checks
-# (rung_check.sh: seed 1, gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe;
-# seed 2 on r02 and m011, with the paper's grad_cut and with the wall layer kept out, gc05; the
-# uniform friction case, seed 1)
+# Fig. 3: frictiotaxis and viscotaxis (issue 35) at the Pe of decisions 27, on m011 with the wall
+# layer kept out of |grad phi|* (gc05, decisions 31): the ensembles above our threshold to t = 30
+# (about 45 minutes per run beside another), at the paper's Pe to t = 20, some 70 core-hours, and
+# the paper's cut on r02 beside them (seeds 1 and 2); then the rung checks (rung_check.sh: seed 1,
+# gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe; seed 2 on r02 and m011,
+# with the paper's cut and with gc05; seed 1 of both gradients with gc05; the uniform friction
+# case, seed 1, with the paper's cut)
 set(FIG3_RUNS reports/fig3/runs)
 set(FIG3_T 2,6,10,14,18,20,22,24,25,26,27,28,28.5,29,29.5,30)
 set(FIG3_T2 2,4,6,8,8.5,9,9.1,9.2,9.3,9.4,9.5,10,12,14,16,18,20,22,24,26,28,30)
@@ -83,6 +84,12 @@ add_custom_target(reproduce-fig3
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_uniform.dat ${FIG3_T2}
     ${FIG3_RUNS}/friction_funiform_pe28p4_s1_r02 ${FIG3_RUNS}/friction_funiform_pe28p4_s1_m011
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_s1_gc05.dat ${FIG3_T2}
+    ${FIG3_RUNS}/friction_fright_pe28p4_s1_r02_gc05 ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011_gc05
+    ${FIG3_RUNS}/friction_fright_pe28p4_s1_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_viscosity_s1_gc05.dat ${FIG3_T2}
+    ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02_gc05 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011_gc05
+    ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011
   DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 # Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
 # steps of 7.7 s in the pilots (290,000 unknowns, beside other work, before numerics.memory =
