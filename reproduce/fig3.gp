@@ -6,14 +6,15 @@
 if (!exists("dir")) dir = 'reports/fig3'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
 # gradient, its case names, its Pe levels (10% above our threshold, the paper's, the e02 check's);
-# the rungs: the ensembles' (r02; the friction ensembles with the bdf2h step, r02_bdf2h,
-# decisions 30), m011 and e02 (their checks; decisions 29)
+# the rungs: the ensembles' (m011 with the surface measure cut at 0.5, m011_gc05, decisions 31),
+# r02_gc05 (their check), the paper's cut on r02 and m011 (decisions 29), r02 with the bdf2h step
+# (r02_bdf2h, decisions 30) and e02
 grads = "friction viscosity"
 cright(g) = g eq 'friction' ? 'fright' : 'vright'
 cleft(g) = g eq 'friction' ? 'fleft' : 'vleft'
 cunif(g) = g eq 'friction' ? 'funiform' : 'vuniform'
 pes(g) = g eq 'friction' ? "pe28p4 pe22 pe30" : "pe18p6 pe15 pe19p7"
-rungs = "m011 r02 r02_bdf2h e02"
+rungs = "m011_gc05 r02_gc05 m011 r02 r02_bdf2h e02"
 # the passive droplets are the same runs for both steps
 prung(rg) = rg eq 'r02_bdf2h' ? 'r02' : rg
 # a run the Courant guard stopped is rerun at dt 0.005 under the name with _dt005 (fig3.ini): prefer it
