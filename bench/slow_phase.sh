@@ -15,6 +15,8 @@
 #                      number of the step's starting velocity exceeds 0.1 (0.2): level bdf2h of
 #                      reproduce/figures/fig3.ini
 #   bdf2h_dt0.04       bdf2 at dt 0.04, up to four Euler sub-steps, bound 0.1
+#   euler_reuse11      the figures' step with the solves reusing factors (numerics.solver = reuse,
+#                      krylov_tol 1e-11, krylov_max_its 40: fig3.ini's method_reuse, decisions 32)
 # Columns: sub-steps (the UMFPACK factorisations of timing.dat, three per sub-step), wall seconds
 # and seconds per simulated time unit (one thread, as measured: runs beside other processes are
 # slower, compare sub-steps across machines), u_cell and c_R - c_L at t = 6 and 12 with their
@@ -36,7 +38,7 @@ log() { echo "[bench-slow] $*" >&2; }
 
 scene=(model.Pe=28.4 init.seed=1 model.eps=0.02 numerics.h_int=0.02 "numerics.t_end=$T"
        numerics.adapt_margin=1 numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2)
-names=(euler_dt0.01 euler_dt0.02 euler_dt0.04 euler_c0.1 bdf2_dt0.01 bdf2_dt0.02 bdf2h_c0.1 bdf2h_c0.2 bdf2h_dt0.04)
+names=(euler_dt0.01 euler_dt0.02 euler_dt0.04 euler_c0.1 bdf2_dt0.01 bdf2_dt0.02 bdf2h_c0.1 bdf2h_c0.2 bdf2h_dt0.04 euler_reuse11)
 declare -A over=(
   [euler_dt0.01]=""
   [euler_dt0.02]="numerics.dt=0.02"
@@ -47,6 +49,7 @@ declare -A over=(
   [bdf2h_c0.1]="numerics.time_scheme=bdf2 numerics.dt=0.02 numerics.start_substeps=4 numerics.substep_courant=0.1 numerics.max_substeps=2"
   [bdf2h_c0.2]="numerics.time_scheme=bdf2 numerics.dt=0.02 numerics.start_substeps=4 numerics.substep_courant=0.2 numerics.max_substeps=2"
   [bdf2h_dt0.04]="numerics.time_scheme=bdf2 numerics.dt=0.04 numerics.start_substeps=8 numerics.substep_courant=0.1 numerics.max_substeps=4"
+  [euler_reuse11]="numerics.solver=reuse numerics.krylov_tol=1e-11 numerics.krylov_max_its=40"
 )
 
 for n in "${names[@]}"; do
@@ -80,11 +83,13 @@ tmp=$(mktemp "$out/slow_phase.dat.XXXXXX")
 trap 'rm -f "$tmp" "$tmp.rows"' EXIT
 for n in "${names[@]}"; do echo "$(row "$n") $(cut -d' ' -f1 "$runs/$n/run_status.txt")"; done > "$tmp.rows"
 awk -v T="$T" -v host="$(uname -m), $(getconf _NPROCESSORS_ONLN) cores" '
-  NR == FNR { if ($1 == "bdf2_dt0.01") { ru6 = $5; rd6 = $6; ru12 = $7; rd12 = $8 }; next }
+  NR == FNR { if ($1 == "bdf2_dt0.01") { ru6 = $5; rd6 = $6; ru12 = $7; rd12 = $8 }; if ($1 == "euler_dt0.01") sub01 = $3; next }
   FNR == 1 { print "# the slow phase of a Fig. 3 run (bench/slow_phase.sh): fig3-friction.ini, Pe 28.4, seed 1, eps 0.02 on h_int 0.02, to t = " T
              print "# machine: " host "; one thread; seconds: each run as it ran (not comparable between runs made under different loads; sub-steps are)"
              print "# errors (%) against bdf2_dt0.01; lambda: slope of ln|c_R - c_L| over the rows in [4, 12]"
              print "# name end_t substeps seconds s_per_time u6 dc6 u12 dc12 err_u6 err_dc6 err_u12 err_dc12 lambda status" }
+  # a reuse run factorises less than three times per sub-step: its sub-steps are those of euler_dt0.01
+  $1 ~ /reuse/ { $3 = sub01 }
   { eu6 = ($5 == "nan" || ru6 == "") ? "nan" : sprintf("%.2f", 100 * ($5 - ru6) / ru6)
     ed6 = ($6 == "nan" || rd6 == "") ? "nan" : sprintf("%.2f", 100 * ($6 - rd6) / rd6)
     eu12 = ($7 == "nan" || ru12 == "") ? "nan" : sprintf("%.2f", 100 * ($7 - ru12) / ru12)

@@ -329,8 +329,51 @@ static int lu_precond(void *ctx, const double *r, double *z)
   return lin_lu_apply(s->lu, s->sys->A, r, z);
 }
 
-/* FGMRES on the new matrix with the old factors; *ok = 1 if it met the tolerance within max_its
- * (otherwise the caller factorises: not converging is no error). */
+/* The cost model of asm.h, in units of one solve with the factors. */
+static double lu_entries(const asm_lu *s)
+{
+  double flops, entries;
+  lin_lu_work(s->lu, &flops, &entries);
+  return entries > 0 ? entries : 1;
+}
+
+/* The j-th FGMRES iteration (j from 1): a solve with the factors, a product with A (2 flops per
+ * entry against 2 per entry of L and U) and modified Gram-Schmidt against j vectors (4 n j). */
+static double iteration_units(const asm_lu *s, int j)
+{
+  double e = lu_entries(s);
+  return 1 + s->sys->A->nnz / e + 2.0 * s->sys->n * j / e;
+}
+
+static double krylov_units(const asm_lu *s, int its)
+{
+  double c = 0;
+  for (int j = 1; j <= its; j++) c += iteration_units(s, j);
+  return c;
+}
+
+/* After a factorisation: its cost (and its solve's) starts the account. */
+static void account_factor(asm_lu *s)
+{
+  double flops, entries;
+  lin_lu_work(s->lu, &flops, &entries);
+  s->f_units = ASM_FACTOR_EFFICIENCY * flops / (2 * (entries > 0 ? entries : 1)) + 1;
+  s->spent = s->f_units;
+  s->nsince = 1;
+  s->refactor = 0;
+}
+
+int asm_lu_budget(const asm_lu *s)
+{
+  if (s->max_its <= 0 || !lin_lu_factored(s->lu)) return 0;
+  int k = 0;
+  double c = 0;
+  while (k < s->max_its && c + iteration_units(s, k + 1) <= s->f_units) c += iteration_units(s, ++k);
+  return k > 0 ? k : 1;
+}
+
+/* FGMRES on the new matrix with the old factors, within the budget; *ok = 1 if it met the
+ * tolerance (otherwise the caller factorises: not converging is no error). */
 static int solve_reusing(asm_lu *s, int *ok)
 {
   int st = PF_OK;
@@ -338,8 +381,14 @@ static int solve_reusing(asm_lu *s, int *ok)
   *ok = 0;
   if (!s->K) PF_TRY(krylov_create(s->sys->n, s->max_its, &s->K));
   krylov_op op = {lu_matvec, lu_precond, s};
-  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, s->max_its, &rep) == PF_OK;
+  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, asm_lu_budget(s), &rep) == PF_OK;
   s->last.its = rep.its;
+  if (*ok) { /* the marginal cost against the mean since the factorisation */
+    double c = krylov_units(s, rep.its);
+    s->spent += c;
+    s->nsince++;
+    if (c * s->nsince > s->spent) s->refactor = 1;
+  }
   if (!*ok) pf_error_clear();
 done:
   return st;
@@ -351,6 +400,7 @@ int asm_lu_factor(asm_lu *s)
   double t0 = pf_time();
   s->fresh = 0;
   PF_TRY(lin_lu_factor(s->lu, s->sys->A));
+  account_factor(s);
   s->fresh = 1;
   s->t_fresh = pf_time() - t0;
 done:
@@ -370,7 +420,7 @@ int asm_lu_solve(asm_lu *s, const char *what)
     s->last.t_solve = pf_time() - t0;
     goto finite;
   }
-  if (s->max_its > 0 && s->misses < 2 && lin_lu_factored(s->lu)) {
+  if (s->max_its > 0 && s->misses < 2 && !s->refactor && lin_lu_factored(s->lu)) {
     int ok;
     PF_TRY(solve_reusing(s, &ok));
     s->misses = ok ? 0 : s->misses + 1;
@@ -378,6 +428,7 @@ int asm_lu_solve(asm_lu *s, const char *what)
   }
   double t1 = pf_time();
   PF_TRY(lin_lu_factor(s->lu, s->sys->A));
+  account_factor(s);
   s->last.t_factor = pf_time() - t1;
   s->last.factored = 1;
   PF_TRY(lin_lu_solve(s->lu, s->sys->A, s->b, s->x));

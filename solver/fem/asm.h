@@ -84,6 +84,11 @@ typedef struct {
   double tol;   /* relative residual of the Krylov solve */
   krylov *K;
   int misses;   /* consecutive reuse attempts that needed a new factorisation */
+  /* the cost model of the reuse, in units of one solve with the factors (asm_lu_solve) */
+  double f_units; /* the last factorisation and its solve */
+  double spent;   /* units spent since the last factorisation, its own included */
+  int nsince;     /* solves since the last factorisation, its own included */
+  int refactor;   /* the last Krylov solve cost more than the average since: factorise next */
   int fresh;    /* asm_lu_factor factorised the current matrix: the next solve uses it */
   double t_fresh;
   asm_solve_info last;
@@ -94,10 +99,28 @@ void asm_lu_destroy(asm_lu **s);
 /* x = A \ b, checked finite; `what` names the system in messages.  Without reuse: a numeric
  * factorisation (symbolic analysis reused) and a direct solve.  With reuse (max_its > 0) and
  * factors from an earlier solve: FGMRES from the previous x, preconditioned by those factors, to
- * ||b - A x|| <= tol ||b||; a new factorisation and a direct solve only when that takes more than
- * max_its iterations.  After two such misses in a row the system stops trying (its matrix moves
- * too fast for the factors of the step before) and factorises at every solve. */
+ * ||b - A x|| <= tol ||b||, within a budget of iterations; a new factorisation and a direct solve
+ * when that fails.  The budget and the choice to factorise follow a cost model counted in
+ * operations, not seconds, so that a run's decisions (hence its results) do not depend on the
+ * machine or its load: a factorisation costs ASM_FACTOR_EFFICIENCY times UMFPACK's flop count
+ * over the flops of a solve with the factors (2 per entry of L and U), the j-th FGMRES iteration
+ * one such solve, a product with A and the Gram-Schmidt step against j vectors.  The budget is
+ * the iterations that cost no more than a new factorisation and its solve (at most max_its).
+ * After a successful Krylov solve whose cost exceeds the mean cost per solve since the last
+ * factorisation (that factorisation included), the next solve factorises: the mean is then at
+ * its lowest, as the iterations grow while the factors age.  After two failures in a row the
+ * system stops trying (its matrix moves too fast for the factors of the step before) and
+ * factorises at every solve, until it is rebuilt (a remesh). */
 int asm_lu_solve(asm_lu *s, const char *what);
+/* Seconds per flop of UMFPACK's numeric factorisation against its solves (the solves are memory
+ * bound, the factorisation runs dense kernels on small fronts): 0.23, 0.38 and 0.48 for the
+ * Stokes, Cahn-Hilliard and concentration systems at 67,000 to 76,000 unknowns (Fig. 3 scene,
+ * h_int 0.0111, notes/2026-12-25-performance-11.md); the smallest, so that the model does not
+ * overrate a factorisation. */
+#define ASM_FACTOR_EFFICIENCY 0.25
+/* The reuse budget of s: FGMRES iterations that cost no more than a new factorisation and its
+ * solve, at most max_its, at least 1 (0 without factors). */
+int asm_lu_budget(const asm_lu *s);
 /* Factorise the current matrix now (symbolic analysis reused), so that the next asm_lu_solve
  * only solves: a factorisation that can run before the right-hand side is known. */
 int asm_lu_factor(asm_lu *s);

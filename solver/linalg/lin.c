@@ -205,6 +205,12 @@ done:
 
 int lin_lu_factored(const lin_lu *lu) { return lu->numeric && lu->factored; }
 
+void lin_lu_work(const lin_lu *lu, double *factor_flops, double *lu_entries)
+{
+  *factor_flops = lu->info[UMFPACK_FLOPS];
+  *lu_entries = lu->info[UMFPACK_LNZ] + lu->info[UMFPACK_UNZ];
+}
+
 const lin_stats *lin_lu_stats(const lin_lu *lu) { return &lu->stats; }
 
 /* ---- CHOLMOD ---- */

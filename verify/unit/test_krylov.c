@@ -134,7 +134,7 @@ static void stokes_with(stokes *S, const mesh *m, double eta, const asm_reuse *r
  * to the direct solution; one that needs more than max_its iterations is factorised anew. */
 START_TEST(test_reuse_stokes)
 {
-  mesh *m = unit_channel(0, 2, 0.5, 0, 8, 4);
+  mesh *m = unit_channel(0, 2, 0.5, 0, 64, 16); /* large enough for the cost model to try FGMRES */
   stokes *S = NULL, *R = NULL;
   ck_assert_int_eq(stokes_create(m, LIN_ORDER_DEFAULT, &S), PF_OK);
   ck_assert_int_eq(stokes_create(m, LIN_ORDER_DEFAULT, &R), PF_OK);
@@ -167,6 +167,102 @@ START_TEST(test_reuse_stokes)
 }
 END_TEST
 
+
+static double scale_of(int n, const double *x)
+{
+  double a = 0;
+  for (int i = 0; i < n; i++) a = fmax(a, fabs(x[i]));
+  return a;
+}
+
+/* A diagonally dominant system on the P2 pattern of an nz x nr channel: off-diagonal entries
+ * -(1 + drift * hash), the diagonal their absolute row sum plus 1 (nonsymmetric for drift != 0). */
+static void fill_drifted(asm_lu *L, double drift)
+{
+  sp_mat *A = L->sys->A;
+  int n = L->sys->n;
+  double *rowsum = calloc(n, sizeof(double));
+  for (int j = 0; j < n; j++)
+    for (int k = A->Ap[j]; k < A->Ap[j + 1]; k++)
+      if (A->Ai[k] != j) {
+        unsigned h = (unsigned)(A->Ai[k] * 2654435761u) ^ (unsigned)j;
+        A->Ax[k] = -(1 + drift * (double)(h % 1000) / 1000);
+        rowsum[A->Ai[k]] += fabs(A->Ax[k]);
+      }
+  for (int j = 0; j < n; j++)
+    for (int k = A->Ap[j]; k < A->Ap[j + 1]; k++)
+      if (A->Ai[k] == j) A->Ax[k] = rowsum[j] + 1;
+  for (int i = 0; i < n; i++) L->b[i] = sin(0.1 * i);
+  free(rowsum);
+}
+
+/* The reuse's cost model (asm.h): the budget is at least one iteration and at most max_its; a
+ * slowly drifting matrix is solved by FGMRES on the old factors until one solve costs more than
+ * the mean since the factorisation, and then the next solve factorises without trying (a
+ * proactive factorisation: no failure before it); a matrix that jumps fails within the budget
+ * twice, and then the system factorises at every solve. */
+START_TEST(test_reuse_cost_model)
+{
+  mesh *m = unit_channel(0, 4, 1, 0, 128, 32);
+  fe_order ord = FE_P2;
+  asm_lu *L = NULL, *D = NULL;
+  ck_assert_int_eq(asm_lu_create(m, 1, &ord, LIN_ORDER_DEFAULT, 0, &L), PF_OK);
+  ck_assert_int_eq(asm_lu_create(m, 1, &ord, LIN_ORDER_DEFAULT, 0, &D), PF_OK);
+  int n = L->sys->n;
+  asm_lu_set_reuse(L, &(asm_reuse){40, 1e-11});
+  ck_assert_int_eq(asm_lu_budget(L), 0); /* no factors yet */
+  fill_drifted(L, 0);
+  ck_assert_int_eq(asm_lu_solve(L, "test"), PF_OK);
+  ck_assert_int_eq(L->last.factored, 1);
+  int budget = asm_lu_budget(L);
+  ck_assert_int_ge(budget, 3);
+  ck_assert_int_le(budget, 40);
+  asm_lu_set_reuse(L, &(asm_reuse){2, 1e-11});
+  ck_assert_int_eq(asm_lu_budget(L), 2); /* capped by max_its */
+  asm_lu_set_reuse(L, &(asm_reuse){40, 1e-11});
+  int proactive = 0, krylov = 0;
+  for (int k = 1; k <= 40 && !proactive; k++) {
+    fill_drifted(L, 0.002 * k);
+    int was_due = L->refactor;
+    ck_assert_int_eq(asm_lu_solve(L, "test"), PF_OK);
+    ck_assert_int_le(L->last.its, budget);
+    if (L->last.factored) {
+      ck_assert_int_eq(was_due, 1); /* never a failure: every factorisation was planned */
+      ck_assert_int_eq(L->last.its, 0);
+      proactive = k;
+    } else {
+      krylov++;
+      fill_drifted(D, 0.002 * k);
+      ck_assert_int_eq(asm_lu_solve(D, "test"), PF_OK);
+      ck_assert_double_lt(unit_maxdiff(n, L->x, D->x), 1e-9 * scale_of(n, D->x));
+    }
+  }
+  ck_assert_int_gt(proactive, 1);
+  ck_assert_int_ge(krylov, 2);
+  ck_assert_int_eq(L->misses, 0);
+  /* jumps: two failures within the budget, then no more attempts */
+  const double jump[4] = {20, -0.99, 20, -0.99};
+  for (int k = 0; k < 4; k++) {
+    fill_drifted(L, jump[k]);
+    ck_assert_int_eq(asm_lu_solve(L, "test"), PF_OK);
+    ck_assert_int_eq(L->last.factored, 1);
+    if (k < 2) {
+      ck_assert_int_gt(L->last.its, 0); /* tried, within the budget, and failed */
+      ck_assert_int_le(L->last.its, 40);
+      ck_assert_int_eq(L->misses, k + 1);
+    } else {
+      ck_assert_int_eq(L->last.its, 0);
+    }
+    fill_drifted(D, jump[k]);
+    ck_assert_int_eq(asm_lu_solve(D, "test"), PF_OK);
+    ck_assert_double_lt(unit_maxdiff(n, L->x, D->x), 1e-12 * scale_of(n, D->x));
+  }
+  asm_lu_destroy(&L);
+  asm_lu_destroy(&D);
+  mesh_destroy(&m);
+}
+END_TEST
+
 Suite *suite_krylov(void)
 {
   Suite *s = suite_create("krylov");
@@ -176,6 +272,7 @@ Suite *suite_krylov(void)
   tcase_add_test(tc, test_fgmres_reports_failure);
   tcase_add_test(tc, test_fgmres_restarts);
   tcase_add_test(tc, test_reuse_stokes);
+  tcase_add_test(tc, test_reuse_cost_model);
   suite_add_tcase(s, tc);
   return s;
 }
