@@ -81,11 +81,13 @@ add_custom_target(reproduce-fig3
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_s2_gc05.dat ${FIG3_T2}
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02_gc05 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011_gc05
+    ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011_gc05_direct
     ${FIG3_RUNS}/friction_fright_pe28p4_s2_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s2_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_uniform.dat ${FIG3_T2}
     ${FIG3_RUNS}/friction_funiform_pe28p4_s1_r02 ${FIG3_RUNS}/friction_funiform_pe28p4_s1_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_friction_s1_gc05.dat ${FIG3_T2}
     ${FIG3_RUNS}/friction_fright_pe28p4_s1_r02_gc05 ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011_gc05
+    ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011_gc05_direct
     ${FIG3_RUNS}/friction_fright_pe28p4_s1_r02 ${FIG3_RUNS}/friction_fright_pe28p4_s1_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_viscosity_s1_gc05.dat ${FIG3_T2}
     ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02_gc05 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011_gc05
