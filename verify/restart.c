@@ -12,7 +12,8 @@
  * (numerics.stokes_solver = block) the checkpoint keeps u and p (the Krylov solve's first guess)
  * but not the factor of an earlier step, so the restarted run agrees only to within the solver's
  * tolerance: every column to 1e-5 of its largest value (at least 0.01: u_cell of the symmetric
- * droplet is round-off), at the default stokes_tol 1e-9. */
+ * droplet is round-off), at the default stokes_tol 1e-9; likewise with the factor reuse
+ * (numerics.solver = reuse at krylov_tol 1e-11). */
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -285,6 +286,14 @@ int main(int argc, char **argv)
   sb3.numerics.stokes_refactor_its = 1000;
   worst = close_after_restart(&sb3, o.out, "restart_block_kept", 3, 1e-5);
   printf("restart: block solver, factor kept: largest relative difference %.3g\n", worst);
+  /* factor reuse (numerics.solver = reuse, at the tolerance of decisions 32): the checkpoint has
+   * the fields, not the factors, so the restarted run factorises where the other reused */
+  scene sr = sc;
+  sr.numerics.solver = SCENE_SOLVER_REUSE;
+  sr.numerics.krylov_tol = 1e-11;
+  sr.numerics.krylov_max_its = 40;
+  worst = close_after_restart(&sr, o.out, "restart_reuse", 3, 1e-5);
+  printf("restart: factor reuse at 1e-11: largest relative difference %.3g\n", worst);
   mesh_destroy(&ma);
   mesh_destroy(&mb);
   free(ra);
