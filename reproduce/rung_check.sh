@@ -1,25 +1,37 @@
 #!/bin/bash
-# rung_check.sh OUT TIMES REF RUN...: a run against its partners on other rungs (or steps).
+# rung_check.sh [--cell K] OUT TIMES REF RUN...: a run against its partners on other rungs (or steps).
+# --cell K: cell K (0 the leftmost) of a run with several cells, from its cells.dat (u_cell and
+# c_right - c_left of that cell's rows) instead of timeseries.dat.
 # REF and RUN are run directories (their timeseries.dat); TIMES a comma list. OUT gets, per time
 # that REF has reached, u_cell and c_R - c_L of REF, then per RUN its two values and their
 # differences to REF: du_rel = u / u_ref - 1, ddc = dc - dc_ref (nan: that run has not reached t).
 # Used for the cheaper rung's check of Fig. 3 (reports/fig3/rung_check_{friction,viscosity}.dat,
 # make reproduce-fig3; issue 35).
 set -euo pipefail
-[ $# -ge 4 ] || { echo "usage: rung_check.sh OUT TIMES REF RUN..." >&2; exit 2; }
+cell=-1
+if [ "${1:-}" = --cell ]; then
+  [[ "${2:-}" =~ ^[0-9]+$ ]] || { echo "rung_check: --cell takes a cell number (0, 1, ...), not '${2:-}'" >&2; exit 2; }
+  cell=$2
+  shift 2
+fi
+[ $# -ge 4 ] || { echo "usage: rung_check.sh [--cell K] OUT TIMES REF RUN..." >&2; exit 2; }
 out=$1 times=$2 ref=$3
 shift 3
+table=timeseries.dat
+[ "$cell" -ge 0 ] && table=cells.dat
 for d in "$ref" "$@"; do
-  [ -r "$d/timeseries.dat" ] || { echo "rung_check: no $d/timeseries.dat" >&2; exit 1; }
+  [ -r "$d/$table" ] || { echo "rung_check: no $d/$table" >&2; exit 1; }
 done
 tmp=$(mktemp "$out.XXXXXX")
 trap 'rm -f "$tmp" "$tmp".*' EXIT
 # the value of column 5 (u_cell) and 11 - 10 (c_right - c_left) at each time, one line per time
 at() {
-  awk -v times="$times" 'BEGIN { n = split(times, T, ",") }
+  awk -v times="$times" -v cell="$cell" 'BEGIN { n = split(times, T, ",") }
     /^#/ { next }
-    { for (i = 1; i <= n; i++) if (($2 - T[i])^2 < 1e-12) { u[i] = $5; dc[i] = $11 - $10; have[i] = 1 } }
-    END { for (i = 1; i <= n; i++) if (have[i]) printf "%.10g %.10g\n", u[i], dc[i]; else print "nan nan" }' "$1/timeseries.dat"
+    cell >= 0 && $3 != cell { next }
+    { if (cell >= 0) { uu = $7; d = $13 - $12 } else { uu = $5; d = $11 - $10 }
+      for (i = 1; i <= n; i++) if (($2 - T[i])^2 < 1e-12) { u[i] = uu; dc[i] = d; have[i] = 1 } }
+    END { for (i = 1; i <= n; i++) if (have[i]) printf "%.10g %.10g\n", u[i], dc[i]; else print "nan nan" }' "$1/$table"
 }
 # the columns, one file per run, pasted beside the times; the header names the runs
 at "$ref" > "$tmp.ref"
@@ -37,6 +49,7 @@ done
 {
   echo "# rung_check.sh: u_cell and c_R - c_L of the reference run and its partners at fixed times"
   echo "# ref: $ref"
+  [ "$cell" -ge 0 ] && echo "# cell $cell of each run (cells.dat)"
   printf "%s" "$names"
   echo "# t u_ref dc_ref$heads"
   paste -d' ' "${cols[@]}" | awk '$2 != "nan" {

@@ -163,4 +163,16 @@ awk '$1 == 2 { ok = ($2 - 0.2)^2 < 1e-14 && ($3 - 0.02)^2 < 1e-14 && ($6 - 0.1)^
 grep -q '^3 0.3 0.03 nan nan nan nan$' rc.dat || fail "rung_check past the partner's end: $(grep '^3 ' rc.dat)"
 bash "$rc" rc.dat 1 rc_ref missing 2> /dev/null && fail "rung_check accepted a run without a table"
 [ -z "$(ls rc.dat.* 2> /dev/null)" ] || fail "rung_check left temporary files: $(ls rc.dat.*)"
+# --cell K: one cell of a pair from cells.dat (cell 1 with u = 3 f 0.01 t, c_R - c_L = -f 0.002 t;
+# cell 0 with other values, which must not be picked)
+for d in rc_ref:1 rc_a:1.1; do
+  awk -v f="${d#*:}" 'BEGIN {
+    print "# step t cell ncells V V_rel u_cell z_left z_right u_left u_right c_left c_right axis"
+    for (i = 0; i <= 40; i++) for (k = 0; k < 2; k++)
+      printf "%d %.6f %d 2 1 1 %.8e -1 1 0 0 %.8e 1 1\n", i, i / 10, k, (k ? 3 : -7) * f * 0.01 * i, 1 + (k ? f : 5) * 0.002 * i }' > "${d%%:*}/cells.dat"
+done
+bash "$rc" --cell 1 rc.dat 1,2 rc_ref rc_a || fail "rung_check --cell"
+awk '$1 == 2 { ok = ($2 - 0.6)^2 < 1e-14 && ($3 + 0.04)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && ($7 + 0.004)^2 < 1e-12 } END { exit !ok }' rc.dat ||
+  fail "rung_check --cell 1 at t = 2: $(grep '^2 ' rc.dat)"
+bash "$rc" --cell one rc.dat 1 rc_ref rc_a 2> /dev/null && fail "rung_check accepted --cell one"
 echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"
