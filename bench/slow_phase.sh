@@ -24,6 +24,8 @@
 # rows in [4, 12]; status: finished, or stopped (by a guard: end_t is its last table row, the
 # values nan).
 # Runs go to $BENCH_RUNS (default build/bench-slow); a finished run is not repeated.
+# BENCH_VARIANTS="a b ...": only these variants (with BENCH_OUT elsewhere, so that the committed
+# table is not replaced by a partial one).
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -39,6 +41,9 @@ log() { echo "[bench-slow] $*" >&2; }
 scene=(model.Pe=28.4 init.seed=1 model.eps=0.02 numerics.h_int=0.02 "numerics.t_end=$T"
        numerics.adapt_margin=1 numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2)
 names=(euler_dt0.01 euler_dt0.02 euler_dt0.04 euler_c0.1 bdf2_dt0.01 bdf2_dt0.02 bdf2h_c0.1 bdf2h_c0.2 bdf2h_dt0.04 euler_reuse11)
+if [ -n "${BENCH_VARIANTS:-}" ]; then
+  read -r -a names <<< "$BENCH_VARIANTS"
+fi
 declare -A over=(
   [euler_dt0.01]=""
   [euler_dt0.02]="numerics.dt=0.02"
@@ -52,6 +57,9 @@ declare -A over=(
   [euler_reuse11]="numerics.solver=reuse numerics.krylov_tol=1e-11 numerics.krylov_max_its=40"
 )
 
+for n in "${names[@]}"; do
+  [ -n "${over[$n]+set}" ] || { log "unknown variant '$n' (BENCH_VARIANTS); known: ${!over[*]}"; exit 2; }
+done
 for n in "${names[@]}"; do
   dir=$runs/$n
   if [ -f "$dir/run_status.txt" ] && grep -q '^\(finished\|stopped\)' "$dir/run_status.txt"; then
