@@ -283,7 +283,7 @@ double fe_surface_mass(const mesh *m, const double *phi, const double *c, double
     for (int k = 0; k < E.nq; k++) {
       double g[2];
       fe_eval_grad(&E, FE_P2, pl, k, g);
-      double ng = hypot(g[0], g[1]);
+      double ng = sqrt(g[0] * g[0] + g[1] * g[1]);
       if (ng > grad_cut) s += E.w[k] * ng * fe_eval(&E, FE_P2, cl, k);
     }
   }

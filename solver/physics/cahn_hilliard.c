@@ -104,7 +104,7 @@ void ch_element(const ch_params *P, const fe_elem *E, const double *po, const do
     fe_eval_grad(E, FE_P2, po, q, g);
     if (vz) v[0] = fe_eval(E, FE_P2, vz, q), v[1] = fe_eval(E, FE_P2, vr, q);
     if (P->source) P->source(E->x[q], f, P->source_ctx);
-    double d2 = ch_d2W(pl), rhs_phi = hist / P->dt + corr * hypot(g[0], g[1]) + f[0];
+    double d2 = ch_d2W(pl), rhs_phi = hist / P->dt + corr * sqrt(g[0] * g[0] + g[1] * g[1]) + f[0];
     double rhs_mu = (ch_dW(pl) - d2 * pl) / P->eps + f[1];
     /* per point: the mass/dt, mobility, gradient-energy and W'' coefficients and v . grad N_j */
     double cm = wm * a0 / P->dt, cM = wm * P->M, ce = w * P->eps, cd = w * d2 / P->eps, adv[6];

@@ -51,7 +51,7 @@ static double gradnorm_star(const fe_elem *E, const double *pl, int k, double cu
 {
   double g[2];
   fe_eval_grad(E, FE_P2, pl, k, g);
-  double ng = hypot(g[0], g[1]);
+  double ng = sqrt(g[0] * g[0] + g[1] * g[1]);
   return ng > cut ? ng : 0.0;
 }
 

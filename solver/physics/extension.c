@@ -83,7 +83,7 @@ static void assemble(ext *e, const ext_params *P, const double *phi, int K_too, 
     for (int k = 0; k < E.nq; k++) {
       double g[2], w = E.w[k];
       fe_eval_grad(&E, FE_P2, pl, k, g);
-      double ng = hypot(g[0], g[1]), gs = ng > P->grad_cut ? ng : 0.0;
+      double ng = sqrt(g[0] * g[0] + g[1] * g[1]), gs = ng > P->grad_cut ? ng : 0.0;
       double nz = gs > 0 ? g[0] / ng : 0, nr = gs > 0 ? g[1] / ng : 0, D = fmax(gs, P->d_floor);
       double uzq = uz ? fe_eval(&E, FE_P2, zl, k) : 0, urq = uz ? fe_eval(&E, FE_P2, rl, k) : 0;
       double cm = w * (gs + P->delta_m), cn = w * D, cg = w * P->delta_d; /* per point */

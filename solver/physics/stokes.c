@@ -144,21 +144,6 @@ static void friction_matrix(const stokes_params *P, const mesh *m, const fe_elem
   }
 }
 
-/* Symmetric gradient of the velocity basis function phi_i e_c: in-plane 2x2 block D (z, rho)
- * and hoop entry D_phiphi. */
-typedef struct { double D[2][2], hoop; } symgrad;
-
-static void basis_symgrad(const fe_elem *E, int q, int c, int i, symgrad *s)
-{
-  const double *g = E->dp2[q][i];
-  if (c == 0) { /* u = phi e_z */
-    s->D[0][0] = g[0]; s->D[0][1] = s->D[1][0] = 0.5 * g[1]; s->D[1][1] = 0; s->hoop = 0;
-  } else {      /* u = phi e_rho */
-    s->D[0][0] = 0; s->D[0][1] = s->D[1][0] = 0.5 * g[0]; s->D[1][1] = g[1];
-    s->hoop = E->p2[q][i] / E->x[q][1];
-  }
-}
-
 /* Element matrix of the bulk Stokes operator, friction and surface viscosity.  The velocity
  * block (12 x 12) is symmetric: its upper triangle is summed over the quadrature points and
  * copied to the lower one at the end. */
@@ -171,7 +156,7 @@ static void capstab_matrix(const stokes_params *P, const fe_elem *E, const doubl
   for (int q = 0; q < E->nq; q++) {
     double gphi[2];
     fe_eval_grad(E, FE_P2, phil, q, gphi);
-    double ng = hypot(gphi[0], gphi[1]);
+    double ng = sqrt(gphi[0] * gphi[0] + gphi[1] * gphi[1]);
     if (ng <= P->grad_cut) continue;
     double cq = cl ? fe_eval(E, FE_P2, cl, q) : 1.0, n[2] = {gphi[0] / ng, gphi[1] / ng};
     double sig = cl ? sforce_sigma(cq) : 1.0;
@@ -233,26 +218,29 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
     if (!phil) continue;
     double gphi[2];
     fe_eval_grad(E, FE_P2, phil, q, gphi);
-    double ng = hypot(gphi[0], gphi[1]);
+    double ng = sqrt(gphi[0] * gphi[0] + gphi[1] * gphi[1]);
     if (ng <= P->grad_cut) continue;
-    double n[2] = {gphi[0] / ng, gphi[1] / ng};
-    double Pm[2][2] = {{1 - n[0] * n[0], -n[0] * n[1]}, {-n[0] * n[1], 1 - n[1] * n[1]}};
-    double M[12][2][2], tr[12], hoop[12];
-    for (int a = 0; a < 12; a++) {
-      symgrad sg;
-      basis_symgrad(E, q, a / 6, a % 6, &sg);
-      for (int r = 0; r < 2; r++)
-        for (int cc = 0; cc < 2; cc++) M[a][r][cc] = Pm[r][0] * sg.D[0][cc] + Pm[r][1] * sg.D[1][cc];
-      tr[a] = M[a][0][0] + M[a][1][1] + sg.hoop; /* P : D, with P_phiphi = 1 */
-      hoop[a] = sg.hoop;
+    /* In the meridional plane the tangential projector is rank one, I - n n' = t t' with
+     * t = (-n_rho, n_z), so P D P = (t' D t) t t' for the in-plane symmetric gradient D of a basis
+     * function, and with s = t' D t and h its hoop entry (P_phiphi = 1):
+     *   P : D = s + h,   (P D P) : D' + h h' = s s' + h h'.
+     * For phi_i e_z, s = t_z (t . grad phi_i); for phi_i e_rho, s = t_rho (t . grad phi_i). */
+    double tz = -gphi[1] / ng, tr = gphi[0] / ng, sv[12], hv[12], ev[12];
+    for (int i = 0; i < 6; i++) {
+      const double *g = E->dp2[q][i];
+      double tg = tz * g[0] + tr * g[1];
+      sv[i] = tz * tg;
+      hv[i] = 0;
+      sv[6 + i] = tr * tg;
+      hv[6 + i] = E->p2[q][i] / rho;
     }
+    for (int a = 0; a < 12; a++) ev[a] = sv[a] + hv[a];
     double ws = w * ng, wt = ws * (1 - P->nu), wp = 2 * ws * P->nu;
-    for (int a = 0; a < 12; a++)
-      for (int b = a; b < 12; b++) {
-        double pdpd = M[b][0][0] * M[a][0][0] + M[b][0][1] * M[a][1][0] + M[b][1][0] * M[a][0][1] +
-                      M[b][1][1] * M[a][1][1] + hoop[b] * hoop[a];
-        K[a * NL + b] += wt * tr[a] * tr[b] + wp * pdpd;
-      }
+    for (int a = 0; a < 12; a++) {
+      double ta = wt * ev[a], pa = wp * sv[a], ha = wp * hv[a];
+      double *Ka = K + a * NL;
+      for (int b = a; b < 12; b++) Ka[b] += ta * ev[b] + pa * sv[b] + ha * hv[b];
+    }
   }
   if (Ks) memset(Ks, 0, sizeof(double) * NL * NL);
   if (phil && (P->capstab.coef > 0 || P->capstab.mcoef != 0)) {

@@ -38,7 +38,7 @@ void sforce_eval(const fe_elem *E, int q, double *f, void *vctx)
   double a = ctx->capillary ? sforce_capillary(ctx->Pe, sigma) * mu : 0.0;
   f[0] = a * g[0];
   f[1] = a * g[1];
-  double ng = hypot(g[0], g[1]);
+  double ng = sqrt(g[0] * g[0] + g[1] * g[1]);
   if (active && ng > ctx->grad_cut) {
     double gc[2], n[2] = {g[0] / ng, g[1] / ng};
     fe_eval_grad(E, FE_P2, ctx->cl, q, gc);
