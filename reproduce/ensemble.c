@@ -7,8 +7,8 @@
  *                                                       a job array, one task per run left, and an
  *                                                       aggregation job after it (--done, then CMD)
  *   ensemble --done MANIFEST                            exit 0 when every run is finished
- *   ensemble --summary MANIFEST --out FILE [--times T1,T2,...] [--polar X] [--stats FILE]
- *                                                       one row per run, direction statistics
+ *   ensemble --summary MANIFEST --out FILE [--times T1,T2,...] [--polar X] [--stats FILE] [--partial]
+ *                                                       one row per run, direction statistics (--partial: the finished runs only)
  *
  * Resume rules (every mode): a run whose directory says finished (run_status.txt and the last
  * table row at t_end) or ended (a guard's end before t_end, such as the cell at the channel's
@@ -48,7 +48,7 @@ static int usage(void)
                   "       ensemble --plan | --done MANIFEST\n"
                   "       ensemble --task I MANIFEST\n"
                   "       ensemble --slurm [--slurm-dir DIR] [--sbatch-arg ARG ...] [--then CMD] MANIFEST\n"
-                  "       ensemble --summary MANIFEST --out FILE [--times T1,T2,...] [--polar X] [--stats FILE]\n");
+                  "       ensemble --summary MANIFEST --out FILE [--times T1,T2,...] [--polar X] [--stats FILE] [--partial]\n");
   return 2;
 }
 
@@ -414,11 +414,18 @@ static int run_slurm(const ens_manifest *M, const char *dir, char **extra, int n
 
 
 static int summary(const ens_manifest *M, const char *outpath, const double *times, int nt, double polar,
-                   const char *statspath)
+                   const char *statspath, int partial)
 {
   char tmp[ENS_PATH + 16], err[1024];
-  int left = 0, right = 0;
-  if (all_done(M)) return 1;
+  int left = 0, right = 0, ndone = 0;
+  char *done = calloc((size_t)M->n + 1, 1);
+  if (!done) return fprintf(stderr, "ensemble: out of memory\n"), 1;
+  for (int i = 0; i < M->n; i++) {
+    char why[1024];
+    done[i] = ens_run_state(&M->run[i], why, sizeof why) == ENS_DONE;
+    ndone += done[i];
+  }
+  if (!partial && all_done(M)) return free(done), 1;
   FILE *f = pf_atomic_open(outpath, tmp, sizeof tmp);
   if (!f) return fprintf(stderr, "ensemble: cannot write %s\n", outpath), 1;
   fprintf(f, "# ensemble summary of %s: one row per run; direction: sign of u_cell at the end; u_cell at the stated "
@@ -427,13 +434,16 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
   fprintf(f, "# name direction");
   for (int k = 0; k < nt; k++) fprintf(f, " u_cell_t%g", times[k]);
   fprintf(f, " t_polarise dc_end z_mid_end max_abs_V_rel_minus_1 max_abs_m_rel_minus_1 t_last\n");
+  if (ndone < M->n) fprintf(f, "# partial: %d of the %d runs have finished\n", ndone, M->n);
   for (int i = 0; i < M->n; i++) {
+    if (!done[i]) continue;
     static const char *const want[8] = {"t", "V_rel", "m_rel", "u_cell", "z_left", "z_right", "c_left", "c_right"};
     ens_series s;
     if (ens_series_read(M->run[i].out, want, 8, &s, err, sizeof err)) {
       fprintf(stderr, "ensemble: %s: %s\n", M->run[i].name, err);
       fclose(f);
       remove(tmp);
+      free(done);
       return 1;
     }
     long e = s.n - 1;
@@ -456,6 +466,7 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
             s.v[0][e]);
     ens_series_free(&s);
   }
+  free(done);
   if (pf_atomic_commit(f, tmp, outpath) != PF_OK) return fprintf(stderr, "ensemble: %s\n", pf_error_message()), 1;
   int nrun = left + right, k = left > right ? left : right;
   double p2, p1 = ens_binomial_p(left, right, &p2);
@@ -487,6 +498,7 @@ static int parse_times(const char *s, double *t, int max)
 int main(int argc, char **argv)
 {
   enum { LOCAL, PLAN, TASK, SLURM, DONE, SUMMARY } mode = LOCAL;
+  int partial = 0;
   const char *manifest = NULL, *out = NULL, *stats = NULL, *then = NULL, *sdir = NULL;
   char *extra[64];
   int j = (int)sysconf(_SC_NPROCESSORS_ONLN), task = -1, nextra = 0, nt = 0;
@@ -507,6 +519,7 @@ int main(int argc, char **argv)
     else if (strcmp(a, "--done") == 0) mode = DONE;
     else if (strcmp(a, "--slurm") == 0) mode = SLURM;
     else if (strcmp(a, "--summary") == 0) mode = SUMMARY;
+    else if (strcmp(a, "--partial") == 0) partial = 1;
     else if (strcmp(a, "--slurm-dir") == 0 && v) sdir = v, i++;
     else if (strcmp(a, "--sbatch-arg") == 0 && v && nextra < 64) extra[nextra++] = argv[++i];
     else if (strcmp(a, "--then") == 0 && v) then = v, i++;
@@ -537,7 +550,7 @@ int main(int argc, char **argv)
   case PLAN: rc = st && plan(&M, st, 0) ? 2 : 0; break;
   case TASK: rc = run_task(&M, task); break;
   case DONE: rc = all_done(&M); break;
-  case SUMMARY: rc = summary(&M, out, times, nt, polar, stats); break;
+  case SUMMARY: rc = summary(&M, out, times, nt, polar, stats, partial); break;
   case SLURM:
     snprintf(defdir, sizeof defdir, "%s.slurm", manifest);
     rc = run_slurm(&M, sdir ? sdir : defdir, extra, nextra, then);

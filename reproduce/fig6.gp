@@ -1,23 +1,24 @@
 # Fig. 6: gnuplot -e "dir='reports/fig6'" reproduce/fig6.gp  (runs: reproduce/figures/fig6.ini).
-# Per Pe level that has runs: (a) snapshots of seed 1 (snapshot.gp); (b) u_z on the centreline
+# Per Pe level and rung that has runs (fig6_PE_RUNG.png, snapshots fig6_PE_RUNG_s1_t*.png): (a) snapshots of seed 1 (snapshot.gp); (b) u_z on the centreline
 # at the profile times; (c) the velocities of both ends of both cells (cells.dat), seed 1;
 # (d) c along both surfaces at the profile times; (e) u_cell of both cells for every seed (cell 0
 # the left one, solid; cell 1 dashed) and of the single cell (black).
 if (!exists("dir")) dir = 'reports/fig6'
 have(f) = system("test -e ".f." && echo 1 || echo 0") + 0
 pes = "pe22 pe20"
-rung = "r02"
+if (!exists("rungs")) rungs = "m011 r02"
 colours = "#2b3a8c #d7301f #2a9d3a #e6ab02"
 col(k) = word(colours, k)
 # the rows of one cell while both exist (cells.dat: one row per cell and time)
 cell(f, k) = have(f) ? '< awk ''$3 == '.k.' && $4 == 2'' '.f : '/dev/null'
 set grid lc rgb "#dddddd"
+do for [rung in rungs] {
 do for [p in pes] {
   r = dir.'/runs/pair_'.p.'_s1_'.rung
   if (have(r.'/timeseries.dat')) {
-    call 'reproduce/snapshot.gp' r dir.'/fig6_'.p.'_s1' 'two cells, '.p.', seed 1'
+    call 'reproduce/snapshot.gp' r dir.'/fig6_'.p.'_'.rung.'_s1' 'two cells, '.p.', '.rung.', seed 1'
     set terminal pngcairo size 1400,1000 font ",11"
-    set output dir.'/fig6_'.p.'.png'
+    set output dir.'/fig6_'.p.'_'.rung.'.png'
     set multiplot layout 2,2 title 'Fig. 6, two cells, '.p.', rung '.rung noenhanced
     files = system("ls ".r."/centreline_t*.dat 2>/dev/null | awk -F centreline_t '{print $NF, $0}' | sort -g | cut -d' ' -f2")
     set title "(b) u_z on the centreline, seed 1"
@@ -53,4 +54,5 @@ do for [p in pes] {
          (have(rs) ? rs : '/dev/null') u 2:5 w l lw 2 lc rgb "black", 0 w l lc rgb "black" notitle
     unset multiplot
   }
+}
 }

@@ -1,7 +1,7 @@
 /* figure: one driver for every figure of the paper, each described by a file (figure.h,
  * reproduce/figures/figN.ini).
  *
- *   figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [section.key=value ...]
+ *   figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [--no-run] [section.key=value ...]
  *   figure manifest FIG.ini [--dir DIR] [--scene FILE] [section.key=value ...]
  *   figure summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [section.key=value ...]
  *   figure --figure FIG.ini run SCENE [section.key=value ...] --out DIR [--restart CK] [--quiet]
@@ -21,7 +21,9 @@
  * finished and says so in the header; with it DIR/directions.dat, the same runs by case (the
  * name without its seed: split, binomial probability, speeds, polarisation, peak).  all does
  * manifest, the runner (-j N, default one per core; resumable), summary, the runner's summary
- * (runs.dat, when the description gives times) and gnuplot (when it gives a gnuplot file).  table2 writes DIR/table2.dat
+ * (runs.dat, when the description gives times) and gnuplot (when it gives a gnuplot file); with
+ * --no-run (or FIGURE_NO_RUN=1 in the environment, so that `FIGURE_NO_RUN=1 make reproduce-figN`
+ * redraws a figure from the committed tables) the runner is skipped and the summary is partial.  table2 writes DIR/table2.dat
  * and table2.md (default DIR reports) from the summaries that reproduce/table2.ini names: per
  * row of the paper's Table II the directions found with the fraction of runs, the mirror's, the
  * passive droplets' and whether they agree with the paper.  Paths are as given (run
@@ -889,7 +891,7 @@ static int spawn(char *const *argv)
   return WIFEXITED(ws) ? WEXITSTATUS(ws) : 128 + WTERMSIG(ws);
 }
 
-static int run_all(const figure *F, const char *self, const char *jobs, const char *gnuplot)
+static int run_all(const figure *F, const char *self, const char *jobs, const char *gnuplot, int no_run)
 {
   char ens[PATHLEN], man[PATHLEN], out[PATHLEN], expr[PATHLEN + 16];
   const char *slash = strrchr(self, '/');
@@ -898,11 +900,12 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
   int rc = write_manifest(F);
   if (rc) return rc;
   char *run[] = {ens, "-j", (char *)jobs, man, NULL}, *run_default[] = {ens, man, NULL};
-  if ((rc = spawn(jobs ? run : run_default))) return rc;
-  if ((rc = write_summary(F, 0))) return rc;
+  if (no_run) fprintf(stderr, "figure: --no-run: no run starts; the tables and figures of the finished runs\n");
+  else if ((rc = spawn(jobs ? run : run_default))) return rc;
+  if ((rc = write_summary(F, no_run))) return rc;
   if (F->times[0]) { /* runs.dat; directions.dat is write_summary's, by case */
     snprintf(out, sizeof out, "%s/runs.dat", F->dir);
-    char *sum[] = {ens, "--summary", man, "--times", (char *)F->times, "--out", out, NULL};
+    char *sum[] = {ens, "--summary", man, "--times", (char *)F->times, "--out", out, no_run ? "--partial" : NULL, NULL};
     if ((rc = spawn(sum))) return rc;
   }
   if (F->gnuplot[0]) {
@@ -915,7 +918,7 @@ static int run_all(const figure *F, const char *self, const char *jobs, const ch
 
 static int usage(void)
 {
-  fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [--only RUN,...] [--fit T0,T1]\n"
+  fprintf(stderr, "usage: figure all FIG.ini [--dir DIR] [--scene FILE] [-j N] [--gnuplot PROG] [--only RUN,...] [--fit T0,T1] [--no-run]\n"
                   "                  [section.key=value ...]\n"
                   "       figure manifest|summary FIG.ini [--partial] [--dir DIR] [--scene FILE] [--only RUN,...] [--fit T0,T1]\n"
                   "                  [section.key=value ...]\n"
@@ -974,12 +977,15 @@ int main(int argc, char **argv)
   const char *mode = argv[1], *dir = NULL, *scene_path = NULL, *jobs = NULL, *gnuplot = "gnuplot", *only = NULL,
              *fit = NULL;
   const char *extra[FIG_MAXOVER];
-  int nextra = 0, partial = 0;
+  int nextra = 0, partial = 0, no_run = 0;
+  const char *env_no_run = getenv("FIGURE_NO_RUN");
+  if (env_no_run && env_no_run[0] && strcmp(env_no_run, "0") != 0) no_run = 1;
   for (int i = 3; i < argc; i++) {
     if (strcmp(argv[i], "--dir") == 0 && i + 1 < argc) dir = argv[++i];
     else if (strcmp(argv[i], "--scene") == 0 && i + 1 < argc) scene_path = argv[++i];
     else if (strcmp(argv[i], "-j") == 0 && i + 1 < argc) jobs = argv[++i];
     else if (strcmp(argv[i], "--partial") == 0) partial = 1;
+    else if (strcmp(argv[i], "--no-run") == 0) no_run = 1;
     else if (strcmp(argv[i], "--gnuplot") == 0 && i + 1 < argc) gnuplot = argv[++i];
     else if (strcmp(argv[i], "--only") == 0 && i + 1 < argc) only = argv[++i];
     else if (strcmp(argv[i], "--fit") == 0 && i + 1 < argc) fit = argv[++i];
@@ -996,7 +1002,7 @@ int main(int argc, char **argv)
   }
   else if (!strcmp(mode, "manifest")) rc = write_manifest(&F);
   else if (!strcmp(mode, "summary")) rc = write_summary(&F, partial);
-  else if (!strcmp(mode, "all")) rc = run_all(&F, argv[0], jobs, gnuplot);
+  else if (!strcmp(mode, "all")) rc = run_all(&F, argv[0], jobs, gnuplot, no_run);
   else rc = usage();
   fig_free(&F);
   return rc;

@@ -4,7 +4,7 @@
 # c_right - c_left of that cell's rows) instead of timeseries.dat.
 # REF and RUN are run directories (their timeseries.dat); TIMES a comma list. OUT gets, per time
 # that REF has reached, u_cell and c_R - c_L of REF, then per RUN its two values and their
-# differences to REF: du_rel = u / u_ref - 1, ddc = dc - dc_ref (nan: that run has not reached t).
+# differences to REF: du_rel = u / u_ref - 1, ddc = dc - dc_ref (nan: that run has not reached t, or has not started: no directory).
 # Used for the cheaper rung's check of Fig. 3 (reports/fig3/rung_check_{friction,viscosity}.dat,
 # make reproduce-fig3; issue 35).
 set -euo pipefail
@@ -19,7 +19,11 @@ out=$1 times=$2 ref=$3
 shift 3
 table=timeseries.dat
 [ "$cell" -ge 0 ] && table=cells.dat
-for d in "$ref" "$@"; do
+# a partner that has not started (no directory) gets nan columns; a directory without its table
+# is an error, and so is a reference without one
+[ -r "$ref/$table" ] || { echo "rung_check: no $ref/$table" >&2; exit 1; }
+for d in "$@"; do
+  [ -d "$d" ] || { echo "rung_check: $d not run yet (nan columns)" >&2; continue; }
   [ -r "$d/$table" ] || { echo "rung_check: no $d/$table" >&2; exit 1; }
 done
 tmp=$(mktemp "$out.XXXXXX")
@@ -40,9 +44,9 @@ cols=("$tmp.t" "$tmp.ref")
 names="" heads=""
 k=1
 for d in "$@"; do
-  at "$d" > "$tmp.$k"
+  if [ -d "$d" ]; then at "$d" > "$tmp.$k"; names+="# run $k: $d"$'\n'
+  else tr ',' '\n' <<< "$times" | sed 's/.*/nan nan/' > "$tmp.$k"; names+="# run $k: $d (not run yet)"$'\n'; fi
   cols+=("$tmp.$k")
-  names+="# run $k: $d"$'\n'
   heads+=" u_$k dc_$k du_rel_$k ddc_$k"
   k=$((k + 1))
 done

@@ -11,7 +11,7 @@
 #     table equal to the runs made straight to the new end;
 #   a run a guard stops is reported failed (exit 1) and not rerun; one the opening guard ends
 #     (its cell within the guard's distance of a channel end) is done, and stays done;
-#   --task, --done, --summary and its binomial direction statistics.
+#   --task, --done, --summary and its binomial direction statistics, --summary --partial.
 # usage: test_ensemble.sh ENSEMBLE SOURCE_DIR WORK_DIR (helpers: test_lib.sh)
 set -euo pipefail
 ens=$1 src=$2 work=$3/ensemble_test
@@ -177,4 +177,16 @@ awk -v n="$n" -v k="$k" -v p1="$p1" -v p2="$p2" 'BEGIN {
   s /= 2 ^ n; t = (2 * k == n) ? 1 : (2 * s > 1 ? 1 : 2 * s)
   if ((p1 - s) ^ 2 > 1e-12 || (p2 - t) ^ 2 > 1e-12) { print "p " p1 " " p2 " against " s " " t; exit 1 } }' \
   || fail "binomial probabilities in dir.dat"
+# --summary refuses a manifest with an unfinished run; --partial writes the finished runs' rows
+# (A's three and G's failed one: 3 of 4) and says so
+cat A.txt > P.txt
+sed 's/^r1 /g1 /' G.txt >> P.txt
+rc=0
+"$ens" --summary P.txt --times 0.4 --out psum.dat > /dev/null 2>&1 || rc=$?
+[ "$rc" = 1 ] || fail "--summary with a failed run: exit status $rc"
+[ -e psum.dat ] && fail "--summary with a failed run wrote a table"
+"$ens" --summary P.txt --times 0.4 --out psum.dat --partial > /dev/null 2>&1 || fail "--summary --partial"
+grep -q '^# partial: 3 of the 4 runs have finished' psum.dat || fail "--partial header: $(head -3 psum.dat)"
+[ "$(grep -vc '^#' psum.dat)" = 3 ] || fail "--partial rows: $(cat psum.dat)"
+grep -q '^g1 ' psum.dat && fail "--partial: the failed run has a row"
 echo "test_ensemble: passed"

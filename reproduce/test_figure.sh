@@ -5,7 +5,8 @@
 #     the engine line, extra command-line overrides appended, --dir moving every run;
 #   - the summary from hand-made run tables: c_R - c_L = 0.004 exp(0.3 t) gives lambda 0.3 (to 1e-6)
 #     and its halves, the direction is the sign of u_cell at the end, an unfinished run stops it
-#     (exit 4) unless --partial, which writes the finished rows and says so;
+#     (exit 4) unless --partial, which writes the finished rows and says so; all --no-run (or
+#     FIGURE_NO_RUN=1) writes that partial summary and starts no run;
 #   - directions.dat from the same runs, by case (seeds together): split, binomial probability,
 #     undecided runs, polarisation and peak;
 #   - Table II from that summary: active, mirror and passive counts and the agreement column.
@@ -79,6 +80,17 @@ mkrun cue_grad_left_s2 -0.02 -1
 [ $? = 4 ] || fail "summary with an unfinished run should exit 4"
 "$fig" summary fig.ini --partial numerics.t_end=4 > /dev/null || fail "summary --partial"
 grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "partial header: $(head -3 out/summary.dat)"
+# all --no-run (and FIGURE_NO_RUN=1): the summary of the finished runs and the figure, no run
+# started (the fifth run, cue_passive, has no directory yet: the runner would start it)
+for how in flag env; do
+  rm -f out/summary.dat
+  if [ $how = flag ]; then "$fig" all fig.ini --no-run --gnuplot true numerics.t_end=4 > /dev/null 2> norun.err
+  else FIGURE_NO_RUN=1 "$fig" all fig.ini --gnuplot true numerics.t_end=4 > /dev/null 2> norun.err; fi
+  [ $? = 0 ] || fail "all, no run ($how): $(cat norun.err)"
+  grep -q 'no run starts' norun.err || fail "all, no run ($how): no notice: $(cat norun.err)"
+  grep -q '^# partial: 4 of the 5 runs' out/summary.dat || fail "all, no run ($how): no partial summary"
+  [ -e out/runs/cue_passive ] && fail "all, no run ($how): a run was started"
+done
 # a running run: --partial copies the profile times it has passed (profiles/ holds every 10th
 # step; the profile time 1 is step 100 at the default dt 0.01), not those ahead of its last row
 d=out/runs/cue_passive
@@ -161,7 +173,14 @@ bash "$rc" rc.dat 1,2,3,9 rc_ref rc_a || fail "rung_check"
 awk '$1 == 2 { ok = ($2 - 0.2)^2 < 1e-14 && ($3 - 0.02)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && $7^2 < 1e-14 } END { exit !ok }' rc.dat ||
   fail "rung_check at t = 2: $(grep '^2 ' rc.dat)"
 grep -q '^3 0.3 0.03 nan nan nan nan$' rc.dat || fail "rung_check past the partner's end: $(grep '^3 ' rc.dat)"
-bash "$rc" rc.dat 1 rc_ref missing 2> /dev/null && fail "rung_check accepted a run without a table"
+# a partner not run yet (no directory): nan columns, named so; one with a directory but no table,
+# or a reference without a table: refused
+bash "$rc" rc.dat 1,2 rc_ref rc_a missing 2> /dev/null || fail "rung_check refused a partner not run yet"
+grep -q '^# run 2: missing (not run yet)$' rc.dat || fail "rung_check: the partner not run yet is not named so"
+grep -q '^2 .* nan nan nan nan$' rc.dat || fail "rung_check: the partner not run yet has values: $(grep '^2 ' rc.dat)"
+mkdir -p notable
+bash "$rc" rc.dat 1 rc_ref notable 2> /dev/null && fail "rung_check accepted a run without a table"
+bash "$rc" rc.dat 1 missing rc_a 2> /dev/null && fail "rung_check accepted a reference not run"
 [ -z "$(ls rc.dat.* 2> /dev/null)" ] || fail "rung_check left temporary files: $(ls rc.dat.*)"
 # --cell K: one cell of a pair from cells.dat (cell 1 with u = 3 f 0.01 t, c_R - c_L = -f 0.002 t;
 # cell 0 with other values, which must not be picked)
