@@ -216,14 +216,15 @@ pf_study(NAME nightly_fig5 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig5 TABLE
   slant_active_s1,slant_mirror_s1 0.1,0.2 numerics.t_end=0.2)
 # Fig. 3: the rung check's two runs (eps 0.02 on h_int = eps, both gradients) and an ensemble
 # member (m011, the cut 0.5, the solves reusing factors: decisions 31 and 32) to t = 0.2; Fig. 6:
-# a pair and the single cell on h_int 0.02 instead of the figure's 0.01, to t = 0.2
+# a pair and the single cell on h_int 0.02 instead of the figure's 0.01, and the pair of the
+# ensembles' method (the solves reusing factors, decisions 33) on h_int 0.02 as well, to t = 0.2
 pf_study(NAME nightly_fig3 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig3 TABLES fig3_short_summary.dat
   COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig3 fig3_short reproduce/figures/fig3.ini
   friction_fright_pe30_s1_e02_dt005,viscosity_vright_pe19p7_s1_e02,friction_fright_pe28p4_s1_m011_gc05 0.1,0.2
   numerics.t_end=0.2)
 pf_study(NAME nightly_fig6 ${NIGHTLY} OUT ${CMAKE_BINARY_DIR}/nightly/fig6 TABLES fig6_short_summary.dat
   COMMAND ${SHORT} ${CMAKE_BINARY_DIR}/nightly/fig6 fig6_short reproduce/figures/fig6.ini
-  pair_pe20_s1_r02,single_pe20_s1_r02 0.1,0.2 numerics.t_end=0.2 numerics.h_int=0.02)
+  pair_pe20_s1_r02,single_pe20_s1_r02,pair_pe20_s1_m011 0.1,0.2 numerics.t_end=0.2 numerics.h_int=0.02)
 foreach(n fig8 fig7 fig4 fig5 fig3 fig6)
   set_tests_properties(nightly_${n} PROPERTIES PROCESSORS 2)
   set_tests_properties(nightly_${n}_ref PROPERTIES ENVIRONMENT REFCMP_ALL=1)
