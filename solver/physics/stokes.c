@@ -32,7 +32,20 @@ struct stokes {
    * same element matrices) and added by stokes_assemble_rhs; has_cap_rhs: the last matrix had it */
   double *cap_rhs;
   int has_cap_rhs;
+  /* the parts of each element matrix that depend on the mesh alone (stokes_assemble_matrix): the
+   * friction's u_z block (36 values per triangle) and the pressure coupling B (36: 12 velocity
+   * rows x 3 pressure columns; B' is the same numbers), computed at the first assembly on this
+   * mesh with the same arithmetic, so every later matrix is bitwise the one computed in full;
+   * kept for the friction parameters it was made with */
+  struct {
+    double *v;
+    int ready;
+    double fric_left, fric_right, fric_layer;
+    int fric_sampled;
+  } stat;
 };
+
+#define STAT_PER_ELEM 72
 
 /* FGMRES cycle length and iteration limit of the block solve: a fresh factor takes about 26
  * iterations to tol 1e-6 and 40 to 1e-9 (bench/bench_stokes_schur.c) */
@@ -79,6 +92,7 @@ void stokes_destroy(stokes **S)
   free((*S)->blk.D);
   free((*S)->blk.pinned);
   free((*S)->cap_rhs);
+  free((*S)->stat.v);
   free((*S)->dir_idx);
   free((*S)->dir_val);
   free(*S);
@@ -184,12 +198,19 @@ static void capstab_matrix(const stokes_params *P, const fe_elem *E, const doubl
 
 /* Ml (may be NULL): the block solver's 1/eta-weighted lumped pressure mass of the element; Ks (may
  * be NULL): the capillary stabilisation's part of K on its own, full (both triangles). */
+/* stat (may be NULL): the element's 72 mesh-only values (struct stokes, stat): stat_ready 1: taken
+ * from it instead of computed; 0: computed and stored into it. */
 static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K,
-                           double *Ml, double *Ks)
+                           double *Ml, double *Ks, double *stat, int stat_ready)
 {
   memset(K, 0, sizeof(double) * NL * NL);
   if (Ml) Ml[0] = Ml[1] = Ml[2] = 0;
-  friction_matrix(P, m, E, K);
+  int bterms = !(stat && stat_ready);
+  if (bterms) friction_matrix(P, m, E, K);
+  else
+    for (int i = 0; i < 6; i++) memcpy(K + i * NL, stat + 6 * i, sizeof(double) * 6);
+  if (stat && !stat_ready)
+    for (int i = 0; i < 6; i++) memcpy(stat + 6 * i, K + i * NL, sizeof(double) * 6);
   for (int q = 0; q < E->nq; q++) {
     double w = E->w[q], rho = E->x[q][1];
     double ph = phil ? fe_eval(E, FE_P2, phil, q) : 0.0;
@@ -206,7 +227,7 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
         Kr[j] += c * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * h[i] * h[j]);
       }
       for (int j = 0; j < 6; j++) Kz[6 + j] += c * gi[1] * E->dp2[q][j][0];
-      for (int l = 0; l < 3; l++) {
+      for (int l = 0; bterms && l < 3; l++) {
         double pl = E->p1[q][l];
         double bz = -w * pl * gi[0], br = -w * pl * (gi[1] + h[i]);
         K[i * NL + 12 + l] += bz;
@@ -261,6 +282,13 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
   }
   for (int a = 0; a < 12; a++)
     for (int b = a + 1; b < 12; b++) K[b * NL + a] = K[a * NL + b];
+  if (!stat) return;
+  double *B = stat + 36; /* B[3 a + l] = K[a][12 + l] = K[12 + l][a] */
+  for (int a = 0; a < 12; a++)
+    for (int l = 0; l < 3; l++) {
+      if (stat_ready) K[a * NL + 12 + l] = K[(12 + l) * NL + a] = B[3 * a + l];
+      else B[3 * a + l] = K[a * NL + 12 + l];
+    }
 }
 
 static void element_rhs(const stokes_params *P, const fe_elem *E, double *F)
@@ -350,7 +378,7 @@ static void boundary_dirichlet(const mesh *m, const stokes_bc *bc, int lab, char
 
 void stokes_element(const stokes_params *P, const mesh *m, const fe_elem *E, const double *phil, double *K, double *F)
 {
-  element_matrix(P, m, E, phil, K, NULL, NULL);
+  element_matrix(P, m, E, phil, K, NULL, NULL, NULL, 0);
   element_rhs(P, E, F);
 }
 
@@ -421,6 +449,11 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
     PF_CALLOC(S->blk.pinned, m->nv);
   }
   if (S->blk.on) memset(S->blk.D, 0, sizeof(double) * (size_t)m->nv);
+  if (!S->stat.v) PF_ALLOC(S->stat.v, (size_t)STAT_PER_ELEM * (size_t)m->nt);
+  if (S->stat.ready && (S->stat.fric_left != P->fric_left || S->stat.fric_right != P->fric_right ||
+                        S->stat.fric_layer != P->fric_layer || S->stat.fric_sampled != P->fric_sampled))
+    S->stat.ready = 0;
+  int ready = S->stat.ready;
   for (int t = 0; t < m->nt; t++) {
     fe_elem_eval(m, t, q, &E);
     if (phi) {
@@ -428,7 +461,8 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
       fe_dofs(m, FE_P2, t, d);
       for (int i = 0; i < 6; i++) phil[i] = phi[d[i]];
     }
-    element_matrix(P, m, &E, phi ? phil : NULL, K, S->blk.on ? Ml : NULL, S->has_cap_rhs ? Ks : NULL);
+    element_matrix(P, m, &E, phi ? phil : NULL, K, S->blk.on ? Ml : NULL, S->has_cap_rhs ? Ks : NULL,
+                   S->stat.v + (size_t)STAT_PER_ELEM * (size_t)t, ready);
     asm_add(S->L->sys, t, K);
     if (S->has_cap_rhs) { /* the increment form's right-hand side: Ks u_old */
       int g[NL], d[6];
@@ -448,6 +482,11 @@ int stokes_assemble_matrix(stokes *S, const stokes_params *P, const double *phi)
       for (int l = 0; l < 3; l++) S->blk.D[d[l]] += Ml[l];
     }
   }
+  S->stat.ready = 1;
+  S->stat.fric_left = P->fric_left;
+  S->stat.fric_right = P->fric_right;
+  S->stat.fric_layer = P->fric_layer;
+  S->stat.fric_sampled = P->fric_sampled;
   if (S->blk.on)
     for (int i = 0; i < m->nv; i++) S->blk.D[i] = 1.0 / S->blk.D[i];
   PF_TRY(stokes_boundary(m, P, NULL, S->dir_idx, S->dir_val, &S->ndir));
