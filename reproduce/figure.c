@@ -272,9 +272,28 @@ static double max_drift(const series *s, int col)
   return m;
 }
 
-/* the row's step time for every step since the last row */
-static double wall_seconds(const series *s)
+/* The run's seconds of steps: the sum of timing.dat's total column (every step, every process
+ * segment); without it, the row's step time for every step since the last row (an estimate that
+ * runs high when the rows fall on remeshing steps, as they do at adapt_interval 10 and rows
+ * every 10 steps). */
+static double wall_seconds(const char *dir, const series *s)
 {
+  char path[FIG_STR + 32], line[1024];
+  snprintf(path, sizeof path, "%s/timing.dat", dir);
+  FILE *f = fopen(path, "r");
+  if (f) {
+    double w = 0;
+    int rows = 0;
+    while (fgets(line, sizeof line, f)) {
+      double v[13];
+      if (line[0] == '#') continue;
+      if (sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
+                 &v[6], &v[7], &v[8], &v[9], &v[10], &v[11], &v[12]) == 13)
+        w += v[12], rows++;
+    }
+    fclose(f);
+    if (rows > 0) return w;
+  }
   double w = 0, prev = 0;
   for (long i = 0; i < s->n; i++) w += s->v[C_SECS][i] * (s->v[C_STEP][i] - prev), prev = s->v[C_STEP][i];
   return w;
@@ -299,7 +318,7 @@ Q(q_uend, "%.6e", LAST(s, C_U))
 Q(q_zmid, "%.6f", 0.5 * (LAST(s, C_ZL) + LAST(s, C_ZR)))
 Q(q_vdrift, "%.3e", max_drift(s, C_V))
 Q(q_mdrift, "%.3e", max_drift(s, C_M))
-Q(q_wall, "%.0f", wall_seconds(s))
+Q(q_wall, "%.0f", wall_seconds(r->out, s))
 Q(q_tlast, "%g", LAST(s, C_T))
 Q(q_dc0, "%.6e", DC(s, 0))
 Q(q_dcend, "%.6e", DC(s, s->n - 1))
@@ -485,7 +504,7 @@ static const quantity QUANTITIES[] = {
   {"z_mid_end", NULL, q_zmid},
   {"max_abs_V_rel_minus_1", NULL, q_vdrift},
   {"max_abs_m_rel_minus_1", NULL, q_mdrift},
-  {"wall_s", "sum of step times, from the table rows", q_wall},
+  {"wall_s", "seconds of steps: the sum of timing.dat's total (without it, from the table rows)", q_wall},
   {"t_last", NULL, q_tlast},
   {"dc_0", NULL, q_dc0},
   {"dc_end", NULL, q_dcend},

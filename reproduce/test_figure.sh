@@ -194,4 +194,15 @@ bash "$rc" --cell 1 rc.dat 1,2 rc_ref rc_a || fail "rung_check --cell"
 awk '$1 == 2 { ok = ($2 - 0.6)^2 < 1e-14 && ($3 + 0.04)^2 < 1e-14 && ($6 - 0.1)^2 < 1e-8 && ($7 + 0.004)^2 < 1e-12 } END { exit !ok }' rc.dat ||
   fail "rung_check --cell 1 at t = 2: $(grep '^2 ' rc.dat)"
 bash "$rc" --cell one rc.dat 1 rc_ref rc_a 2> /dev/null && fail "rung_check accepted --cell one"
+# wall_s: the sum of timing.dat's total column over its segments; without timing.dat, the row's
+# step seconds times the steps since the last row (0.5 s x 40 steps)
+printf '[figure]\ntitle = W\nscene = scene.ini\ndir = wout\nruns = runs\nsummary = wall_s\n[levels]\ncue = model.Pe=2\ns1 = init.seed=1\n[runs]\nw = cue | s1\n' > wfig.ini
+mkdir -p wout/runs/cue_s1
+cp out/runs/cue_grad_right_s1/timeseries.dat out/runs/cue_grad_right_s1/run_status.txt wout/runs/cue_s1/
+"$fig" summary wfig.ini numerics.t_end=4 > /dev/null 2>&1 || fail "wall_s summary"
+[ "$(awk '$1 == "cue_s1" {print $NF}' wout/summary.dat)" = 20 ] || fail "wall_s from the table rows: $(grep '^cue_s1' wout/summary.dat)"
+{ echo "# where the time goes"; echo "# step_from step_to steps mean_ndof ch stokes_assemble stokes_factor stokes_solve extension concentration adapt output total factorisations krylov_its"
+  echo "0 25 25 100 1 1 1 1 1 1 0.5 0.5 7.25 3 0"; echo "25 40 15 100 0.5 0.5 0.5 0.5 0.5 0.5 0.25 0.25 3.5 2 0"; } > wout/runs/cue_s1/timing.dat
+"$fig" summary wfig.ini numerics.t_end=4 > /dev/null 2>&1 || fail "wall_s summary with timing.dat"
+[ "$(awk '$1 == "cue_s1" {print $NF}' wout/summary.dat)" = 11 ] || fail "wall_s from timing.dat (7.25 + 3.5): $(grep '^cue_s1' wout/summary.dat)"
 echo "test_figure: descriptions, manifest, summary, partial summary and Table II: 1 passed, 0 failed"
