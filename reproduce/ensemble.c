@@ -284,6 +284,12 @@ static int run_task(const ens_manifest *M, int i)
   return 1;
 }
 
+static int run_done(const ens_run *r)
+{
+  char why[1024];
+  return ens_run_state(r, why, sizeof why) == ENS_DONE;
+}
+
 static int all_done(const ens_manifest *M)
 {
   int notdone = 0;
@@ -417,15 +423,10 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
                    const char *statspath, int partial)
 {
   char tmp[ENS_PATH + 16], err[1024];
-  int left = 0, right = 0, ndone = 0;
-  char *done = calloc((size_t)M->n + 1, 1);
-  if (!done) return fprintf(stderr, "ensemble: out of memory\n"), 1;
-  for (int i = 0; i < M->n; i++) {
-    char why[1024];
-    done[i] = ens_run_state(&M->run[i], why, sizeof why) == ENS_DONE;
-    ndone += done[i];
-  }
-  if (!partial && all_done(M)) return free(done), 1;
+  int left = 0, right = 0, ndone = M->n;
+  if (!partial && all_done(M)) return 1;
+  if (partial)
+    for (int i = 0; i < M->n; i++) ndone -= !run_done(&M->run[i]);
   FILE *f = pf_atomic_open(outpath, tmp, sizeof tmp);
   if (!f) return fprintf(stderr, "ensemble: cannot write %s\n", outpath), 1;
   fprintf(f, "# ensemble summary of %s: one row per run; direction: sign of u_cell at the end; u_cell at the stated "
@@ -436,14 +437,13 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
   fprintf(f, " t_polarise dc_end z_mid_end max_abs_V_rel_minus_1 max_abs_m_rel_minus_1 t_last\n");
   if (ndone < M->n) fprintf(f, "# partial: %d of the %d runs have finished\n", ndone, M->n);
   for (int i = 0; i < M->n; i++) {
-    if (!done[i]) continue;
+    if (partial && !run_done(&M->run[i])) continue;
     static const char *const want[8] = {"t", "V_rel", "m_rel", "u_cell", "z_left", "z_right", "c_left", "c_right"};
     ens_series s;
     if (ens_series_read(M->run[i].out, want, 8, &s, err, sizeof err)) {
       fprintf(stderr, "ensemble: %s: %s\n", M->run[i].name, err);
       fclose(f);
       remove(tmp);
-      free(done);
       return 1;
     }
     long e = s.n - 1;
@@ -466,7 +466,6 @@ static int summary(const ens_manifest *M, const char *outpath, const double *tim
             s.v[0][e]);
     ens_series_free(&s);
   }
-  free(done);
   if (pf_atomic_commit(f, tmp, outpath) != PF_OK) return fprintf(stderr, "ensemble: %s\n", pf_error_message()), 1;
   int nrun = left + right, k = left > right ? left : right;
   double p2, p1 = ens_binomial_p(left, right, &p2);

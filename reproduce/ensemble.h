@@ -74,6 +74,9 @@ const char *ens_state_name(ens_state s);
 enum { ENS_MAXSER = 16 };
 typedef struct { double *v[ENS_MAXSER]; int ncol; long n, cap; } ens_series;
 int ens_series_read(const char *out, const char *const *want, int nwant, ens_series *s, char *err, size_t n);
+/* The same for any table at PATH whose header is '# FIRST ...' (timing.dat: '# step_from ...'). */
+int ens_table_read(const char *path, const char *first, const char *const *want, int nwant, ens_series *s, char *err,
+                   size_t n);
 void ens_series_free(ens_series *s);
 
 /* P(X >= k) for X ~ Binomial(left + right, 1/2), k = max(left, right): the chance of at least

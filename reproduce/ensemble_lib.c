@@ -240,9 +240,16 @@ static int file_exists(const char *dir, const char *name)
 
 int ens_series_read(const char *out, const char *const *want, int nwant, ens_series *s, char *err, size_t n)
 {
-  char path[ENS_PATH + 32], line[4096];
-  int col[ENS_MAXSER], have = 0;
+  char path[ENS_PATH + 32];
   snprintf(path, sizeof path, "%s/timeseries.dat", out);
+  return ens_table_read(path, "step", want, nwant, s, err, n);
+}
+
+int ens_table_read(const char *path, const char *first, const char *const *want, int nwant, ens_series *s, char *err,
+                   size_t n)
+{
+  char line[4096];
+  int col[ENS_MAXSER], have = 0;
   FILE *f = fopen(path, "r");
   memset(s, 0, sizeof *s);
   if (nwant > ENS_MAXSER) return snprintf(err, n, "more than %d columns", ENS_MAXSER), -1;
@@ -252,7 +259,7 @@ int ens_series_read(const char *out, const char *const *want, int nwant, ens_ser
     char *fld[64], *save = NULL;
     int nf = 0;
     for (char *p = strtok_r(line, " \t\r\n", &save); p && nf < 64; p = strtok_r(NULL, " \t\r\n", &save)) fld[nf++] = p;
-    if (nf > 2 && strcmp(fld[0], "#") == 0 && strcmp(fld[1], "step") == 0) {
+    if (nf > 2 && strcmp(fld[0], "#") == 0 && strcmp(fld[1], first) == 0) {
       have = 1;
       for (int k = 0; k < nwant; k++) {
         col[k] = -1;
@@ -263,7 +270,7 @@ int ens_series_read(const char *out, const char *const *want, int nwant, ens_ser
       continue;
     }
     if (nf == 0 || fld[0][0] == '#') continue;
-    if (!have) return fclose(f), ens_series_free(s), snprintf(err, n, "%s: data before the '# step t ...' header", path), -1;
+    if (!have) return fclose(f), ens_series_free(s), snprintf(err, n, "%s: data before the '# %s ...' header", path, first), -1;
     if (s->n == s->cap) {
       s->cap = s->cap ? 2 * s->cap : 256;
       for (int k = 0; k < nwant; k++)

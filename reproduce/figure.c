@@ -278,23 +278,16 @@ static double max_drift(const series *s, int col)
  * every 10 steps). */
 static double wall_seconds(const char *dir, const series *s)
 {
-  char path[FIG_STR + 32], line[1024];
-  snprintf(path, sizeof path, "%s/timing.dat", dir);
-  FILE *f = fopen(path, "r");
-  if (f) {
-    double w = 0;
-    int rows = 0;
-    while (fgets(line, sizeof line, f)) {
-      double v[13];
-      if (line[0] == '#') continue;
-      if (sscanf(line, "%lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf %lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5],
-                 &v[6], &v[7], &v[8], &v[9], &v[10], &v[11], &v[12]) == 13)
-        w += v[12], rows++;
-    }
-    fclose(f);
-    if (rows > 0) return w;
-  }
+  static const char *const total[] = {"total"};
+  char path[FIG_STR + 32], err[256];
+  ens_series tm;
   double w = 0, prev = 0;
+  snprintf(path, sizeof path, "%s/timing.dat", dir);
+  if (ens_table_read(path, "step_from", total, 1, &tm, err, sizeof err) == 0) {
+    for (long i = 0; i < tm.n; i++) w += tm.v[0][i];
+    ens_series_free(&tm);
+    return w;
+  }
   for (long i = 0; i < s->n; i++) w += s->v[C_SECS][i] * (s->v[C_STEP][i] - prev), prev = s->v[C_STEP][i];
   return w;
 }

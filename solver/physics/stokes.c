@@ -205,8 +205,8 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
 {
   memset(K, 0, sizeof(double) * NL * NL);
   if (Ml) Ml[0] = Ml[1] = Ml[2] = 0;
-  int bterms = !(stat && stat_ready);
-  if (bterms) friction_matrix(P, m, E, K);
+  int mesh_terms = !(stat && stat_ready); /* friction and B computed here, not taken from stat */
+  if (mesh_terms) friction_matrix(P, m, E, K);
   else
     for (int i = 0; i < 6; i++) memcpy(K + i * NL, stat + 6 * i, sizeof(double) * 6);
   if (stat && !stat_ready)
@@ -227,7 +227,7 @@ static void element_matrix(const stokes_params *P, const mesh *m, const fe_elem 
         Kr[j] += c * (2 * gi[1] * gj[1] + gi[0] * gj[0] + 2 * h[i] * h[j]);
       }
       for (int j = 0; j < 6; j++) Kz[6 + j] += c * gi[1] * E->dp2[q][j][0];
-      for (int l = 0; bterms && l < 3; l++) {
+      for (int l = 0; mesh_terms && l < 3; l++) {
         double pl = E->p1[q][l];
         double bz = -w * pl * gi[0], br = -w * pl * (gi[1] + h[i]);
         K[i * NL + 12 + l] += bz;
