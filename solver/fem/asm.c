@@ -361,6 +361,18 @@ static void account_factor(asm_lu *s)
   s->spent = s->f_units;
   s->nsince = 1;
   s->refactor = 0;
+  s->its_prev = 0;
+}
+
+int asm_reuse_predict(int its, int its_prev, int budget, int *grow)
+{
+  if (*grow < 1) *grow = 1;
+  if (its < 0) { /* a failure: the iterations grew past the budget since the last success */
+    if (its_prev > 0 && budget + 1 - its_prev > *grow) *grow = budget + 1 - its_prev;
+    return 0;
+  }
+  if (its_prev > 0) *grow = its - its_prev > 1 ? its - its_prev : 1;
+  return its + *grow > budget;
 }
 
 int asm_lu_budget(const asm_lu *s)
@@ -381,7 +393,8 @@ static int solve_reusing(asm_lu *s, int *ok)
   *ok = 0;
   if (!s->K) PF_TRY(krylov_create(s->sys->n, s->max_its, &s->K));
   krylov_op op = {lu_matvec, lu_precond, s};
-  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, asm_lu_budget(s), &rep) == PF_OK;
+  int budget = asm_lu_budget(s);
+  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, budget, &rep) == PF_OK;
   s->last.its = rep.its;
   if (*ok) { /* the marginal cost against the mean since the factorisation */
     double c = krylov_units(s, rep.its);
@@ -389,6 +402,8 @@ static int solve_reusing(asm_lu *s, int *ok)
     s->nsince++;
     if (c * s->nsince > s->spent) s->refactor = 1;
   }
+  if (asm_reuse_predict(*ok ? rep.its : -1, s->its_prev, budget, &s->grow)) s->refactor = 1;
+  s->its_prev = *ok ? rep.its : 0;
   if (!*ok) pf_error_clear();
 done:
   return st;

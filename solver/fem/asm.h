@@ -89,6 +89,8 @@ typedef struct {
   double spent;   /* units spent since the last factorisation, its own included */
   int nsince;     /* solves since the last factorisation, its own included */
   int refactor;   /* the last Krylov solve cost more than the average since: factorise next */
+  int its_prev;   /* iterations of the last Krylov solve since the last factorisation (0: none) */
+  int grow;       /* expected growth of the iterations from one solve to the next (at least 1) */
   int fresh;    /* asm_lu_factor factorised the current matrix: the next solve uses it */
   double t_fresh;
   asm_solve_info last;
@@ -108,7 +110,11 @@ void asm_lu_destroy(asm_lu **s);
  * the iterations that cost no more than a new factorisation and its solve (at most max_its).
  * After a successful Krylov solve whose cost exceeds the mean cost per solve since the last
  * factorisation (that factorisation included), the next solve factorises: the mean is then at
- * its lowest, as the iterations grow while the factors age.  After two failures in a row the
+ * its lowest, as the iterations grow while the factors age.  It factorises too when the next
+ * solve is expected to exceed the budget: its iterations predicted as the last solve's plus their
+ * growth per solve (the last observed increase between two Krylov solves on the same factors; after
+ * a failure at least what that failure showed; 1 at the start), since a failed attempt costs its
+ * whole budget on top of the factorisation.  After two failures in a row the
  * system stops trying (its matrix moves too fast for the factors of the step before) and
  * factorises at every solve, until it is rebuilt (a remesh). */
 int asm_lu_solve(asm_lu *s, const char *what);
@@ -121,6 +127,13 @@ int asm_lu_solve(asm_lu *s, const char *what);
 /* The reuse budget of s: FGMRES iterations that cost no more than a new factorisation and its
  * solve, at most max_its, at least 1 (0 without factors). */
 int asm_lu_budget(const asm_lu *s);
+/* The failure prediction of the reuse (asm_lu_solve), a function of the iteration counts alone:
+ * after a Krylov solve of its iterations (its < 0: a failure within budget) on factors whose
+ * previous Krylov solve took its_prev (0: none since the factorisation), update *grow (the
+ * expected increase of the iterations per solve, at least 1: the last observed increase, and
+ * after a failure at least budget + 1 - its_prev) and return 1 if the next solve is expected to
+ * exceed the budget, so that it factorises instead of trying. */
+int asm_reuse_predict(int its, int its_prev, int budget, int *grow);
 /* Factorise the current matrix now (symbolic analysis reused), so that the next asm_lu_solve
  * only solves: a factorisation that can run before the right-hand side is known. */
 int asm_lu_factor(asm_lu *s);

@@ -263,6 +263,42 @@ START_TEST(test_reuse_cost_model)
 }
 END_TEST
 
+/* The failure prediction (asm_reuse_predict), on the iteration counts of an ensemble member's
+ * Stokes solves (the Fig. 3 scene at t = 30, migrating at u_cell 0.6: budget 13, 12 iterations on
+ * the factors' first reuse, the second reuse failing) and of its slow phase (7, 8, 8, 9, ...). */
+START_TEST(test_reuse_prediction)
+{
+  int grow = 0;
+  /* fast: the first reuse does not know the growth (1) and tries again, which fails */
+  ck_assert_int_eq(asm_reuse_predict(12, 0, 13, &grow), 0);
+  ck_assert_int_eq(grow, 1);
+  ck_assert_int_eq(asm_reuse_predict(-1, 12, 13, &grow), 0);
+  ck_assert_int_eq(grow, 2); /* the failure says: more than 13 after 12 */
+  /* after the factorisation: the same 12 now predicts the failure */
+  ck_assert_int_eq(asm_reuse_predict(12, 0, 13, &grow), 1);
+  ck_assert_int_eq(asm_reuse_predict(11, 0, 13, &grow), 0); /* 11 + 2 fits */
+  /* slow: the observed growth replaces the learned one */
+  ck_assert_int_eq(asm_reuse_predict(12, 11, 13, &grow), 0);
+  ck_assert_int_eq(grow, 1);
+  grow = 0;
+  const int slow[] = {7, 8, 8, 9, 10, 11, 12, 13};
+  for (int k = 0; k < 8; k++) {
+    int due = asm_reuse_predict(slow[k], k ? slow[k - 1] : 0, 13, &grow);
+    ck_assert_int_eq(grow, 1); /* increases of 0 or 1 count as 1 */
+    ck_assert_int_eq(due, k == 7); /* 12 + 1 = 13 still fits the budget, 13 + 1 does not */
+  }
+  /* a bigger observed increase is the new estimate; a failure on the first reuse teaches nothing */
+  ck_assert_int_eq(asm_reuse_predict(9, 6, 13, &grow), 0);
+  ck_assert_int_eq(grow, 3);
+  ck_assert_int_eq(asm_reuse_predict(11, 9, 13, &grow), 0);
+  ck_assert_int_eq(grow, 2);
+  ck_assert_int_eq(asm_reuse_predict(-1, 0, 13, &grow), 0);
+  ck_assert_int_eq(grow, 2);
+  ck_assert_int_eq(asm_reuse_predict(12, 11, 13, &grow), 0);
+  ck_assert_int_eq(grow, 1);
+}
+END_TEST
+
 Suite *suite_krylov(void)
 {
   Suite *s = suite_create("krylov");
@@ -273,6 +309,7 @@ Suite *suite_krylov(void)
   tcase_add_test(tc, test_fgmres_restarts);
   tcase_add_test(tc, test_reuse_stokes);
   tcase_add_test(tc, test_reuse_cost_model);
+  tcase_add_test(tc, test_reuse_prediction);
   suite_add_tcase(s, tc);
   return s;
 }
