@@ -316,11 +316,7 @@ void asm_lu_destroy(asm_lu **s)
   *s = NULL;
 }
 
-void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r)
-{
-  s->max_its = r->max_its;
-  s->tol = r->tol;
-}
+void asm_lu_set_reuse(asm_lu *s, const asm_reuse *r) { reuse_set(&s->R, r->max_its, r->tol); }
 
 static void lu_matvec(void *ctx, const double *x, double *y) { sp_matvec(((asm_lu *)ctx)->sys->A, x, y); }
 static int lu_precond(void *ctx, const double *r, double *z)
@@ -329,59 +325,13 @@ static int lu_precond(void *ctx, const double *r, double *z)
   return lin_lu_apply(s->lu, s->sys->A, r, z);
 }
 
-/* The cost model of asm.h, in units of one solve with the factors. */
-static double lu_entries(const asm_lu *s)
-{
-  double flops, entries;
-  lin_lu_work(s->lu, &flops, &entries);
-  return entries > 0 ? entries : 1;
-}
-
-/* The j-th FGMRES iteration (j from 1): a solve with the factors, a product with A (2 flops per
- * entry against 2 per entry of L and U) and modified Gram-Schmidt against j vectors (4 n j). */
-static double iteration_units(const asm_lu *s, int j)
-{
-  double e = lu_entries(s);
-  return 1 + s->sys->A->nnz / e + 2.0 * s->sys->n * j / e;
-}
-
-static double krylov_units(const asm_lu *s, int its)
-{
-  double c = 0;
-  for (int j = 1; j <= its; j++) c += iteration_units(s, j);
-  return c;
-}
-
-/* After a factorisation: its cost (and its solve's) starts the account. */
+/* After a factorisation: its cost (and its solve's) starts the account; a solve reads the
+ * entries of L and U once. */
 static void account_factor(asm_lu *s)
 {
   double flops, entries;
   lin_lu_work(s->lu, &flops, &entries);
-  s->f_units = ASM_FACTOR_EFFICIENCY * flops / (2 * (entries > 0 ? entries : 1)) + 1;
-  s->spent = s->f_units;
-  s->nsince = 1;
-  s->refactor = 0;
-  s->its_prev = 0;
-}
-
-int asm_reuse_predict(int its, int its_prev, int budget, int *grow)
-{
-  if (*grow < 1) *grow = 1;
-  if (its < 0) { /* a failure: the iterations grew past the budget since the last success */
-    if (its_prev > 0 && budget + 1 - its_prev > *grow) *grow = budget + 1 - its_prev;
-    return 0;
-  }
-  if (its_prev > 0) *grow = its - its_prev > 1 ? its - its_prev : 1;
-  return its + *grow > budget;
-}
-
-int asm_lu_budget(const asm_lu *s)
-{
-  if (s->max_its <= 0 || !lin_lu_factored(s->lu)) return 0;
-  int k = 0;
-  double c = 0;
-  while (k < s->max_its && c + iteration_units(s, k + 1) <= s->f_units) c += iteration_units(s, ++k);
-  return k > 0 ? k : 1;
+  reuse_factored(&s->R, flops, REUSE_EFFICIENCY_UMFPACK, entries, s->sys->A->nnz, s->sys->n);
 }
 
 /* FGMRES on the new matrix with the old factors, within the budget; *ok = 1 if it met the
@@ -391,19 +341,12 @@ static int solve_reusing(asm_lu *s, int *ok)
   int st = PF_OK;
   krylov_report rep = {0, 0};
   *ok = 0;
-  if (!s->K) PF_TRY(krylov_create(s->sys->n, s->max_its, &s->K));
+  if (!s->K) PF_TRY(krylov_create(s->sys->n, s->R.max_its, &s->K));
   krylov_op op = {lu_matvec, lu_precond, s};
-  int budget = asm_lu_budget(s);
-  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->tol, budget, &rep) == PF_OK;
+  int budget = reuse_budget(&s->R);
+  *ok = krylov_fgmres(s->K, &op, s->b, s->x, s->R.tol, budget, &rep) == PF_OK;
   s->last.its = rep.its;
-  if (*ok) { /* the marginal cost against the mean since the factorisation */
-    double c = krylov_units(s, rep.its);
-    s->spent += c;
-    s->nsince++;
-    if (c * s->nsince > s->spent) s->refactor = 1;
-  }
-  if (asm_reuse_predict(*ok ? rep.its : -1, s->its_prev, budget, &s->grow)) s->refactor = 1;
-  s->its_prev = *ok ? rep.its : 0;
+  reuse_attempted(&s->R, *ok, rep.its, budget);
   if (!*ok) pf_error_clear();
 done:
   return st;
@@ -435,10 +378,9 @@ int asm_lu_solve(asm_lu *s, const char *what)
     s->last.t_solve = pf_time() - t0;
     goto finite;
   }
-  if (s->max_its > 0 && s->misses < 2 && !s->refactor && lin_lu_factored(s->lu)) {
+  if (reuse_should_try(&s->R) && lin_lu_factored(s->lu)) {
     int ok;
     PF_TRY(solve_reusing(s, &ok));
-    s->misses = ok ? 0 : s->misses + 1;
     if (ok) goto check;
   }
   double t1 = pf_time();

@@ -10,6 +10,7 @@
 
 #include "fe.h"
 #include "lin.h"
+#include "reuse.h"
 #include "sp.h"
 
 #define ASM_MAXFIELD 6
@@ -80,17 +81,8 @@ typedef struct {
   lin_lu *lu;
   double *b, *x;
   /* factor reuse (asm_lu_set_reuse): the last factors precondition FGMRES on the new matrix */
-  int max_its;  /* 0: factor at every solve */
-  double tol;   /* relative residual of the Krylov solve */
   krylov *K;
-  int misses;   /* consecutive reuse attempts that needed a new factorisation */
-  /* the cost model of the reuse, in units of one solve with the factors (asm_lu_solve) */
-  double f_units; /* the last factorisation and its solve */
-  double spent;   /* units spent since the last factorisation, its own included */
-  int nsince;     /* solves since the last factorisation, its own included */
-  int refactor;   /* the last Krylov solve cost more than the average since: factorise next */
-  int its_prev;   /* iterations of the last Krylov solve since the last factorisation (0: none) */
-  int grow;       /* expected growth of the iterations from one solve to the next (at least 1) */
+  reuse_acct R; /* its account (linalg/reuse.h) */
   int fresh;    /* asm_lu_factor factorised the current matrix: the next solve uses it */
   double t_fresh;
   asm_solve_info last;
@@ -101,39 +93,10 @@ void asm_lu_destroy(asm_lu **s);
 /* x = A \ b, checked finite; `what` names the system in messages.  Without reuse: a numeric
  * factorisation (symbolic analysis reused) and a direct solve.  With reuse (max_its > 0) and
  * factors from an earlier solve: FGMRES from the previous x, preconditioned by those factors, to
- * ||b - A x|| <= tol ||b||, within a budget of iterations; a new factorisation and a direct solve
- * when that fails.  The budget and the choice to factorise follow a cost model counted in
- * operations, not seconds, so that a run's decisions (hence its results) do not depend on the
- * machine or its load: a factorisation costs ASM_FACTOR_EFFICIENCY times UMFPACK's flop count
- * over the flops of a solve with the factors (2 per entry of L and U), the j-th FGMRES iteration
- * one such solve, a product with A and the Gram-Schmidt step against j vectors.  The budget is
- * the iterations that cost no more than a new factorisation and its solve (at most max_its).
- * After a successful Krylov solve whose cost exceeds the mean cost per solve since the last
- * factorisation (that factorisation included), the next solve factorises: the mean is then at
- * its lowest, as the iterations grow while the factors age.  It factorises too when the next
- * solve is expected to exceed the budget: its iterations predicted as the last solve's plus their
- * growth per solve (the last observed increase between two Krylov solves on the same factors; after
- * a failure at least what that failure showed; 1 at the start), since a failed attempt costs its
- * whole budget on top of the factorisation.  After two failures in a row the
- * system stops trying (its matrix moves too fast for the factors of the step before) and
- * factorises at every solve, until it is rebuilt (a remesh). */
+ * ||b - A x|| <= tol ||b||, within the budget of the account; a new factorisation and a direct
+ * solve when that fails.  The account (linalg/reuse.h) decides, from UMFPACK's flop count and
+ * the entries of L and U, when to factorise anew, the same on every machine and load. */
 int asm_lu_solve(asm_lu *s, const char *what);
-/* Seconds per flop of UMFPACK's numeric factorisation against its solves (the solves are memory
- * bound, the factorisation runs dense kernels on small fronts): 0.23, 0.38 and 0.48 for the
- * Stokes, Cahn-Hilliard and concentration systems at 67,000 to 76,000 unknowns (Fig. 3 scene,
- * h_int 0.0111, notes/2026-12-25-performance-11.md); the smallest, so that the model does not
- * overrate a factorisation. */
-#define ASM_FACTOR_EFFICIENCY 0.25
-/* The reuse budget of s: FGMRES iterations that cost no more than a new factorisation and its
- * solve, at most max_its, at least 1 (0 without factors). */
-int asm_lu_budget(const asm_lu *s);
-/* The failure prediction of the reuse (asm_lu_solve), a function of the iteration counts alone:
- * after a Krylov solve of its iterations (its < 0: a failure within budget) on factors whose
- * previous Krylov solve took its_prev (0: none since the factorisation), update *grow (the
- * expected increase of the iterations per solve, at least 1: the last observed increase, and
- * after a failure at least budget + 1 - its_prev) and return 1 if the next solve is expected to
- * exceed the budget, so that it factorises instead of trying. */
-int asm_reuse_predict(int its, int its_prev, int budget, int *grow);
 /* Factorise the current matrix now (symbolic analysis reused), so that the next asm_lu_solve
  * only solves: a factorisation that can run before the right-hand side is known. */
 int asm_lu_factor(asm_lu *s);

@@ -210,20 +210,20 @@ START_TEST(test_reuse_cost_model)
   ck_assert_int_eq(asm_lu_create(m, 1, &ord, LIN_ORDER_DEFAULT, 0, &D), PF_OK);
   int n = L->sys->n;
   asm_lu_set_reuse(L, &(asm_reuse){40, 1e-11});
-  ck_assert_int_eq(asm_lu_budget(L), 0); /* no factors yet */
+  ck_assert_int_eq(reuse_budget(&L->R), 0); /* no factors yet */
   fill_drifted(L, 0);
   ck_assert_int_eq(asm_lu_solve(L, "test"), PF_OK);
   ck_assert_int_eq(L->last.factored, 1);
-  int budget = asm_lu_budget(L);
+  int budget = reuse_budget(&L->R);
   ck_assert_int_ge(budget, 3);
   ck_assert_int_le(budget, 40);
   asm_lu_set_reuse(L, &(asm_reuse){2, 1e-11});
-  ck_assert_int_eq(asm_lu_budget(L), 2); /* capped by max_its */
+  ck_assert_int_eq(reuse_budget(&L->R), 2); /* capped by max_its */
   asm_lu_set_reuse(L, &(asm_reuse){40, 1e-11});
   int proactive = 0, krylov = 0;
   for (int k = 1; k <= 40 && !proactive; k++) {
     fill_drifted(L, 0.002 * k);
-    int was_due = L->refactor;
+    int was_due = L->R.refactor;
     ck_assert_int_eq(asm_lu_solve(L, "test"), PF_OK);
     ck_assert_int_le(L->last.its, budget);
     if (L->last.factored) {
@@ -239,7 +239,7 @@ START_TEST(test_reuse_cost_model)
   }
   ck_assert_int_gt(proactive, 1);
   ck_assert_int_ge(krylov, 2);
-  ck_assert_int_eq(L->misses, 0);
+  ck_assert_int_eq(L->R.misses, 0);
   /* jumps: two failures within the budget, then no more attempts */
   const double jump[4] = {20, -0.99, 20, -0.99};
   for (int k = 0; k < 4; k++) {
@@ -249,7 +249,7 @@ START_TEST(test_reuse_cost_model)
     if (k < 2) {
       ck_assert_int_gt(L->last.its, 0); /* tried, within the budget, and failed */
       ck_assert_int_le(L->last.its, 40);
-      ck_assert_int_eq(L->misses, k + 1);
+      ck_assert_int_eq(L->R.misses, k + 1);
     } else {
       ck_assert_int_eq(L->last.its, 0);
     }
@@ -263,38 +263,38 @@ START_TEST(test_reuse_cost_model)
 }
 END_TEST
 
-/* The failure prediction (asm_reuse_predict), on the iteration counts of an ensemble member's
+/* The failure prediction (reuse_predict), on the iteration counts of an ensemble member's
  * Stokes solves (the Fig. 3 scene at t = 30, migrating at u_cell 0.6: budget 13, 12 iterations on
  * the factors' first reuse, the second reuse failing) and of its slow phase (7, 8, 8, 9, ...). */
 START_TEST(test_reuse_prediction)
 {
   int grow = 0;
   /* fast: the first reuse does not know the growth (1) and tries again, which fails */
-  ck_assert_int_eq(asm_reuse_predict(12, 0, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(12, 0, 13, &grow), 0);
   ck_assert_int_eq(grow, 1);
-  ck_assert_int_eq(asm_reuse_predict(-1, 12, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(-1, 12, 13, &grow), 0);
   ck_assert_int_eq(grow, 2); /* the failure says: more than 13 after 12 */
   /* after the factorisation: the same 12 now predicts the failure */
-  ck_assert_int_eq(asm_reuse_predict(12, 0, 13, &grow), 1);
-  ck_assert_int_eq(asm_reuse_predict(11, 0, 13, &grow), 0); /* 11 + 2 fits */
+  ck_assert_int_eq(reuse_predict(12, 0, 13, &grow), 1);
+  ck_assert_int_eq(reuse_predict(11, 0, 13, &grow), 0); /* 11 + 2 fits */
   /* slow: the observed growth replaces the learned one */
-  ck_assert_int_eq(asm_reuse_predict(12, 11, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(12, 11, 13, &grow), 0);
   ck_assert_int_eq(grow, 1);
   grow = 0;
   const int slow[] = {7, 8, 8, 9, 10, 11, 12, 13};
   for (int k = 0; k < 8; k++) {
-    int due = asm_reuse_predict(slow[k], k ? slow[k - 1] : 0, 13, &grow);
+    int due = reuse_predict(slow[k], k ? slow[k - 1] : 0, 13, &grow);
     ck_assert_int_eq(grow, 1); /* increases of 0 or 1 count as 1 */
     ck_assert_int_eq(due, k == 7); /* 12 + 1 = 13 still fits the budget, 13 + 1 does not */
   }
   /* a bigger observed increase is the new estimate; a failure on the first reuse teaches nothing */
-  ck_assert_int_eq(asm_reuse_predict(9, 6, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(9, 6, 13, &grow), 0);
   ck_assert_int_eq(grow, 3);
-  ck_assert_int_eq(asm_reuse_predict(11, 9, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(11, 9, 13, &grow), 0);
   ck_assert_int_eq(grow, 2);
-  ck_assert_int_eq(asm_reuse_predict(-1, 0, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(-1, 0, 13, &grow), 0);
   ck_assert_int_eq(grow, 2);
-  ck_assert_int_eq(asm_reuse_predict(12, 11, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(12, 11, 13, &grow), 0);
   ck_assert_int_eq(grow, 1);
 }
 END_TEST
