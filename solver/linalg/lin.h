@@ -50,7 +50,7 @@ int lin_lu_apply(lin_lu *lu, const sp_mat *A, const double *b, double *x);
 int lin_lu_factored(const lin_lu *lu);
 /* The last numeric factorisation's floating-point operations (UMFPACK's count) and the entries
  * of its L and U: what a factorisation and a solve with its factors cost, independent of the
- * machine and its load (the factor reuse's cost model, fem/asm.h). */
+ * machine and its load (the factor reuse's cost model, linalg/reuse.h). */
 void lin_lu_work(const lin_lu *lu, double *factor_flops, double *lu_entries);
 const lin_stats *lin_lu_stats(const lin_lu *lu);
 const char *lin_ordering_name(lin_ordering ord);

@@ -41,7 +41,11 @@ int reuse_predict(int its, int its_prev, int budget, int *grow)
 {
   if (*grow < 1) *grow = 1;
   if (its < 0) { /* a failure: the iterations grew past the budget since the last success */
-    if (its_prev > 0 && budget + 1 - its_prev > *grow) *grow = budget + 1 - its_prev;
+    /* by at least budget + 1 - its_prev; more than its_prev again is a jump of the matrix, not a
+     * growth to expect at every solve (it would allow no second reuse that could correct it) */
+    int g = budget + 1 - its_prev;
+    if (g > its_prev) g = its_prev;
+    if (its_prev > 0 && g > *grow) *grow = g;
     return 0;
   }
   if (its_prev > 0) *grow = its - its_prev > 1 ? its - its_prev : 1;

@@ -9,7 +9,8 @@
  * entry of the factors it reads.  A factorisation costs its flop count in those units times an
  * efficiency (the measured seconds per flop of a factorisation against a solve,
  * REUSE_EFFICIENCY_*), the j-th FGMRES iteration one solve, a product with A (2 flops per entry)
- * and modified Gram-Schmidt against j vectors (4 n j).
+ * and modified Gram-Schmidt against j vectors (4 n j: one pass counted, though krylov.c makes
+ * a second, reorthogonalising one; the model is kept as it was measured and calibrated).
  * - budget: the iterations that cost no more than a new factorisation and its solve (at most
  *   max_its, at least 1);
  * - after a successful Krylov solve whose cost exceeds the mean cost per solve since the last
@@ -31,7 +32,8 @@
 typedef struct {
   int max_its;    /* 0: factorise at every solve */
   double tol;     /* relative residual of the Krylov solve */
-  int factored;   /* factors exist */
+  int factored;   /* reuse_factored was called (a failed factorisation does not clear it: the
+                     caller also asks its solver whether factors exist) */
   double entries; /* entries read by one solve with the factors (L and U, or L twice) */
   double nnz, n;  /* of the matrix */
   double f_units; /* the last factorisation and its solve */
@@ -57,7 +59,8 @@ void reuse_attempted(reuse_acct *R, int ok, int its, int budget);
  * iterations (its < 0: a failure within budget) on factors whose previous Krylov solve took
  * its_prev (0: none since the factorisation), update *grow (the expected increase of the
  * iterations per solve, at least 1: the last observed increase, and after a failure at least
- * budget + 1 - its_prev) and return 1 if the next solve is expected to exceed the budget, so that
+ * budget + 1 - its_prev, but not more than its_prev: a larger step is a jump of the matrix, and a
+ * growth learned from it would forbid the second reuses that could correct it) and return 1 if the next solve is expected to exceed the budget, so that
  * it factorises instead of trying (a failed attempt costs its whole budget on top). */
 int reuse_predict(int its, int its_prev, int budget, int *grow);
 

@@ -8,6 +8,7 @@
 #include "krylov.h"
 #include "stokes.h"
 #include "lin.h"
+#include "reuse.h"
 #include "unit.h"
 
 /* -Lap u + a d_x u (upwind), Dirichlet, h = 1/(g+1), row-major grid, CSC. */
@@ -296,6 +297,56 @@ START_TEST(test_reuse_prediction)
   ck_assert_int_eq(grow, 2);
   ck_assert_int_eq(reuse_predict(12, 11, 13, &grow), 0);
   ck_assert_int_eq(grow, 1);
+  /* a failure right after a cheap reuse is a jump of the matrix: it teaches at most its_prev */
+  ck_assert_int_eq(reuse_predict(3, 0, 13, &grow), 0);
+  ck_assert_int_eq(reuse_predict(-1, 3, 13, &grow), 0);
+  ck_assert_int_eq(grow, 3);
+  ck_assert_int_eq(reuse_predict(5, 0, 13, &grow), 0); /* 5 + 3 fits: a second reuse follows */
+  grow = 5;
+  ck_assert_int_eq(reuse_predict(-1, 3, 13, &grow), 0);
+  ck_assert_int_eq(grow, 5); /* a failure only raises the estimate */
+}
+END_TEST
+
+/* The prediction wired into the account (reuse_attempted, reuse_factored): the fast phase's
+ * sequence on a budget of 13 (unit costs: n = 0 and nnz = 0, so an iteration is one solve, and a
+ * factorisation 13.5 units).  Factorise, reuse 12, fail, factorise: the next reuse of 12 now
+ * makes the account factorise without trying; a factorisation forgets the iterations of the
+ * factors before; two failures in a row stop the attempts. */
+START_TEST(test_reuse_account)
+{
+  reuse_acct R = {0};
+  reuse_set(&R, 40, 1e-11);
+  ck_assert_int_eq(reuse_should_try(&R), 0); /* no factors */
+  ck_assert_int_eq(reuse_budget(&R), 0);
+  reuse_factored(&R, 1e8, REUSE_EFFICIENCY_UMFPACK, 1e6, 0, 0);
+  ck_assert_int_eq(reuse_budget(&R), 13);
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 1, 12, 13); /* 12 + 1 fits, and 12 is below the mean with the factorisation */
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 0, 13, 13); /* fails: the growth was 2 at least */
+  ck_assert_int_eq(R.misses, 1);
+  ck_assert_int_eq(R.grow, 2);
+  reuse_factored(&R, 1e8, REUSE_EFFICIENCY_UMFPACK, 1e6, 0, 0);
+  ck_assert_int_eq(R.its_prev, 0);
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 1, 12, 13);
+  ck_assert_int_eq(R.misses, 0);
+  ck_assert_int_eq(reuse_should_try(&R), 0); /* 12 + 2 > 13: factorise instead of failing */
+  reuse_factored(&R, 1e8, REUSE_EFFICIENCY_UMFPACK, 1e6, 0, 0);
+  ck_assert_int_eq(R.its_prev, 0); /* the new factors' first reuse has no predecessor */
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 1, 5, 13); /* slow again: the observed growth replaces the learned one */
+  reuse_attempted(&R, 1, 6, 13);
+  ck_assert_int_eq(R.grow, 1);
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 0, 13, 13);
+  reuse_factored(&R, 1e8, REUSE_EFFICIENCY_UMFPACK, 1e6, 0, 0);
+  ck_assert_int_eq(reuse_should_try(&R), 1);
+  reuse_attempted(&R, 0, 13, 13); /* the second failure in a row */
+  ck_assert_int_eq(R.misses, 2);
+  reuse_factored(&R, 1e8, REUSE_EFFICIENCY_UMFPACK, 1e6, 0, 0);
+  ck_assert_int_eq(reuse_should_try(&R), 0);
 }
 END_TEST
 
@@ -310,6 +361,7 @@ Suite *suite_krylov(void)
   tcase_add_test(tc, test_reuse_stokes);
   tcase_add_test(tc, test_reuse_cost_model);
   tcase_add_test(tc, test_reuse_prediction);
+  tcase_add_test(tc, test_reuse_account);
   suite_add_tcase(s, tc);
   return s;
 }
