@@ -156,6 +156,7 @@ static const char *const hash_new_keys[][2] = {
   {"[numerics]", "cholesky"},
   {"[numerics]", "substep_courant"},
   {"[numerics]", "max_substeps"},
+  {"[numerics]", "quadrature"},
 };
 #define N_HASH_NEW (sizeof hash_new_keys / sizeof hash_new_keys[0])
 

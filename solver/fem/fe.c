@@ -35,24 +35,70 @@ static void build_collapsed(int m, fe_quad *q)
 /* The collapsed rules and, for each, the reference P1 and P2 values and the P2 gradients at its
  * points: the same for every triangle, so fe_elem_eval looks them up instead of evaluating the
  * basis per triangle (bitwise the values fe_basis and fe_basis_grad give). */
-static fe_quad rules[9];
+static fe_quad rules[9 + 4]; /* 1..8: collapsed, m points per direction; 9..12: symmetric (below) */
 /* set (release) once rule m and its tables are complete: a reader that sees it (acquire) sees
  * them, so only the first use of a rule takes the lock (once per triangle and assembly before;
  * no measurable cost either way, notes/2026-12-24-performance-9.md) */
-static atomic_int ready[9];
-static double ref_p1[9][FE_MAXQ][3], ref_p2[9][FE_MAXQ][6], ref_g2[9][FE_MAXQ][6][2];
+static atomic_int ready[9 + 4];
+static double ref_p1[9 + 4][FE_MAXQ][3], ref_p2[9 + 4][FE_MAXQ][6], ref_g2[9 + 4][FE_MAXQ][6][2];
 
-const fe_quad *fe_quad_collapsed(int m)
+/* The symmetric rules of Dunavant (1985, Int. J. Numer. Meth. Eng. 21, 1129-1148) of degree 2, 4,
+ * 6 and 8 with 3, 6, 12 and 16 points (against 9, 9, 16 and 25 for the collapsed rules of the
+ * same degree), all points inside, all weights positive.  Each orbit: weight (of the unit
+ * triangle's area 1/2 taken as 1) and barycentric coordinates (a, b, 1 - a - b); a = b gives the
+ * three points of a median, a = b = 1/3 the centroid, otherwise six permutations. */
+typedef struct {
+  double w, a, b;
+} sym_orbit;
+static const sym_orbit sym2[] = {{1.0 / 3.0, 1.0 / 6.0, 1.0 / 6.0}};
+static const sym_orbit sym4[] = {{0.223381589678011, 0.445948490915965, 0.445948490915965},
+                                 {0.109951743655322, 0.091576213509771, 0.091576213509771}};
+static const sym_orbit sym6[] = {{0.116786275726379, 0.249286745170910, 0.249286745170910},
+                                 {0.050844906370207, 0.063089014491502, 0.063089014491502},
+                                 {0.082851075618374, 0.053145049844817, 0.310352451033784}};
+static const sym_orbit sym8[] = {{0.144315607677787, 1.0 / 3.0, 1.0 / 3.0},
+                                 {0.095091634267285, 0.459292588292723, 0.459292588292723},
+                                 {0.103217370534718, 0.170569307751760, 0.170569307751760},
+                                 {0.032458497623198, 0.050547228317031, 0.050547228317031},
+                                 {0.027230314174435, 0.008394777409958, 0.263112829634638}};
+
+static void build_symmetric(int k, fe_quad *q)
 {
-  if (m < 1) m = 1;
-  if (m > 8) m = 8;
+  static const sym_orbit *const orb[4] = {sym2, sym4, sym6, sym8};
+  static const int norb[4] = {1, 2, 3, 5};
+  int n = 0;
+  for (int o = 0; o < norb[k]; o++) {
+    double w = orb[k][o].w / 2, a = orb[k][o].a, b = orb[k][o].b, c = 1 - a - b, p[6][2];
+    int np;
+    if (a == b && fabs(a - 1.0 / 3.0) < 1e-15) np = 1, p[0][0] = a, p[0][1] = b; /* the centroid */
+    else if (a == b) {
+      np = 3;
+      p[0][0] = a, p[0][1] = a;
+      p[1][0] = a, p[1][1] = c;
+      p[2][0] = c, p[2][1] = a;
+    } else {
+      np = 6;
+      const double v[3] = {a, b, c};
+      for (int i = 0, j = 0; i < 3; i++)
+        for (int l = 0; l < 3; l++)
+          if (l != i) p[j][0] = v[i], p[j][1] = v[l], j++;
+    }
+    for (int i = 0; i < np; i++, n++) q->xi[n] = p[i][0], q->eta[n] = p[i][1], q->w[n] = w;
+  }
+  q->n = n;
+  q->degree = 2 * (k + 1);
+}
+
+static const fe_quad *rule_built(int m)
+{
   if (atomic_load_explicit(&ready[m], memory_order_acquire)) return &rules[m];
   /* built once, on first use; the step may assemble on two threads at once (solver/step/step.c) */
 #ifdef _OPENMP
 #pragma omp critical(fe_quad_rules)
 #endif
   if (!atomic_load_explicit(&ready[m], memory_order_relaxed)) {
-    build_collapsed(m, &rules[m]);
+    if (m <= 8) build_collapsed(m, &rules[m]);
+    else build_symmetric(m - 9, &rules[m]);
     for (int i = 0; i < rules[m].n; i++) {
       fe_basis(FE_P1, rules[m].xi[i], rules[m].eta[i], ref_p1[m][i]);
       fe_basis(FE_P2, rules[m].xi[i], rules[m].eta[i], ref_p2[m][i]);
@@ -63,16 +109,29 @@ const fe_quad *fe_quad_collapsed(int m)
   return &rules[m];
 }
 
+const fe_quad *fe_quad_collapsed(int m) { return rule_built(m < 1 ? 1 : m > 8 ? 8 : m); }
+
+const fe_quad *fe_quad_symmetric(int degree)
+{
+  int k = degree <= 2 ? 0 : (degree - 1) / 2; /* 2 -> 0, 3..4 -> 1, 5..6 -> 2, 7..8 -> 3 */
+  return k <= 3 ? rule_built(9 + k) : NULL;
+}
+
+static atomic_int family; /* fe_quad_family: FE_QUAD_COLLAPSED (0) or FE_QUAD_SYMMETRIC */
+void fe_quad_set_family(fe_quad_family f) { atomic_store(&family, (int)f); }
+fe_quad_family fe_quad_get_family(void) { return (fe_quad_family)atomic_load(&family); }
+
 /* The index of q among the collapsed rules (pointer equality), or -1 for a rule built elsewhere. */
 static int rule_index(const fe_quad *q)
 {
-  for (int m = 1; m <= 8; m++)
+  for (int m = 1; m <= 12; m++)
     if (q == &rules[m] && atomic_load_explicit(&ready[m], memory_order_acquire)) return m;
   return -1;
 }
 
 const fe_quad *fe_quad_degree(int degree)
 {
+  if (atomic_load(&family) == FE_QUAD_SYMMETRIC && degree <= 8) return fe_quad_symmetric(degree);
   int m = (degree + 3) / 2;
   return fe_quad_collapsed(m < 1 ? 1 : m);
 }

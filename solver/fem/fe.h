@@ -30,7 +30,16 @@ typedef struct {
 /* Collapsed (Duffy) Gauss-Legendre rule with m points per direction (GSL's nodes): exact to
  * degree 2m - 2; m in [1, 8].  Returns a pointer to a rule built on first use. */
 const fe_quad *fe_quad_collapsed(int m);
-/* The smallest collapsed rule exact to the given degree (<= 14). */
+/* The symmetric rule (Dunavant's) of the smallest degree >= `degree` among 2, 4, 6 and 8: 3, 6,
+ * 12 or 16 points; NULL above 8. */
+const fe_quad *fe_quad_symmetric(int degree);
+/* Which rules fe_quad_degree gives, for the whole process (scene numerics.quadrature, set by
+ * sim_create): collapsed (the default) or symmetric up to degree 8 (collapsed above). */
+typedef enum { FE_QUAD_COLLAPSED, FE_QUAD_SYMMETRIC } fe_quad_family;
+void fe_quad_set_family(fe_quad_family f);
+fe_quad_family fe_quad_get_family(void);
+/* The rule the assemblies use, exact to the given degree (<= 14): the smallest collapsed one, or
+ * with fe_quad_set_family(FE_QUAD_SYMMETRIC) the smallest symmetric one up to degree 8. */
 const fe_quad *fe_quad_degree(int degree);
 /* Gauss-Legendre rule on [0, 1] with m points (m in [1, 8]) for edge integrals. */
 void fe_gauss_line(int m, double *s, double *w);

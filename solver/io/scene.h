@@ -54,6 +54,7 @@ typedef enum { SCENE_ORDER_DEFAULT, SCENE_ORDER_AMD, SCENE_ORDER_METIS, SCENE_OR
 typedef enum { SCENE_SOLVER_DIRECT, SCENE_SOLVER_REUSE } scene_solver;
 typedef enum { SCENE_MEMORY_RETAIN, SCENE_MEMORY_SYSTEM } scene_memory;
 typedef enum { SCENE_CHOL_SIMPLICIAL, SCENE_CHOL_SUPERNODAL, SCENE_CHOL_AUTO } scene_cholesky;
+typedef enum { SCENE_QUAD_COLLAPSED, SCENE_QUAD_SYMMETRIC } scene_quadrature;
 typedef enum { SCENE_STOKES_LU, SCENE_STOKES_BLOCK } scene_stokes_solver;
 typedef enum { SCENE_CAPSTAB_INCREMENT, SCENE_CAPSTAB_FULL } scene_capstab_form;
 typedef enum { SCENE_TIME_EULER, SCENE_TIME_BDF2 } scene_time_scheme;
@@ -65,7 +66,7 @@ typedef enum { SCENE_GUARD_OFF, SCENE_GUARD_WARN, SCENE_GUARD_STOP, SCENE_GUARD_
  * the first table row at which it trips (guard.h).  The first three equal SCENE_GUARD_*. */
 typedef enum { SCENE_OPENING_OFF, SCENE_OPENING_WARN, SCENE_OPENING_STOP, SCENE_OPENING_END } scene_opening_action;
 
-#define SCENE_NKEYS 86        /* number of section.key entries (scene.c checks it) */
+#define SCENE_NKEYS 87        /* number of section.key entries (scene.c checks it) */
 #define SCENE_SOURCE_MAX 512  /* stored length of the scene file path (for messages) */
 
 typedef struct {
@@ -116,6 +117,7 @@ typedef struct {
     scene_solver solver;
     scene_memory memory; /* the allocator's policy (pf_memory_retain), applied by sim_create */
     scene_cholesky cholesky; /* the extension's CHOLMOD factorisations (lin_chol_set_method) */
+    scene_quadrature quadrature; /* the assemblies' triangle rules (fe_quad_set_family), set by sim_create */
     scene_time_scheme time_scheme;
     double start_time; /* steps beginning before it are split into start_substeps sub-steps */
     int start_substeps;

@@ -22,6 +22,7 @@ static const char *const W_ORDER[] = {"default", "amd", "metis", "cholmod", NULL
 static const char *const W_SOLVER[] = {"direct", "reuse", NULL};
 static const char *const W_MEMORY[] = {"retain", "system", NULL};
 static const char *const W_CHOL[] = {"simplicial", "supernodal", "auto", NULL};
+static const char *const W_QUAD[] = {"collapsed", "symmetric", NULL};
 static const char *const W_STOKES[] = {"lu", "block", NULL};
 static const char *const W_CAPSTAB[] = {"increment", "full", NULL};
 static const char *const W_TIME[] = {"euler", "bdf2", NULL};
@@ -141,6 +142,10 @@ const key_info scene_keys[] = {
   CHOICE("numerics", "cholesky", numerics.cholesky, W_CHOL, SCENE_CHOL_SIMPLICIAL,
          "the extension's two CHOLMOD factorisations: simplicial (2 to 2.6 times faster on these P2 systems), "
          "supernodal, or auto (CHOLMOD's choice: supernodal here, the method before 2026-12-24)"),
+  CHOICE("numerics", "quadrature", numerics.quadrature, W_QUAD, SCENE_QUAD_COLLAPSED,
+         "the triangle rules of every assembly, for the whole process: collapsed: Gauss-Legendre on the "
+         "collapsed square (9, 16, 25 points for degrees 4, 6, 8); symmetric: Dunavant's rules of the "
+         "same degree (6, 12, 16 points; collapsed above degree 8)"),
   CHOICE("numerics", "time_scheme", numerics.time_scheme, W_TIME, SCENE_TIME_EULER,
          "euler: the paper's split step (backward Euler, explicit couplings lagged one step); bdf2: "
          "second order (BDF2 for phi and c, extrapolated velocity and concentration; split coupling only)"),

@@ -209,6 +209,7 @@ int sim_create(const scene *sc, sim **out)
   PF_TRY(check_supported(sc));
   /* process-wide, before the first large allocation; glibc only (elsewhere a no-op) */
   pf_memory_retain(sc->numerics.memory == SCENE_MEMORY_RETAIN);
+  fe_quad_set_family(sc->numerics.quadrature == SCENE_QUAD_SYMMETRIC ? FE_QUAD_SYMMETRIC : FE_QUAD_COLLAPSED);
   PF_CALLOC(S, 1);
   S->sc = *sc;
   params_adapt(sc, &S->ap);

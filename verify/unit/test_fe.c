@@ -390,6 +390,48 @@ START_TEST(test_shared_edge_dofs)
 }
 END_TEST
 
+/* The symmetric rules (fe_quad_symmetric) integrate every monomial xi^i eta^j of total degree up
+ * to theirs exactly over the reference triangle (i! j! / (i + j + 2)!), with 3, 6, 12 and 16
+ * points inside it and positive weights, and miss a monomial one degree higher (negative control:
+ * no rule here is exact beyond its degree). fe_quad_degree follows the family. */
+START_TEST(test_quad_symmetric_exact)
+{
+  const int npts[4] = {3, 6, 12, 16};
+  for (int k = 0; k < 4; k++) {
+    int deg = 2 * (k + 1);
+    const fe_quad *q = fe_quad_symmetric(deg);
+    ck_assert_ptr_nonnull(q);
+    ck_assert_int_eq(q->n, npts[k]);
+    ck_assert_int_eq(q->degree, deg);
+    for (int l = 0; l < q->n; l++) {
+      ck_assert_double_gt(q->w[l], 0);
+      ck_assert_double_gt(q->xi[l], 0);
+      ck_assert_double_gt(q->eta[l], 0);
+      ck_assert_double_lt(q->xi[l] + q->eta[l], 1);
+    }
+    double worst_above = 0;
+    for (int d = 0; d <= deg + 1; d++)
+      for (int i = 0; i <= d; i++) {
+        int j = d - i;
+        double exact = tgamma(i + 1) * tgamma(j + 1) / tgamma(d + 3), sum = 0;
+        for (int l = 0; l < q->n; l++) sum += q->w[l] * pow(q->xi[l], i) * pow(q->eta[l], j);
+        if (d <= deg) ck_assert_double_lt(fabs(sum - exact), 1e-14);
+        else worst_above = fmax(worst_above, fabs(sum - exact) / exact);
+      }
+    ck_assert_double_gt(worst_above, 1e-6);
+  }
+  ck_assert_ptr_eq(fe_quad_symmetric(5), fe_quad_symmetric(6));
+  ck_assert_ptr_null(fe_quad_symmetric(9));
+  ck_assert_int_eq(fe_quad_get_family(), FE_QUAD_COLLAPSED);
+  ck_assert_int_eq(fe_quad_degree(6)->n, 16);
+  fe_quad_set_family(FE_QUAD_SYMMETRIC);
+  ck_assert_int_eq(fe_quad_degree(6)->n, 12);
+  ck_assert_int_eq(fe_quad_degree(8)->n, 16);
+  ck_assert_int_eq(fe_quad_degree(10)->n, 36); /* above 8: the collapsed rule */
+  fe_quad_set_family(FE_QUAD_COLLAPSED);
+}
+END_TEST
+
 Suite *suite_fe(void)
 {
   Suite *s = suite_create("fe");
@@ -398,6 +440,7 @@ Suite *suite_fe(void)
   tcase_set_timeout(te, UNIT_TIMEOUT);
   tcase_set_timeout(td, UNIT_TIMEOUT);
   tcase_add_test(tb, test_partition_of_unity);
+  tcase_add_test(tb, test_quad_symmetric_exact);
   tcase_add_test(tb, test_nodal);
   tcase_add_test(tb, test_p2_reproduces_quadratics);
   tcase_add_test(tb, test_grad_fd);
