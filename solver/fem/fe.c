@@ -43,7 +43,7 @@ static atomic_int ready[9 + 4];
 static double ref_p1[9 + 4][FE_MAXQ][3], ref_p2[9 + 4][FE_MAXQ][6], ref_g2[9 + 4][FE_MAXQ][6][2];
 
 /* The symmetric rules of Dunavant (1985, Int. J. Numer. Meth. Eng. 21, 1129-1148) of degree 2, 4,
- * 6 and 8 with 3, 6, 12 and 16 points (against 9, 9, 16 and 25 for the collapsed rules of the
+ * 6 and 8 with 3, 6, 12 and 16 points (against 4, 9, 16 and 25 for the collapsed rules of the
  * same degree), all points inside, all weights positive.  Each orbit: weight (of the unit
  * triangle's area 1/2 taken as 1) and barycentric coordinates (a, b, 1 - a - b); a = b gives the
  * three points of a median, a = b = 1/3 the centroid, otherwise six permutations. */
