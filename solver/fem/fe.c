@@ -121,11 +121,11 @@ static atomic_int family; /* fe_quad_family: FE_QUAD_COLLAPSED (0) or FE_QUAD_SY
 void fe_quad_set_family(fe_quad_family f) { atomic_store(&family, (int)f); }
 fe_quad_family fe_quad_get_family(void) { return (fe_quad_family)atomic_load(&family); }
 
-/* The index of q among the collapsed rules (pointer equality), or -1 for a rule built elsewhere. */
+/* The index of q among the tabulated rules (by its address), or -1 for a rule built elsewhere. */
 static int rule_index(const fe_quad *q)
 {
   for (int m = 1; m <= 12; m++)
-    if (q == &rules[m] && atomic_load_explicit(&ready[m], memory_order_acquire)) return m;
+    if (q == &rules[m]) return atomic_load_explicit(&ready[m], memory_order_acquire) ? m : -1;
   return -1;
 }
 
