@@ -28,6 +28,14 @@
 # before 2026-12-24, notes/2026-12-24-performance-8.md and -9.md) at the default rung (h_int = eps * $NEW_H_RATIO), at
 # h_int = eps/2 (scale) and at the paper's h_int 5.52e-3 (paper), beside new at the paper's mesh,
 # so that new/base is measured at the figures' rung, at r02 and at the paper's resolution.
+# Fourth method, reuse = $REUSE_METHOD (default: the new method with the solves of the Fig. 3 and
+# Fig. 6 ensembles, numerics.solver = reuse at krylov_tol 1e-11, decisions 32) at the same three
+# sizes as base (REUSE_METHOD=none: not run).
+# BASE_PFCELL=path: the base rows run that binary instead (a build of the code as it was when
+# issue 34 was filed, so that base is the baseline itself, not the new code with two keys set
+# back); BASE_METHOD then defaults to $NEW_METHOD (the keys that build knows), and the base runs are
+# named *_basebin; BASE_COMMIT names its commit in the table's header.  BENCH_SET=issue34: only the six rows issue 34 is judged by (default, scale and
+# paper, new and base), into $base_issue34.dat and .png; the default, all, runs every row.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
 # euler at dt/4 is itself 0.7% and 1.8% off at t = 0.2): the coarse rung's is computed here with
 # numerics.time_scheme = bdf2 at dt 0.0025; the default rung's is the committed bdf2 run at
@@ -49,8 +57,20 @@ runs=${BENCH_RUNS:-$root/build/bench-step}/$variant
 out=${BENCH_OUT:-$root/reports/bench}
 NEW_METHOD=${NEW_METHOD:-numerics.solver=direct numerics.remesh_mass=conserve numerics.start_time=0.5 numerics.start_substeps=2 numerics.adapt_margin=1}
 NEW_THREADS=${NEW_THREADS:-2}
-BASE_METHOD=${BASE_METHOD:-$NEW_METHOD numerics.memory=system numerics.cholesky=auto}
+BASE_PFCELL=${BASE_PFCELL:-}
+if [ -n "$BASE_PFCELL" ]; then
+  BASE_PFCELL=$(cd "$(dirname "$BASE_PFCELL")" && pwd)/$(basename "$BASE_PFCELL")
+  [ -x "$BASE_PFCELL" ] || { echo "step.sh: BASE_PFCELL $BASE_PFCELL is not an executable" >&2; exit 2; }
+  BASE_METHOD=${BASE_METHOD:-$NEW_METHOD}
+  bsuf=_basebin
+else
+  BASE_METHOD=${BASE_METHOD:-$NEW_METHOD numerics.memory=system numerics.cholesky=auto}
+  bsuf=_base
+fi
+BENCH_SET=${BENCH_SET:-all}
+case $BENCH_SET in all) ;; issue34) base=${base}_issue34 ;; *) echo "step.sh: BENCH_SET must be all or issue34" >&2; exit 2 ;; esac
 NEW_H_RATIO=${NEW_H_RATIO:-1}
+REUSE_METHOD=${REUSE_METHOD:-$NEW_METHOD numerics.solver=reuse numerics.krylov_tol=1e-11 numerics.krylov_max_its=40}
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
 # single-threaded BLAS, as the ensembles run (one process per core); OpenBLAS takes every core otherwise
@@ -72,7 +92,7 @@ run() {
   local restart=()
   [ -f "$dir/checkpoint.h5" ] && restart=(--restart "$dir/checkpoint.h5")
   log "$name: $*"
-  OMP_NUM_THREADS=${RUN_THREADS:-1} "$pfcell" run "$root/data/scenes/fig2.ini" "${start[@]}" "$@" --out "$dir" --quiet "${restart[@]}"
+  OMP_NUM_THREADS=${RUN_THREADS:-1} "${RUN_PFCELL:-$pfcell}" run "$root/data/scenes/fig2.ini" "${start[@]}" "$@" --out "$dir" --quiet "${restart[@]}"
 }
 
 half() { awk -v a="$1" 'BEGIN {print a / 2}'; }
@@ -85,6 +105,7 @@ declare -A EPS DT
 EPS[coarse]=0.04; DT[coarse]=0.02
 EPS[coarse_dt01]=0.04; DT[coarse_dt01]=0.01
 EPS[default]=0.02; DT[default]=0.01
+if [ "$BENCH_SET" = all ]; then
 for r in coarse coarse_dt01 default; do
   e=${EPS[$r]} dt=${DT[$r]}
   run "${r}_today" "model.eps=$e" "numerics.h_int=$(half "$e")" "numerics.dt=$dt" "${today[@]}"
@@ -95,16 +116,23 @@ done
 RUN_THREADS=$NEW_THREADS run coarse_dt005_new model.eps=0.04 "numerics.h_int=$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.04 * k}')" numerics.dt=0.005 $NEW_METHOD
 run coarse_ref model.eps=0.04 numerics.h_int=0.02 numerics.dt=0.0025 "${today[@]}" numerics.time_scheme=bdf2
 run scale_today model.eps=0.02 numerics.h_int=5.52e-3 numerics.dt=0.01 "${today[@]}"
+fi
 # eps02 NAME H_INT METHOD...: a run at eps 0.02, dt 0.01 on the new method's threads
 eps02() { local name=$1 h=$2; shift 2; RUN_THREADS=$NEW_THREADS run "$name" model.eps=0.02 "numerics.h_int=$h" numerics.dt=0.01 "$@"; }
 # shellcheck disable=SC2086
 {
+  [ "$BENCH_SET" = all ] || eps02 default_new "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $NEW_METHOD
   eps02 scale_new 0.01 $NEW_METHOD
   # issue 34's baseline beside the new method (same threads)
-  eps02 default_base "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $BASE_METHOD
-  eps02 scale_base 0.01 $BASE_METHOD
+  RUN_PFCELL=$BASE_PFCELL eps02 "default$bsuf" "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $BASE_METHOD
+  RUN_PFCELL=$BASE_PFCELL eps02 "scale$bsuf" 0.01 $BASE_METHOD
   eps02 paper_new 5.52e-3 $NEW_METHOD
-  eps02 paper_base 5.52e-3 $BASE_METHOD
+  if [ "$REUSE_METHOD" != none ]; then
+    eps02 default_reuse "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $REUSE_METHOD
+    eps02 scale_reuse 0.01 $REUSE_METHOD
+    eps02 paper_reuse 5.52e-3 $REUSE_METHOD
+  fi
+  RUN_PFCELL=$BASE_PFCELL eps02 "paper$bsuf" 5.52e-3 $BASE_METHOD
 }
 
 # row NAME SCENE METHOD REFERENCE_TIMESERIES: one line of step.dat
@@ -148,25 +176,32 @@ fi
 tmp=$out/$base.dat.tmp
 {
   echo "# Fig. 2 polarised start to t = $T ($variant), today's method against the new one (bench/step.sh);"
-  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); base (issue 34's baseline) = $BASE_METHOD, $NEW_THREADS threads; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
+  echo "# new = $NEW_METHOD, h_int = $NEW_H_RATIO eps, $NEW_THREADS threads (today: 1); reuse = $REUSE_METHOD, $NEW_THREADS threads; base (issue 34's baseline) = $BASE_METHOD${BASE_PFCELL:+ on a separate binary built from commit ${BASE_COMMIT:-(BASE_COMMIT not given)}}, $NEW_THREADS threads; machine: $(nproc --all) cores, $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //'), OPENBLAS_NUM_THREADS $OPENBLAS_NUM_THREADS"
   echo "# s_step and the phases: seconds per step (means over the run); s_per_time: seconds per simulated time unit"
   echo "# u_mean: mean u_cell over [T/2, T]; dc: c_R - c_L at T; err_*: relative to the reference run (ref_*)"
   echo "# references: coarse: bdf2 at dt 0.0025 (run here); default and scale: ${ref_default#"$root"/}"
   echo "# V_drift, m_drift: largest |V/V0 - 1| and |m/m0 - 1|; fact, its: factorisations and Krylov iterations per step"
   echo "# scene method h_int dt ndof steps s_step ch assemble factor solve extension concentration adapt output s_per_time fact its u_mean u_ref err_u dc dc_ref err_dc V_drift m_drift"
+  if [ "$BENCH_SET" = all ]; then
   row coarse_today coarse today "$runs/coarse_ref/timeseries.dat"
   row coarse_new coarse new "$runs/coarse_ref/timeseries.dat"
   row coarse_dt01_today coarse_dt01 today "$runs/coarse_ref/timeseries.dat"
   row coarse_dt01_new coarse_dt01 new "$runs/coarse_ref/timeseries.dat"
   row coarse_dt005_new coarse_dt005 new "$runs/coarse_ref/timeseries.dat"
   row default_today default today "$ref_default"
+  fi
   row default_new default new "$ref_default"
-  row scale_today scale today "$ref_default"
+  [ "$BENCH_SET" = all ] && row scale_today scale today "$ref_default"
   row scale_new scale new "$ref_default"
-  row default_base default base "$ref_default"
-  row scale_base scale base "$ref_default"
+  row "default$bsuf" default base "$ref_default"
+  row "scale$bsuf" scale base "$ref_default"
   row paper_new paper new "$ref_default"
-  row paper_base paper base "$ref_default"
+  if [ "$REUSE_METHOD" != none ]; then
+    row default_reuse default reuse "$ref_default"
+    row scale_reuse scale reuse "$ref_default"
+    row paper_reuse paper reuse "$ref_default"
+  fi
+  row "paper$bsuf" paper base "$ref_default"
 } > "$tmp"
 mv "$tmp" "$out/$base.dat"
 log "wrote $out/$base.dat"
