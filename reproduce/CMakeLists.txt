@@ -98,15 +98,17 @@ add_custom_target(reproduce-fig3
 # retain, which makes a step of that size about 1.7 times cheaper), about 6.4 hours per run then;
 # 4.4 s per step for the finished pair (241,000 unknowns beside another run); then the
 # pair's rung check (rung_check.sh --cell: each cell of pair_pe20_s1 at e02 and m011 against r02)
+# and each pair against a lone cell of the same Pe and rung (fig6_pairs: pair_speed.dat)
 set(FIG6_RUNS reports/fig6/runs)
 set(FIG6_T 0.9,2,5,10,15,20,25,30)
 add_custom_target(reproduce-fig6
   COMMAND figure all reproduce/figures/fig6.ini --gnuplot ${GNUPLOT}
+  COMMAND fig6_pairs reports/fig6/summary.dat reports/fig6/pair_speed.dat
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh --cell 0 reports/fig6/rung_check_pair_cell0.dat ${FIG6_T}
     ${FIG6_RUNS}/pair_pe20_s1_r02 ${FIG6_RUNS}/pair_pe20_s1_e02 ${FIG6_RUNS}/pair_pe20_s1_m011
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh --cell 1 reports/fig6/rung_check_pair_cell1.dat ${FIG6_T}
     ${FIG6_RUNS}/pair_pe20_s1_r02 ${FIG6_RUNS}/pair_pe20_s1_e02 ${FIG6_RUNS}/pair_pe20_s1_m011
-  DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+  DEPENDS figure ensemble pfcell fig6_pairs WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
 # Fig. 2 on the coarse rung (eps 0.04, h_int 0.02, dt 0.02; data/scenes/fig2-coarse.ini): a cheap
 # preview of the figure, about 35 minutes per case
 figure_reproduce(reproduce-fig2-coarse reproduce/figures/fig2.ini --dir reports/fig2-coarse
@@ -128,6 +130,7 @@ function(summary_tool name)
   set_tests_properties(${name} PROPERTIES LABELS fast)
 endfunction()
 summary_tool(pe_threshold)
+summary_tool(fig6_pairs)
 add_custom_target(reproduce-fig8
   COMMAND figure all reproduce/figures/fig8.ini
   COMMAND pe_threshold reports/fig8/summary.dat reports/fig8/threshold.dat --suspects reports/fig8/suspects.dat

@@ -1,5 +1,5 @@
-/* A figure's summary.dat (reproduce/figure.c) read by column name, shared by pe_threshold.c and
- * eps_fit.c (header-only: those tools link nothing else). */
+/* A figure's summary.dat (reproduce/figure.c) read by column name, shared by pe_threshold.c,
+ * eps_fit.c and fig6_pairs.c (header-only: those tools link nothing else). */
 #ifndef PF_SUMMARY_READ_H
 #define PF_SUMMARY_READ_H
 
@@ -9,11 +9,12 @@
 #include <string.h>
 
 enum { SUM_MAXCOL = 8, SUM_MAXF = 64 };
-typedef struct { char name[64], channel[64]; double v[SUM_MAXCOL]; } sum_row;
+typedef struct { char name[64], channel[64]; double v[SUM_MAXCOL]; char s[SUM_MAXCOL][32]; } sum_row;
 
 /* Rows of path: name (first field), channel (the name up to the first '_') and the columns cols
- * (from the header "# case NAME ... (notes)"); the first nreq must be in the header, the others
- * are NAN where absent.  At most max rows.  Returns 0, or 1 with a message on stderr. */
+ * (from the header "# case NAME ... (notes)"), as numbers (v) and as the words they are (s: for
+ * columns such as a direction); the first nreq must be in the header, the others are NAN (and "")
+ * where absent.  At most max rows.  Returns 0, or 1 with a message on stderr. */
 static inline int summary_read(const char *path, const char *prog, const char *const *cols, int ncol, int nreq,
                                sum_row *R, int max, int *nr)
 {
@@ -48,7 +49,10 @@ static inline int summary_read(const char *path, const char *prog, const char *c
     sum_row *r = &R[(*nr)++];
     snprintf(r->name, sizeof r->name, "%s", w[0]);
     snprintf(r->channel, sizeof r->channel, "%.*s", (int)strcspn(w[0], "_"), w[0]);
-    for (int c = 0; c < ncol; c++) r->v[c] = idx[c] >= 0 ? strtod(w[idx[c]], NULL) : NAN;
+    for (int c = 0; c < ncol; c++) {
+      r->v[c] = idx[c] >= 0 ? strtod(w[idx[c]], NULL) : NAN;
+      snprintf(r->s[c], sizeof r->s[c], "%.31s", idx[c] >= 0 ? w[idx[c]] : "");
+    }
   }
   fclose(f);
   return 0;
