@@ -25,8 +25,9 @@
  * --no-run (or FIGURE_NO_RUN=1 in the environment, so that `FIGURE_NO_RUN=1 make reproduce-figN`
  * redraws a figure from the committed tables) the runner is skipped and the summary is partial.  table2 writes DIR/table2.dat
  * and table2.md (default DIR reports) from the summaries that reproduce/table2.ini names: per
- * row of the paper's Table II the directions found with the fraction of runs, the mirror's, the
- * passive droplets' and whether they agree with the paper.  Paths are as given (run
+ * row of the paper's Table II the directions found with the fraction of runs (a run slower than
+ * active_min_speed at its end counts as undecided), the mirror's, the passive droplets' and
+ * whether they agree with the paper.  Paths are as given (run
  * from the source tree: the manifest then names no machine path). */
 #include <errno.h>
 #include <math.h>
@@ -772,13 +773,14 @@ typedef struct {
   char passive_suffix[32]; /* the passive droplets' suffix; empty: suffix (they need no time step of their own) */
   int has_passive_suffix;
 } t2_row;
-typedef struct { t2_row row[16]; int n; double vmin; } t2_set;
+typedef struct { t2_row row[16]; int n; double vmin, amin; } t2_set;
 
 static int t2_entry(void *user, const char *section, const char *key, const char *v)
 {
   t2_set *T = user;
   if (!strcmp(section, "table2")) {
     if (!strcmp(key, "passive_min_speed")) T->vmin = strtod(v, NULL);
+    else if (!strcmp(key, "active_min_speed")) T->amin = strtod(v, NULL);
     else return 0;
     return 1;
   }
@@ -801,8 +803,10 @@ static int t2_entry(void *user, const char *section, const char *key, const char
 }
 
 /* Runs of DIR/summary.dat whose names start with prefix and end with suffix (may be empty): how
- * many, how many go right, and the smallest |u_cell_end| among them.  Returns -1 without a summary. */
-static int t2_count(const char *dir, const char *prefix, const char *suffix, int *right, double *umin)
+ * many, how many go right and how many left at |u_cell_end| >= amin (the others are undecided),
+ * and the smallest |u_cell_end| among them.  Returns -1 without a summary. */
+static int t2_count(const char *dir, const char *prefix, const char *suffix, double amin, int *right, int *left,
+                    double *umin)
 {
   size_t ls = strlen(suffix);
   char path[PATHLEN], line[8192];
@@ -810,7 +814,7 @@ static int t2_count(const char *dir, const char *prefix, const char *suffix, int
   FILE *f = fopen(path, "r");
   if (!f) return -1;
   int n = 0, idir = -1, iu = -1;
-  *right = 0, *umin = INFINITY;
+  *right = *left = 0, *umin = INFINITY;
   while (fgets(line, sizeof line, f)) {
     char *w[64], *save = NULL;
     int nw = 0;
@@ -826,8 +830,10 @@ static int t2_count(const char *dir, const char *prefix, const char *suffix, int
     size_t lw = strlen(w[0]);
     if (lw < ls || strcmp(w[0] + lw - ls, suffix)) continue;
     n++;
-    *right += !strcmp(w[idir], "right");
-    *umin = fmin(*umin, fabs(strtod(w[iu], NULL)));
+    double u = fabs(strtod(w[iu], NULL));
+    *right += !strcmp(w[idir], "right") && u >= amin;
+    *left += !strcmp(w[idir], "left") && u >= amin;
+    *umin = fmin(*umin, u);
   }
   fclose(f);
   return n;
@@ -838,6 +844,7 @@ static int write_table2(const char *tablepath, const char *outdir)
   static t2_set T;
   memset(&T, 0, sizeof T);
   T.vmin = 1e-3;
+  T.amin = 1e-3; /* directions.dat's undecided: |u_cell| < 0.001 at the end */
   if (ini_parse(tablepath, t2_entry, &T) != 0) return fprintf(stderr, "figure: %s: bad table description\n", tablepath), 2;
   char path[PATHLEN], tmp[PATHLEN + 8], md[PATHLEN], tmd[PATHLEN + 8], err[1024];
   snprintf(path, sizeof path, "%s/table2.dat", outdir);
@@ -845,40 +852,46 @@ static int write_table2(const char *tablepath, const char *outdir)
   FILE *f = pf_atomic_open(path, tmp, sizeof tmp), *g = f ? pf_atomic_open(md, tmd, sizeof tmd) : NULL;
   if (!f || !g) return fprintf(stderr, "figure: cannot write %s\n", f ? tmd : tmp), 1;
   fprintf(f, "# Table II regenerated from the figures' summaries (figure table2 %s); active: runs with the cue to\n"
-             "# the right that go right / all; mirror: runs with the cue to the left that go left / all; passive: the\n"
-             "# passive droplets that go right at |u_cell_end| >= %g / all; agree: directions and passive column as\n"
-             "# the paper's (yes), directions only (partial), no, or not run (no summary yet)\n"
-             "# mode paper paper_passive active mirror passive passive_follows agree\n", tablepath, T.vmin);
-  fprintf(g, "| mode | paper | passive droplets (paper) | active: right | mirror: left | passive: follow | agrees |\n"
-             "|---|---|---|---|---|---|---|\n");
+             "# the right that go right at |u_cell_end| >= %g / all; mirror: runs with the cue to the left that go\n"
+             "# left at |u_cell_end| >= %g / all; undecided: active and mirror runs below that speed (neither way);\n"
+             "# passive: the passive droplets that go right at |u_cell_end| >= %g / all; agree: directions and\n"
+             "# passive column as the paper's (yes), directions only (partial), no, or not run (no summary yet)\n"
+             "# mode paper paper_passive active mirror passive passive_follows agree undecided\n",
+          tablepath, T.amin, T.amin, T.vmin);
+  fprintf(g, "| mode | paper | passive droplets (paper) | active: right | mirror: left | passive: follow | agrees | undecided |\n"
+             "|---|---|---|---|---|---|---|---|\n");
   for (int i = 0; i < T.n; i++) {
     const t2_row *r = &T.row[i];
     figure F;
-    int na = -1, nm = -1, np = -1, ra = 0, rm = 0, rp = 0;
+    int na = -1, nm = -1, np = -1, ra = 0, la = 0, rm = 0, lm = 0, rp = 0, lp = 0, und = 0;
     double ua, um, up;
     if (fig_read(r->figure, NULL, NULL, NULL, 0, &F, err, sizeof err) == 0) {
-      na = t2_count(F.dir, r->active, r->suffix, &ra, &ua);
-      nm = t2_count(F.dir, r->mirror, r->suffix, &rm, &um);
-      np = t2_count(F.dir, r->passive, r->has_passive_suffix ? r->passive_suffix : r->suffix, &rp, &up);
+      na = t2_count(F.dir, r->active, r->suffix, T.amin, &ra, &la, &ua);
+      nm = t2_count(F.dir, r->mirror, r->suffix, T.amin, &rm, &lm, &um);
+      /* the passive column's own rule below (the slowest passive run against passive_min_speed) */
+      np = t2_count(F.dir, r->passive, r->has_passive_suffix ? r->passive_suffix : r->suffix, 0, &rp, &lp, &up);
       fig_free(&F);
     }
     char a[32] = "-", m[32] = "-", p[32] = "-", follows[8] = "-", agree[16] = "not_run", paper[64];
     if (na > 0) {
       snprintf(a, sizeof a, "%d/%d", ra, na);
-      if (nm > 0) snprintf(m, sizeof m, "%d/%d", nm - rm, nm);
+      und = na - ra - la + (nm > 0 ? nm - rm - lm : 0);
+      if (nm > 0) snprintf(m, sizeof m, "%d/%d", lm, nm);
       if (np > 0) {
         snprintf(p, sizeof p, "%d/%d", up >= T.vmin ? rp : 0, np);
         snprintf(follows, sizeof follows, "%s", 2 * (up >= T.vmin ? rp : 0) > np ? "yes" : "no");
       }
-      int dirs = 2 * ra > na && (nm <= 0 || 2 * (nm - rm) > nm);
+      int dirs = 2 * ra > na && (nm <= 0 || 2 * lm > nm);
       snprintf(agree, sizeof agree, "%s", !dirs ? "no" : np > 0 && !strcmp(follows, r->paper_passive) ? "yes" : "partial");
     }
     snprintf(paper, sizeof paper, "%s", r->paper);
     for (char *c = paper; *c; c++)
       if (*c == ' ') *c = '_';
-    fprintf(f, "%s %s %s %s %s %s %s %s\n", r->mode, paper, r->paper_passive, a, m, p, follows, agree);
-    fprintf(g, "| %s | %s | %s | %s | %s | %s | %s |\n", r->mode, r->paper, r->paper_passive, a, m, p,
-            !strcmp(agree, "not_run") ? "not run" : agree);
+    char ustr[16] = "-";
+    if (na > 0) snprintf(ustr, sizeof ustr, "%d", und);
+    fprintf(f, "%s %s %s %s %s %s %s %s %s\n", r->mode, paper, r->paper_passive, a, m, p, follows, agree, ustr);
+    fprintf(g, "| %s | %s | %s | %s | %s | %s | %s | %s |\n", r->mode, r->paper, r->paper_passive, a, m, p,
+            !strcmp(agree, "not_run") ? "not run" : agree, ustr);
   }
   if (pf_atomic_commit(f, tmp, path) != PF_OK || pf_atomic_commit(g, tmd, md) != PF_OK)
     return fprintf(stderr, "figure: %s\n", pf_error_message()), 1;

@@ -154,12 +154,18 @@ t2_row() {
   printf '[missing]\npaper = somewhere\npaper_passive = yes\nfigure = nofig.ini\nactive = a\nmirror = b\npassive = c\n'
 } > t2.ini
 "$fig" table2 t2.ini --out . || fail "table2"
-grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
-grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
-grep -qx 'passive_suffixed towards_high_friction no 1/1 1/1 0/1 no yes' table2.dat ||
+grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes 0' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
+grep -qx 'suffixed towards_high_friction no 1/1 1/1 - - partial 0' table2.dat || fail "suffix row: $(grep suffixed table2.dat)"
+grep -qx 'passive_suffixed towards_high_friction no 1/1 1/1 0/1 no yes 0' table2.dat ||
   fail "passive_suffix row: $(grep passive_suffixed table2.dat)"
-grep -qx 'missing somewhere yes - - - - not_run' table2.dat || fail "missing row: $(grep missing table2.dat)"
-grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes |$' table2.md || fail "markdown: $(cat table2.md)"
+grep -qx 'missing somewhere yes - - - - not_run -' table2.dat || fail "missing row: $(grep missing table2.dat)"
+grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes | 0 |$' table2.md || fail "markdown: $(cat table2.md)"
+# the active runs' speed rule: above every run's |u_cell_end| (at most 0.02 here) all four are
+# undecided, none counts for a direction, and the row does not agree; the passive column keeps its own rule
+sed 's/^passive_min_speed = 1e-3$/passive_min_speed = 1e-3\nactive_min_speed = 0.5/' t2.ini > t2slow.ini
+mkdir -p slow && "$fig" table2 t2slow.ini --out slow || fail "table2 with active_min_speed"
+grep -qx 'frictiotaxis towards_high_friction no 0/2 0/2 0/1 no no 4' slow/table2.dat ||
+  fail "undecided row: $(grep frictiotaxis slow/table2.dat)"
 # rung_check.sh: a run against a partner at fixed times (the partner ends at t = 2: nan after)
 rc=$(dirname "$0")/rung_check.sh
 mkdir -p rc_ref rc_a
