@@ -44,7 +44,9 @@ do for [p in pes] {
     if (words(files) > 0) {
       plot for [f in files] f u 3:5 w l lw 2 title "t = ".substr(f, strstrt(f, "surface_t") + 9, strlen(f) - 4)
     } else { plot 0 w l lc rgb "#bbbbbb" title "no tables yet" }
-    set title "(e) u_{cell}: seeds 1 to 4 (colours; left cell solid, right dashed), single cell (black)"
+    rp = dir.'/runs/single_polar_'.p.'_s1_'.rung.'/timeseries.dat'
+    up = have(rp) ? system("awk '!/^#/ {t = $2; u = $5} END {printf \"%.3f at t = %g\", u, t}' ".rp) : ""
+    set title "(e) u_{cell}: seeds 1 to 4 (colours; left cell solid, right dashed), single cell (black)".(have(rp) ? "\na lone cell from the polarised start: ".up : "")
     set ylabel "u_{cell}"
     set xlabel "t"
     set key off
