@@ -35,7 +35,8 @@
 # issue 34 was filed, so that base is the baseline itself, not the new code with two keys set
 # back); BASE_METHOD then defaults to $NEW_METHOD (the keys that build knows), and the base runs are
 # named *_basebin; BASE_COMMIT names its commit in the table's header.  BENCH_SET=issue34: only the six rows issue 34 is judged by (default, scale and
-# paper, new and base), into $base_issue34.dat and .png; the default, all, runs every row.
+# paper, new and base) and the reuse rows (unless REUSE_METHOD=none), into $base_issue34.dat and
+# .png, without the h_int = eps/2 rows of issue 17's comparison; the default, all, runs every row.
 # Accuracy, against a time-converged reference of the same rung (notes/2026-12-19-time-accuracy.md:
 # euler at dt/4 is itself 0.7% and 1.8% off at t = 0.2): the coarse rung's is computed here with
 # numerics.time_scheme = bdf2 at dt 0.0025; the default rung's is the committed bdf2 run at
@@ -71,6 +72,7 @@ BENCH_SET=${BENCH_SET:-all}
 case $BENCH_SET in all) ;; issue34) base=${base}_issue34 ;; *) echo "step.sh: BENCH_SET must be all or issue34" >&2; exit 2 ;; esac
 NEW_H_RATIO=${NEW_H_RATIO:-1}
 REUSE_METHOD=${REUSE_METHOD:-$NEW_METHOD numerics.solver=reuse numerics.krylov_tol=1e-11 numerics.krylov_max_its=40}
+unset RUN_PFCELL # set per run below (the base rows' binary); never taken from the caller
 mkdir -p "$runs" "$out"
 log() { echo "[bench-step] $*" >&2; }
 # single-threaded BLAS, as the ensembles run (one process per core); OpenBLAS takes every core otherwise
@@ -121,7 +123,7 @@ fi
 eps02() { local name=$1 h=$2; shift 2; RUN_THREADS=$NEW_THREADS run "$name" model.eps=0.02 "numerics.h_int=$h" numerics.dt=0.01 "$@"; }
 # shellcheck disable=SC2086
 {
-  [ "$BENCH_SET" = all ] || eps02 default_new "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $NEW_METHOD
+  if [ "$BENCH_SET" != all ]; then eps02 default_new "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $NEW_METHOD; fi
   eps02 scale_new 0.01 $NEW_METHOD
   # issue 34's baseline beside the new method (same threads)
   RUN_PFCELL=$BASE_PFCELL eps02 "default$bsuf" "$(awk -v k="$NEW_H_RATIO" 'BEGIN {print 0.02 * k}')" $BASE_METHOD
@@ -191,7 +193,7 @@ tmp=$out/$base.dat.tmp
   row default_today default today "$ref_default"
   fi
   row default_new default new "$ref_default"
-  [ "$BENCH_SET" = all ] && row scale_today scale today "$ref_default"
+  if [ "$BENCH_SET" = all ]; then row scale_today scale today "$ref_default"; fi
   row scale_new scale new "$ref_default"
   row "default$bsuf" default base "$ref_default"
   row "scale$bsuf" scale base "$ref_default"

@@ -14,8 +14,10 @@
  *      one from the polarised start with their end times, and ratio = |u_pair_end| / |u_polar|
  *      (nan where that run is not in the summary);
  *   1: per Pe and rung: the pairs, how many end with both cells moving the same way
- *      (pair_direction same_left or same_right), the mean of |u_pair_end|, the polarised lone
- *      cell's |u_cell| and the ratio of the two.
+ *      (pair_direction same_left or same_right), the mean of |u_pair_end| over the pairs that have
+ *      one (and how many), the polarised lone cell's |u_cell| and the ratio of the two.
+ * The lone cell of a pair is the run of seed 1 (else the lowest seed).  Its end time is in the
+ * table: a lone cell that the channel's end stops early (t_polar) is compared at its own end.
  * The lone cell from noise does not break symmetry within the run below our threshold
  * (notes/2026-12-25-fig6-pair-vs-single.md), so the polarised one carries "a single cell's speed". */
 #include <math.h>
@@ -27,7 +29,7 @@
 
 enum { MAXROW = 512 };
 enum { KIND_PAIR, KIND_SINGLE, KIND_POLAR, KIND_OTHER };
-typedef struct { int kind, seed; double Pe; char rung[32]; const sum_row *s; } run;
+typedef struct { int kind, seed; double Pe; char rung[64]; const sum_row *s; } run;
 
 /* KIND_peP_sS_RUNG -> kind, Pe, seed, rung; 1 when the name is not of that form */
 static int parse_name(const char *name, run *r)
@@ -38,7 +40,7 @@ static int parse_name(const char *name, run *r)
   for (char *p = strtok_r(buf, "_", &save); p && n < 16; p = strtok_r(NULL, "_", &save)) tok[n++] = p;
   for (int i = 1; i < n && ip < 0; i++)
     if (tok[i][0] == 'p' && tok[i][1] == 'e' && tok[i][2] >= '0' && tok[i][2] <= '9') ip = i;
-  if (ip < 0 || ip + 2 >= n || tok[ip + 1][0] != 's') return 1;
+  if (ip < 0 || ip + 2 >= n || tok[ip + 1][0] != 's' || tok[ip + 1][1] < '0' || tok[ip + 1][1] > '9') return 1;
   if (ip == 1 && !strcmp(tok[0], "pair")) r->kind = KIND_PAIR;
   else if (ip == 1 && !strcmp(tok[0], "single")) r->kind = KIND_SINGLE;
   else if (ip == 2 && !strcmp(tok[0], "single") && !strcmp(tok[1], "polar")) r->kind = KIND_POLAR;
@@ -59,16 +61,20 @@ static int parse_name(const char *name, run *r)
   return 0;
 }
 
-/* the lone cell of this kind, Pe and rung (seed 1; else the lowest seed), or NULL */
+/* the lone cell of this kind, Pe and rung: seed 1, else the lowest seed; NULL if none */
 static const run *lone(const run *R, int nr, int kind, double Pe, const char *rung)
 {
   const run *best = NULL;
   for (int i = 0; i < nr; i++)
-    if (R[i].kind == kind && fabs(R[i].Pe - Pe) < 1e-9 && !strcmp(R[i].rung, rung) &&
-        (!best || R[i].seed < best->seed))
-      best = &R[i];
+    if (R[i].kind == kind && fabs(R[i].Pe - Pe) < 1e-9 && !strcmp(R[i].rung, rung)) {
+      if (R[i].seed == 1) return &R[i];
+      if (!best || R[i].seed < best->seed) best = &R[i];
+    }
   return best;
 }
+
+/* |a| / |b|, nan unless both are finite and b is not 0 */
+static double ratio_abs(double a, double b) { return isfinite(a) && isfinite(b) && b != 0 ? fabs(a) / fabs(b) : NAN; }
 
 int main(int argc, char **argv)
 {
@@ -95,32 +101,37 @@ int main(int argc, char **argv)
     if (R[i].kind != KIND_PAIR) continue;
     const run *a = lone(R, nr, KIND_SINGLE, R[i].Pe, R[i].rung), *b = lone(R, nr, KIND_POLAR, R[i].Pe, R[i].rung);
     const sum_row *s = R[i].s;
-    double ratio = b ? fabs(s->v[3]) / fabs(b->s->v[0]) : NAN;
+    double ratio = b ? ratio_abs(s->v[3], b->s->v[0]) : NAN;
     fprintf(f, "%g %s %d %s %g %.6e %g %.6e %g %.6e %g %.4g\n", R[i].Pe, R[i].rung, R[i].seed, s->s[1], s->v[2],
             s->v[3], s->v[4], a ? a->s->v[0] : NAN, a ? a->s->v[4] : NAN, b ? b->s->v[0] : NAN,
             b ? b->s->v[4] : NAN, ratio);
   }
-  fprintf(f, "\n\n# per Pe and rung: pairs, same_way (both cells the same way at the end), mean_abs_u_pair,\n"
-             "# abs_u_polar (the polarised lone cell), ratio = mean_abs_u_pair / abs_u_polar\n");
-  fprintf(f, "# Pe rung pairs same_way mean_abs_u_pair abs_u_polar ratio\n");
+  fprintf(f, "\n\n# per Pe and rung: pairs, same_way (both cells the same way at the end), with_u (pairs with a\n"
+             "# finite u_pair_end), mean_abs_u_pair (their mean |u_pair_end|), abs_u_polar (the polarised lone\n"
+             "# cell), ratio = mean_abs_u_pair / abs_u_polar\n");
+  fprintf(f, "# Pe rung pairs same_way with_u mean_abs_u_pair abs_u_polar ratio\n");
   for (int i = 0; i < nr; i++) {
     if (R[i].kind != KIND_PAIR) continue;
     int first = 1;
     for (int j = 0; j < i && first; j++)
       if (R[j].kind == KIND_PAIR && fabs(R[j].Pe - R[i].Pe) < 1e-9 && !strcmp(R[j].rung, R[i].rung)) first = 0;
     if (!first) continue;
-    int np = 0, same = 0;
+    int np = 0, same = 0, nu = 0;
     double su = 0;
     for (int j = i; j < nr; j++)
       if (R[j].kind == KIND_PAIR && fabs(R[j].Pe - R[i].Pe) < 1e-9 && !strcmp(R[j].rung, R[i].rung)) {
         np++;
         same += !strncmp(R[j].s->s[1], "same_", 5);
-        su += fabs(R[j].s->v[3]);
+        if (isfinite(R[j].s->v[3])) su += fabs(R[j].s->v[3]), nu++;
       }
     const run *b = lone(R, nr, KIND_POLAR, R[i].Pe, R[i].rung);
-    double up = b ? fabs(b->s->v[0]) : NAN;
-    fprintf(f, "%g %s %d %d %.6e %.6e %.4g\n", R[i].Pe, R[i].rung, np, same, su / np, up, su / np / up);
+    double mu = nu ? su / nu : NAN, up = b ? fabs(b->s->v[0]) : NAN;
+    fprintf(f, "%g %s %d %d %d %.6e %.6e %.4g\n", R[i].Pe, R[i].rung, np, same, nu, mu, up, ratio_abs(mu, up));
   }
-  if (fclose(f) || rename(tmp, argv[2])) return fprintf(stderr, "fig6_pairs: cannot write %s\n", argv[2]), 1;
+  int bad = ferror(f);
+  if (fclose(f) || bad || rename(tmp, argv[2])) {
+    remove(tmp);
+    return fprintf(stderr, "fig6_pairs: cannot write %s\n", argv[2]), 1;
+  }
   return 0;
 }

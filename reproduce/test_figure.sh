@@ -152,6 +152,12 @@ t2_row() {
   t2_row passive_suffixed
   printf 'suffix = _s2\npassive_suffix = _passive\n'
   printf '[missing]\npaper = somewhere\npaper_passive = yes\nfigure = nofig.ini\nactive = a\nmirror = b\npassive = c\n'
+  # cue and mirror swapped: every run decided, each the other way (0/2 and 0/2, none undecided)
+  printf '[swapped]\npaper = towards high friction\npaper_passive = no\nfigure = fig.ini\n'
+  printf 'active = cue_grad_left\nmirror = cue_grad_right\npassive = cue_passive\n'
+  # the passive droplet (9e-4 at its end) as the active run: below active_min_speed, undecided
+  printf '[slow]\npaper = towards high friction\npaper_passive = no\nfigure = fig.ini\n'
+  printf 'active = cue_passive\nmirror = cue_grad_left\npassive = cue_passive\n'
 } > t2.ini
 "$fig" table2 t2.ini --out . || fail "table2"
 grep -qx 'frictiotaxis towards_high_friction no 2/2 2/2 0/1 no yes 0' table2.dat || fail "row: $(grep frictiotaxis table2.dat)"
@@ -160,11 +166,14 @@ grep -qx 'passive_suffixed towards_high_friction no 1/1 1/1 0/1 no yes 0' table2
   fail "passive_suffix row: $(grep passive_suffixed table2.dat)"
 grep -qx 'missing somewhere yes - - - - not_run -' table2.dat || fail "missing row: $(grep missing table2.dat)"
 grep -q '^| frictiotaxis | towards high friction | no | 2/2 | 2/2 | 0/1 | yes | 0 |$' table2.md || fail "markdown: $(cat table2.md)"
+grep -qx 'swapped towards_high_friction no 0/2 0/2 0/1 no no 0' table2.dat || fail "swapped row: $(grep swapped table2.dat)"
+grep -qx 'slow towards_high_friction no 0/1 2/2 0/1 no no 1' table2.dat || fail "slow row: $(grep slow table2.dat)"
 # the active runs' speed rule: above every run's |u_cell_end| (at most 0.02 here) all four are
-# undecided, none counts for a direction, and the row does not agree; the passive column keeps its own rule
-sed 's/^passive_min_speed = 1e-3$/passive_min_speed = 1e-3\nactive_min_speed = 0.5/' t2.ini > t2slow.ini
+# undecided, none counts for a direction, and the row does not agree
+# the passive column keeps its own rule: passive_min_speed 5e-4 lets the droplet (9e-4) follow
+sed 's/^passive_min_speed = 1e-3$/passive_min_speed = 5e-4\nactive_min_speed = 0.5/' t2.ini > t2slow.ini
 mkdir -p slow && "$fig" table2 t2slow.ini --out slow || fail "table2 with active_min_speed"
-grep -qx 'frictiotaxis towards_high_friction no 0/2 0/2 0/1 no no 4' slow/table2.dat ||
+grep -qx 'frictiotaxis towards_high_friction no 0/2 0/2 1/1 yes no 4' slow/table2.dat ||
   fail "undecided row: $(grep frictiotaxis slow/table2.dat)"
 # rung_check.sh: a run against a partner at fixed times (the partner ends at t = 2: nan after)
 rc=$(dirname "$0")/rung_check.sh
