@@ -66,7 +66,8 @@ figure_reproduce(reproduce-fig5 reproduce/figures/fig5.ini)
 # the paper's cut on r02 beside them (seeds 1 and 2); then the rung checks (rung_check.sh: seed 1,
 # gradient right, r02 against m011, e02 and the paper's mesh at fixed Pe; seed 2 on r02 and m011,
 # with the paper's cut and with gc05; seed 1 of both gradients with gc05; the uniform friction
-# case, seed 1, with the paper's cut)
+# case, seed 1, with the paper's cut); then each member's early asymmetry at t = 1.65
+# (fig3_early.sh: early_asymmetry.dat)
 set(FIG3_RUNS reports/fig3/runs)
 set(FIG3_T 2,6,10,14,18,20,22,24,25,26,27,28,28.5,29,29.5,30)
 set(FIG3_T2 2,4,6,8,8.5,9,9.1,9.2,9.3,9.4,9.5,10,12,14,16,18,20,22,24,26,28,30)
@@ -92,7 +93,12 @@ add_custom_target(reproduce-fig3
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/rung_check.sh reports/fig3/rung_check_viscosity_s1_gc05.dat ${FIG3_T2}
     ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02_gc05 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011_gc05
     ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_r02 ${FIG3_RUNS}/viscosity_vright_pe18p6_s1_m011
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fig3_early.sh reports/fig3/early_asymmetry.dat 1.65 ${FIG3_RUNS} _m011_gc05
   DEPENDS figure ensemble pfcell WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} VERBATIM)
+# the early asymmetry of the ensembles' members against the caption (fig3_early.sh), and its test
+add_test(NAME fig3_early COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_fig3_early.sh
+  ${CMAKE_CURRENT_SOURCE_DIR}/fig3_early.sh ${CMAKE_BINARY_DIR}/verify-fast)
+set_tests_properties(fig3_early PROPERTIES LABELS fast)
 # Fig. 6: two cells (issue 35), four seeds at two Pe and a single cell, at r02 to t = 30: 3,000
 # steps of 7.7 s in the pilots (290,000 unknowns, beside other work, before numerics.memory =
 # retain, which makes a step of that size about 1.7 times cheaper), about 6.4 hours per run then;
