@@ -61,12 +61,18 @@ static int parse_name(const char *name, run *r)
   return 0;
 }
 
-/* the lone cell of this kind, Pe and rung: seed 1, else the lowest seed; NULL if none */
-static const run *lone(const run *R, int nr, int kind, double Pe, const char *rung)
+/* r is of this kind, at the Pe and rung of g */
+static int same_group(const run *r, int kind, const run *g)
+{
+  return r->kind == kind && fabs(r->Pe - g->Pe) < 1e-9 && !strcmp(r->rung, g->rung);
+}
+
+/* the lone cell of this kind at the Pe and rung of pair g: seed 1, else the lowest seed; NULL if none */
+static const run *lone(const run *R, int nr, int kind, const run *g)
 {
   const run *best = NULL;
   for (int i = 0; i < nr; i++)
-    if (R[i].kind == kind && fabs(R[i].Pe - Pe) < 1e-9 && !strcmp(R[i].rung, rung)) {
+    if (same_group(&R[i], kind, g)) {
       if (R[i].seed == 1) return &R[i];
       if (!best || R[i].seed < best->seed) best = &R[i];
     }
@@ -99,7 +105,7 @@ int main(int argc, char **argv)
   fprintf(f, "# Pe rung seed pair_direction t_pair u_pair_end t_last u_noise t_noise u_polar t_polar ratio\n");
   for (int i = 0; i < nr; i++) {
     if (R[i].kind != KIND_PAIR) continue;
-    const run *a = lone(R, nr, KIND_SINGLE, R[i].Pe, R[i].rung), *b = lone(R, nr, KIND_POLAR, R[i].Pe, R[i].rung);
+    const run *a = lone(R, nr, KIND_SINGLE, &R[i]), *b = lone(R, nr, KIND_POLAR, &R[i]);
     const sum_row *s = R[i].s;
     double ratio = b ? ratio_abs(s->v[3], b->s->v[0]) : NAN;
     fprintf(f, "%g %s %d %s %g %.6e %g %.6e %g %.6e %g %.4g\n", R[i].Pe, R[i].rung, R[i].seed, s->s[1], s->v[2],
@@ -114,17 +120,17 @@ int main(int argc, char **argv)
     if (R[i].kind != KIND_PAIR) continue;
     int first = 1;
     for (int j = 0; j < i && first; j++)
-      if (R[j].kind == KIND_PAIR && fabs(R[j].Pe - R[i].Pe) < 1e-9 && !strcmp(R[j].rung, R[i].rung)) first = 0;
+      if (same_group(&R[j], KIND_PAIR, &R[i])) first = 0;
     if (!first) continue;
     int np = 0, same = 0, nu = 0;
     double su = 0;
     for (int j = i; j < nr; j++)
-      if (R[j].kind == KIND_PAIR && fabs(R[j].Pe - R[i].Pe) < 1e-9 && !strcmp(R[j].rung, R[i].rung)) {
+      if (same_group(&R[j], KIND_PAIR, &R[i])) {
         np++;
         same += !strncmp(R[j].s->s[1], "same_", 5);
         if (isfinite(R[j].s->v[3])) su += fabs(R[j].s->v[3]), nu++;
       }
-    const run *b = lone(R, nr, KIND_POLAR, R[i].Pe, R[i].rung);
+    const run *b = lone(R, nr, KIND_POLAR, &R[i]);
     double mu = nu ? su / nu : NAN, up = b ? fabs(b->s->v[0]) : NAN;
     fprintf(f, "%g %s %d %d %d %.6e %.6e %.4g\n", R[i].Pe, R[i].rung, np, same, nu, mu, up, ratio_abs(mu, up));
   }
